@@ -1,0 +1,49 @@
+"""Python access to the Core module: Omega, the grid and the sample checks."""
+
+import math
+
+import numpy as np
+import pytest
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+import vtkbtf
+
+
+def test_concentric_map_round_trip():
+    for s, t in [(0.5, 0.5), (0.0, 0.0), (1.0, 0.25), (0.3, 0.7), (0.9, 0.9)]:
+        d = [0.0, 0.0, 0.0]
+        vtkbtf.vtkBTFConcentricMap.SquareToDirection(s, t, d)
+        assert math.isclose(sum(c * c for c in d), 1.0, rel_tol=1e-14)
+        st = [0.0, 0.0]
+        vtkbtf.vtkBTFConcentricMap.XYToSquare(d[0], d[1], st)
+        assert st == pytest.approx([s, t], abs=1e-12)
+
+
+def test_cell_centres_are_equal_area_stratified():
+    # Mean of z over equal-area cell centres approximates the hemisphere's
+    # mean of cos(theta), which is 1/2.
+    grid = vtkbtf.vtkBTFAngularGrid()
+    grid.SetUniformResolution(16)
+    z = []
+    for k in range(grid.GetNumberOfViews()):
+        d = [0.0, 0.0, 0.0]
+        grid.GetViewDirection(k, d)
+        z.append(d[2])
+    # A polar grid would give 2 / pi; midpoint sampling is off by 1 / n^2.
+    assert np.mean(z) == pytest.approx(0.5 + 1.0 / 256, abs=1e-9)
+
+
+def test_sample_arrays_through_numpy():
+    sample = vtkImageData()
+    assert vtkbtf.vtkBTFSample.Allocate(sample, 4, 4, 16)
+    grid = vtkbtf.vtkBTFAngularGrid()
+    grid.SetResolution(2, 2, 2, 2)
+    grid.StoreIn(sample)
+    assert vtkbtf.vtkBTFSample.Validate(sample) == ""
+    btf = numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample))
+    assert btf.shape == (4 * 4 * 16, 3)
+    views = numpy_support.vtk_to_numpy(sample.GetFieldData().GetArray("ViewDirections"))
+    assert np.allclose(np.linalg.norm(views, axis=1), 1.0)
+    sample.GetFieldData().RemoveArray("LightDirections")
+    assert "LightDirections" in vtkbtf.vtkBTFSample.Validate(sample)

@@ -1,0 +1,181 @@
+#include "vtkBTFSample.h"
+
+#include "vtkBTFAngularGrid.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+#include <new>
+#include <sstream>
+
+vtkStandardNewMacro(vtkBTFSample);
+
+namespace
+{
+std::string CheckDirections(vtkFieldData* fd, const char* name, vtkIdType m)
+{
+  vtkDataArray* array = fd ? fd->GetArray(name) : nullptr;
+  std::ostringstream msg;
+  if (!array)
+  {
+    msg << "the sample has no field data array " << name;
+    return msg.str();
+  }
+  if (array->GetNumberOfComponents() != 3 || array->GetNumberOfTuples() != m)
+  {
+    msg << name << " has " << array->GetNumberOfTuples() << " x "
+        << array->GetNumberOfComponents() << " values, expected " << m << " x 3";
+    return msg.str();
+  }
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    double d[3];
+    array->GetTuple(k, d);
+    const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!std::isfinite(length) || std::abs(length - 1.0) > 1e-4)
+    {
+      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
+          << ") is not a unit vector";
+      return msg.str();
+    }
+    if (d[2] < -1e-6)
+    {
+      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
+          << ") is below the horizon";
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFloatArray* vtkBTFSample::GetBTFArray(vtkImageData* sample)
+{
+  return sample ? vtkFloatArray::SafeDownCast(sample->GetPointData()->GetArray(BTF_ARRAY()))
+                : nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBTFSample::Validate(vtkImageData* sample)
+{
+  if (!sample)
+  {
+    return "no sample (null vtkImageData)";
+  }
+  int dims[3];
+  sample->GetDimensions(dims);
+  std::ostringstream msg;
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    msg << "the sample's dimensions " << dims[0] << " x " << dims[1] << " x " << dims[2]
+        << " are empty";
+    return msg.str();
+  }
+  vtkDataArray* btf = sample->GetPointData()->GetArray(BTF_ARRAY());
+  if (!btf)
+  {
+    return "the sample has no point data array BTF";
+  }
+  if (!vtkFloatArray::SafeDownCast(btf))
+  {
+    msg << "the BTF array is of type " << btf->GetDataTypeAsString() << ", expected float";
+    return msg.str();
+  }
+  const vtkIdType m = dims[2];
+  const vtkIdType expected = static_cast<vtkIdType>(dims[0]) * dims[1] * m;
+  if (btf->GetNumberOfComponents() != 3 || btf->GetNumberOfTuples() != expected)
+  {
+    msg << "the BTF array has " << btf->GetNumberOfTuples() << " tuples of "
+        << btf->GetNumberOfComponents() << " components, expected " << expected << " of 3";
+    return msg.str();
+  }
+  vtkFieldData* fd = sample->GetFieldData();
+  for (const char* name : { VIEW_DIRECTIONS(), LIGHT_DIRECTIONS() })
+  {
+    std::string problem = CheckDirections(fd, name, m);
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  if (fd->GetAbstractArray(ANGULAR_GRID()))
+  {
+    vtkNew<vtkBTFAngularGrid> grid;
+    if (!grid->ReadFrom(sample))
+    {
+      return "the AngularGrid array is not 4 positive resolutions";
+    }
+    if (grid->GetNumberOfImages() != m)
+    {
+      const int* n = grid->GetResolution();
+      msg << "the AngularGrid " << n[0] << " x " << n[1] << " x " << n[2] << " x " << n[3]
+          << " has " << grid->GetNumberOfImages() << " images, but the sample has " << m;
+      return msg.str();
+    }
+    vtkDataArray* views = fd->GetArray(VIEW_DIRECTIONS());
+    vtkDataArray* lights = fd->GetArray(LIGHT_DIRECTIONS());
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      double expectedView[3], expectedLight[3], view[3], light[3];
+      grid->GetViewDirection(k, expectedView);
+      grid->GetLightDirection(k, expectedLight);
+      views->GetTuple(k, view);
+      lights->GetTuple(k, light);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (std::abs(view[c] - expectedView[c]) > 1e-5 ||
+          std::abs(light[c] - expectedLight[c]) > 1e-5)
+        {
+          msg << "image " << k << " does not have the view and light directions of its "
+              << "AngularGrid cell (the grid order is s_v fastest, then t_v, s_l, t_l)";
+          return msg.str();
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFSample::Allocate(vtkImageData* sample, int x, int y, int m)
+{
+  if (!sample || x < 1 || y < 1 || m < 1)
+  {
+    return false;
+  }
+  sample->SetDimensions(x, y, m);
+  sample->SetSpacing(1.0, 1.0, 1.0);
+  sample->SetOrigin(0.0, 0.0, 0.0);
+  vtkNew<vtkFloatArray> btf;
+  btf->SetName(BTF_ARRAY());
+  btf->SetNumberOfComponents(3);
+  const vtkIdType tuples = static_cast<vtkIdType>(x) * y * m;
+  try
+  {
+    if (!btf->Allocate(3 * tuples))
+    {
+      return false;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
+  btf->SetNumberOfTuples(tuples);
+  btf->FillValue(0.0f);
+  sample->GetPointData()->RemoveArray(BTF_ARRAY());
+  sample->GetPointData()->AddArray(btf);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFSample::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
