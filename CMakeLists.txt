@@ -99,6 +99,7 @@ vtk_module_wrap_python(
   INSTALL_HEADERS OFF)
 
 add_subdirectory(Wrapping/Python)
+add_subdirectory(Testing/Benchmarks)
 
 if (BUILD_TESTING)
   include(ExternalData)

@@ -64,8 +64,8 @@ void vtkBTFAngularGrid::GetViewDirection(vtkIdType k, double v[3]) const
 {
   int cell[4];
   this->GetImageCell(k, cell);
-  vtkBTFConcentricMap::SquareToDirection((cell[0] + 0.5) / this->Resolution[0],
-    (cell[1] + 0.5) / this->Resolution[1], v);
+  vtkBTFConcentricMap::SquareToDirection(
+    (cell[0] + 0.5) / this->Resolution[0], (cell[1] + 0.5) / this->Resolution[1], v);
 }
 
 //------------------------------------------------------------------------------
@@ -73,8 +73,8 @@ void vtkBTFAngularGrid::GetLightDirection(vtkIdType k, double l[3]) const
 {
   int cell[4];
   this->GetImageCell(k, cell);
-  vtkBTFConcentricMap::SquareToDirection((cell[2] + 0.5) / this->Resolution[2],
-    (cell[3] + 0.5) / this->Resolution[3], l);
+  vtkBTFConcentricMap::SquareToDirection(
+    (cell[2] + 0.5) / this->Resolution[2], (cell[3] + 0.5) / this->Resolution[3], l);
 }
 
 //------------------------------------------------------------------------------
@@ -128,8 +128,8 @@ bool vtkBTFAngularGrid::ReadFrom(vtkDataObject* obj)
   int n[4];
   for (int d = 0; d < 4; ++d)
   {
-    const double value = grid->GetComponent(d / grid->GetNumberOfComponents(),
-      d % grid->GetNumberOfComponents());
+    const double value =
+      grid->GetComponent(d / grid->GetNumberOfComponents(), d % grid->GetNumberOfComponents());
     if (!(value >= 1.0) || value > 1 << 20)
     {
       return false;

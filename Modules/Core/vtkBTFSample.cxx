@@ -28,8 +28,8 @@ std::string CheckDirections(vtkFieldData* fd, const char* name, vtkIdType m)
   }
   if (array->GetNumberOfComponents() != 3 || array->GetNumberOfTuples() != m)
   {
-    msg << name << " has " << array->GetNumberOfTuples() << " x "
-        << array->GetNumberOfComponents() << " values, expected " << m << " x 3";
+    msg << name << " has " << array->GetNumberOfTuples() << " x " << array->GetNumberOfComponents()
+        << " values, expected " << m << " x 3";
     return msg.str();
   }
   for (vtkIdType k = 0; k < m; ++k)

@@ -43,7 +43,8 @@ int TestBTFAngularGrid(int, char*[])
           double v[3], st[2];
           grid->GetViewDirection(expected, v);
           vtkBTFConcentricMap::DirectionToSquare(v, st);
-          if (std::abs(st[0] - (isv + 0.5) / 2) > 1e-12 || std::abs(st[1] - (itv + 0.5) / 3) > 1e-12)
+          if (std::abs(st[0] - (isv + 0.5) / 2) > 1e-12 ||
+            std::abs(st[1] - (itv + 0.5) / 3) > 1e-12)
           {
             std::cerr << "view direction of image " << expected << " is off its cell centre\n";
             return EXIT_FAILURE;

@@ -97,8 +97,8 @@ bool CheckEqualArea()
     {
       for (int j = 0; j < n; ++j)
       {
-        const double omega = CellSolidAngle(static_cast<double>(i) / n,
-          static_cast<double>(j) / n, 1.0 / n, 24);
+        const double omega =
+          CellSolidAngle(static_cast<double>(i) / n, static_cast<double>(j) / n, 1.0 / n, 24);
         sum += omega;
         if (std::abs(omega - expected) > 1e-6 * expected)
         {

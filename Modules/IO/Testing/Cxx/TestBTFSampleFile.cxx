@@ -1,0 +1,6 @@
+// SCAFFOLD: placeholder until the test is written; it fails on purpose.
+#include <cstdlib>
+int TestBTFSampleFile(int, char*[])
+{
+  return EXIT_FAILURE;
+}

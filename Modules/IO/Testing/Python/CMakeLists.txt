@@ -1,0 +1,4 @@
+vtkbtf_add_python_tests(
+  test_image_folder_reader.py
+  test_sample_file.py
+  test_ubo2014_reader.py)
