@@ -18,7 +18,10 @@ set(BUILD_SHARED_LIBS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Relative, so that an install tree works wherever it is copied: libraries
+# find each other in lib/, the Python modules in lib/python3/dist-packages/vtkbtf
+# find them three levels up.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../../..")
 
 # Debian's VTK is wrapped for /usr/bin/python3; another python3 earlier on
 # PATH cannot import it.

@@ -1,5 +1,14 @@
-# Project-wide tests: the Python package as a whole, and the install tree.
+# Project-wide tests: the Python package from the build tree and from an
+# install prefix.
 add_test(NAME vtkbtf-python-import-build
-  COMMAND "${Python3_EXECUTABLE}" -c "import vtkbtf, sys; sys.exit(0 if vtkbtf.vtkBTFConcentricMap else 1)")
+  COMMAND "${Python3_EXECUTABLE}" -c "import vtkbtf; vtkbtf.vtkBTFConcentricMap()")
 set_tests_properties(vtkbtf-python-import-build PROPERTIES
   ENVIRONMENT "PYTHONPATH=${vtkbtf_python_build_dir}")
+
+add_test(NAME vtkbtf-install
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+          "-DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix"
+          "-DPYTHON=${Python3_EXECUTABLE}"
+          "-DPYTHON_DESTINATION=${vtkbtf_python_destination}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.cmake")

@@ -3,4 +3,8 @@ vtk_add_test_cxx(vtkBTFCoreCxxTests tests
   TestBTFConcentricMap.cxx
   TestBTFAngularGrid.cxx
   TestBTFSample.cxx)
+# The rendering harness: a plain VTK scene against Testing/Data/Baseline.
+vtk_add_test_cxx(vtkBTFCoreCxxTests tests
+  NO_DATA
+  TestBTFConcentricMapImage.cxx)
 vtk_test_cxx_executable(vtkBTFCoreCxxTests tests)
