@@ -1,6 +1,7 @@
 set(classes
   vtkBTFAngularGrid
   vtkBTFConcentricMap
+  vtkBTFModel
   vtkBTFSample)
 
 vtk_module_add_module(vtkbtf::Core

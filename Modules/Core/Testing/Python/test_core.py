@@ -47,3 +47,20 @@ def test_sample_arrays_through_numpy():
     assert np.allclose(np.linalg.norm(views, axis=1), 1.0)
     sample.GetFieldData().RemoveArray("LightDirections")
     assert "LightDirections" in vtkbtf.vtkBTFSample.Validate(sample)
+
+
+def test_model_evaluates_sum_of_products():
+    model = vtkbtf.vtkBTFModel()
+    assert model.Allocate(4, 2, 5, 3)
+    rng = np.random.default_rng(3)
+    g = [rng.standard_normal((8, 3)).astype(np.float32) for _ in range(3)]
+    p = [rng.standard_normal((5, 3)).astype(np.float32) for _ in range(3)]
+    for c in range(3):
+        numpy_support.vtk_to_numpy(model.GetGeometryMaps(c))[:] = g[c]
+        numpy_support.vtk_to_numpy(model.GetPAFs(c))[:] = p[c]
+    rgb = [0.0, 0.0, 0.0]
+    model.Evaluate(3, 1, 4, 2, rgb)
+    texel = 3 + 4 * 1
+    expected = [float(np.dot(g[c][texel, :2].astype(float), p[c][4, :2].astype(float)))
+                for c in range(3)]
+    assert rgb == pytest.approx(expected, rel=1e-12, abs=1e-12)

@@ -1,0 +1,152 @@
+/**
+ * @class   vtkBTFModel
+ * @brief   A BTF as N geometry maps times N eigen PAFs per colour channel.
+ *
+ * The factorized BTF of Liu et al. 2004 (section 3.2, eq. 5): per channel c,
+ *   f_c(x, k) = sum_{i < N} G_c(x)[i] * P_c(k)[i],
+ * where x is a texel of the Width x Height texture and k an image (a (view,
+ * light) pair) of the sample. The singular values are merged into the
+ * geometry maps G; the PAFs P are orthonormal columns for an SVD.
+ *
+ * It holds, per channel: the geometry maps (Width * Height tuples of N
+ * components, texel x + Width * y), the PAFs (M tuples of N components, in
+ * the sample's image order, so that on a regular grid they are the PAF
+ * volume texture), and the spectrum (all singular values computed, not only
+ * the N kept). Its field data holds the sample's `ViewDirections`,
+ * `LightDirections` and, on a regular grid, `AngularGrid` (vtkBTFSample).
+ *
+ * The channels are RGB, or linear combinations of RGB given by the colour
+ * transform (channels = T * rgb), or Bonn's log-YUV model (UBO2014 colour
+ * model 11: Y = exp(c0) - 1e-5, U = c1 * Y, V = c2 * Y, then rgb = T^-1 *
+ * (Y, U, V)). Evaluate() undoes either.
+ */
+
+#ifndef vtkBTFModel_h
+#define vtkBTFModel_h
+
+#include "vtkBTFCoreModule.h" // For export macro
+#include "vtkDataObject.h"
+#include "vtkSmartPointer.h" // For the channel arrays
+
+#include <vector> // For the channel arrays
+
+class vtkDoubleArray;
+class vtkFloatArray;
+class vtkInformation;
+class vtkInformationVector;
+
+class VTKBTFCORE_EXPORT vtkBTFModel : public vtkDataObject
+{
+public:
+  static vtkBTFModel* New();
+  vtkTypeMacro(vtkBTFModel, vtkDataObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ColorModels
+  {
+    RGB = 0,
+    LinearTransform = 1,
+    LogYUV = 2
+  };
+
+  /**
+   * Size the model: a width x height texture, m images, n terms and the
+   * given number of channels (1 or 3). All arrays are zeroed, the spectra
+   * emptied, the colour model set to RGB. Returns false if a size is below 1
+   * or an allocation fails.
+   */
+  bool Allocate(int width, int height, vtkIdType m, int n, int channels = 3);
+
+  void Initialize() override;
+
+  vtkGetMacro(Width, int);
+  vtkGetMacro(Height, int);
+  vtkGetMacro(NumberOfImages, vtkIdType);
+  vtkGetMacro(NumberOfTerms, int);
+  int GetNumberOfChannels() const { return static_cast<int>(this->GeometryMaps.size()); }
+
+  ///@{
+  /**
+   * The arrays of channel c (nullptr if c is out of range).
+   */
+  vtkFloatArray* GetGeometryMaps(int c);
+  vtkFloatArray* GetPAFs(int c);
+  vtkDoubleArray* GetSpectrum(int c);
+  ///@}
+
+  ///@{
+  /**
+   * How channels relate to linear RGB (see the class description).
+   */
+  vtkSetClampMacro(ColorModel, int, RGB, LogYUV);
+  vtkGetMacro(ColorModel, int);
+  ///@}
+
+  ///@{
+  /**
+   * The 3 x 3 colour transform T, row-major, channels = T * rgb (for
+   * LogYUV: (Y, U, V) = T * rgb). Setting it computes T^-1; a singular T is
+   * refused (returns false, keeps the old one). Identity by default.
+   */
+  bool SetColorTransform(const double t[9]);
+  void GetColorTransform(double t[9]) const;
+  void GetInverseColorTransform(double t[9]) const;
+  ///@}
+
+  ///@{
+  /**
+   * How many times the texture repeats across a unit of the surface's
+   * texture coordinates, carried from the sample. Default (1, 1).
+   */
+  vtkSetVector2Macro(Tiling, double);
+  vtkGetVector2Macro(Tiling, double);
+  ///@}
+
+  /**
+   * The model's linear RGB at texel (x, y) for image k, summing the first
+   * `terms` terms (clamped to N).
+   */
+  void Evaluate(int x, int y, vtkIdType k, int terms, double rgb[3]);
+
+  /**
+   * Turn the channel values c (3 of them) into linear RGB according to the
+   * colour model.
+   */
+  void ChannelsToRGB(const double channels[3], double rgb[3]) const;
+
+  void ShallowCopy(vtkDataObject* src) override;
+  void DeepCopy(vtkDataObject* src) override;
+  unsigned long GetActualMemorySize() override;
+
+  ///@{
+  /**
+   * Retrieve an instance of this class from an information object.
+   */
+  static vtkBTFModel* GetData(vtkInformation* info);
+  static vtkBTFModel* GetData(vtkInformationVector* v, int i = 0);
+  ///@}
+
+protected:
+  vtkBTFModel();
+  ~vtkBTFModel() override;
+
+  void CopyStructure(vtkBTFModel* src);
+
+  int Width = 0;
+  int Height = 0;
+  vtkIdType NumberOfImages = 0;
+  int NumberOfTerms = 0;
+  int ColorModel = RGB;
+  double ColorTransform[9];
+  double InverseColorTransform[9];
+  double Tiling[2] = { 1.0, 1.0 };
+  std::vector<vtkSmartPointer<vtkFloatArray>> GeometryMaps;
+  std::vector<vtkSmartPointer<vtkFloatArray>> PAFs;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> Spectra;
+
+private:
+  vtkBTFModel(const vtkBTFModel&) = delete;
+  void operator=(const vtkBTFModel&) = delete;
+};
+
+#endif
