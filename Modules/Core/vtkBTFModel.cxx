@@ -74,7 +74,8 @@ bool vtkBTFModel::Allocate(int width, int height, vtkIdType m, int n, int channe
   {
     for (int c = 0; c < channels; ++c)
     {
-      auto maps = NewArray<vtkFloatArray>("GeometryMaps", static_cast<vtkIdType>(width) * height, n);
+      auto maps =
+        NewArray<vtkFloatArray>("GeometryMaps", static_cast<vtkIdType>(width) * height, n);
       auto pafs = NewArray<vtkFloatArray>("PAFs", m, n);
       if (!maps || !pafs)
       {
@@ -213,7 +214,8 @@ void vtkBTFModel::CopyStructure(vtkBTFModel* src)
   this->NumberOfTerms = src->NumberOfTerms;
   this->ColorModel = src->ColorModel;
   std::copy(src->ColorTransform, src->ColorTransform + 9, this->ColorTransform);
-  std::copy(src->InverseColorTransform, src->InverseColorTransform + 9, this->InverseColorTransform);
+  std::copy(
+    src->InverseColorTransform, src->InverseColorTransform + 9, this->InverseColorTransform);
   this->Tiling[0] = src->Tiling[0];
   this->Tiling[1] = src->Tiling[1];
 }

@@ -1,3 +1,5 @@
+include("${CMAKE_CURRENT_SOURCE_DIR}/vtkbtfIODependencies.cmake")
+
 set(classes
   vtkBTFImageFolderReader
   vtkBTFSampleReader
@@ -6,3 +8,9 @@ set(classes
 
 vtk_module_add_module(vtkbtf::IO
   CLASSES ${classes})
+
+# Private: no public header of this module includes OpenEXR or OpenImageIO.
+vtk_module_link(vtkbtf::IO
+  PRIVATE
+    OpenEXR::OpenEXR
+    OpenImageIO::OpenImageIO)

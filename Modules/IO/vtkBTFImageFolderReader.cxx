@@ -1,12 +1,429 @@
-// SCAFFOLD: placeholder until the reader is written.
 #include "vtkBTFImageFolderReader.h"
 
+#include "vtkBTFSample.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkBTFImageFolderReader);
 
-int vtkBTFImageFolderReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+namespace
 {
-  vtkErrorMacro("not implemented yet");
-  return 0;
+namespace fs = std::filesystem;
+
+struct Image
+{
+  std::string Path;
+  double ThetaL, PhiL, ThetaV, PhiV; // degrees
+  std::tuple<double, double, double, double> Key() const
+  {
+    return std::make_tuple(this->ThetaL, this->PhiL, this->ThetaV, this->PhiV);
+  }
+};
+
+double SRGBToLinear(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+void Direction(double thetaDegrees, double phiDegrees, double d[3])
+{
+  const double toRadians = 3.14159265358979323846 / 180.0;
+  const double theta = thetaDegrees * toRadians, phi = phiDegrees * toRadians;
+  d[0] = std::sin(theta) * std::cos(phi);
+  d[1] = std::sin(theta) * std::sin(phi);
+  d[2] = std::cos(theta);
+}
+
+std::string Angles(double theta, double phi)
+{
+  std::ostringstream s;
+  s << "(theta " << theta << ", phi " << phi << ")";
+  return s.str();
+}
+
+std::string OIIOError(const OIIO::ImageInput* in)
+{
+  std::string message = in ? in->geterror() : std::string();
+  const std::string global = OIIO::geterror();
+  if (message.empty())
+  {
+    message = global;
+  }
+  return message.empty() ? std::string("unknown OpenImageIO error") : message;
+}
+}
+
+class vtkBTFImageFolderReader::vtkInternals
+{
+public:
+  std::vector<Image> Images;
+  int Width = 0;
+  int Height = 0;
+};
+
+//------------------------------------------------------------------------------
+vtkBTFImageFolderReader::vtkBTFImageFolderReader()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFImageFolderReader::~vtkBTFImageFolderReader()
+{
+  this->SetDirectoryName(nullptr);
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFImageFolderReader::GetNumberOfImages() const
+{
+  return static_cast<int>(this->Internals->Images.size());
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBTFImageFolderReader::GetImageFileName(int k) const
+{
+  if (k < 0 || k >= this->GetNumberOfImages())
+  {
+    return nullptr;
+  }
+  return this->Internals->Images[k].Path.c_str();
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFImageFolderReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  std::vector<Image>& images = this->Internals->Images;
+  images.clear();
+  this->NumberOfIgnoredFiles = 0;
+  const std::string dir = this->DirectoryName ? this->DirectoryName : "";
+  auto fail = [&](const std::string& what) {
+    vtkErrorMacro(<< "Cannot read image folder '" << dir << "': " << what);
+    this->Internals->Images.clear();
+    return 0;
+  };
+  if (dir.empty())
+  {
+    return fail("no DirectoryName is set");
+  }
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+  {
+    return fail(fs::exists(dir, ec) ? "it is not a directory" : "the directory does not exist");
+  }
+
+  static const std::regex pattern("tl(-?[0-9]+(?:\\.[0-9]+)?)_pl(-?[0-9]+(?:\\.[0-9]+)?)"
+                                  "_tv(-?[0-9]+(?:\\.[0-9]+)?)_pv(-?[0-9]+(?:\\.[0-9]+)?)");
+  fs::directory_iterator it(dir, ec), end;
+  if (ec)
+  {
+    return fail("the directory cannot be listed (" + ec.message() + ")");
+  }
+  for (; it != end; it.increment(ec))
+  {
+    if (ec)
+    {
+      return fail("the directory cannot be listed (" + ec.message() + ")");
+    }
+    const fs::path& path = it->path();
+    const std::string fileName = path.filename().string();
+    const std::string stem = path.stem().string();
+    std::smatch match;
+    if (fileName.empty() || fileName[0] == '.' || !it->is_regular_file(ec) ||
+      !std::regex_search(stem, match, pattern))
+    {
+      ++this->NumberOfIgnoredFiles;
+      continue;
+    }
+    Image image;
+    image.Path = path.string();
+    // from_chars, unlike strtod, ignores the locale's decimal separator.
+    double* angles[4] = { &image.ThetaL, &image.PhiL, &image.ThetaV, &image.PhiV };
+    for (int a = 0; a < 4; ++a)
+    {
+      const std::string text = match[a + 1].str();
+      std::from_chars(text.data(), text.data() + text.size(), *angles[a]);
+    }
+    for (double theta : { image.ThetaL, image.ThetaV })
+    {
+      if (!(theta >= 0.0 && theta <= 90.0))
+      {
+        std::ostringstream msg;
+        msg << "image '" << image.Path << "' has the tilt theta = " << theta
+            << " degrees, outside [0, 90] (below the horizon)";
+        return fail(msg.str());
+      }
+    }
+    images.push_back(image);
+  }
+  if (images.empty())
+  {
+    return fail("no file is named like tl<theta>_pl<phi>_tv<theta>_pv<phi> (angles in degrees)");
+  }
+  std::sort(images.begin(), images.end(),
+    [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
+  for (size_t k = 1; k < images.size(); ++k)
+  {
+    if (images[k].Key() == images[k - 1].Key())
+    {
+      return fail("images '" + images[k - 1].Path + "' and '" + images[k].Path +
+        "' have the same four angles");
+    }
+  }
+  if (this->RequireAllPairs)
+  {
+    std::set<std::pair<double, double>> views, lights, pairsSeen;
+    std::set<std::tuple<double, double, double, double>> present;
+    for (const Image& image : images)
+    {
+      views.emplace(image.ThetaV, image.PhiV);
+      lights.emplace(image.ThetaL, image.PhiL);
+      present.insert(image.Key());
+    }
+    for (const auto& light : lights)
+    {
+      for (const auto& view : views)
+      {
+        if (!present.count(std::make_tuple(light.first, light.second, view.first, view.second)))
+        {
+          std::ostringstream msg;
+          msg << "no image for the light " << Angles(light.first, light.second)
+              << " and the view " << Angles(view.first, view.second) << ": the folder has "
+              << images.size() << " images for " << lights.size() << " lights and "
+              << views.size() << " views, so some are missing (turn RequireAllPairs off for a "
+              << "sparse set of pairs)";
+          return fail(msg.str());
+        }
+      }
+    }
+  }
+
+  // The size comes from the first image; RequestData checks every image.
+  auto in = OIIO::ImageInput::open(images[0].Path);
+  if (!in)
+  {
+    return fail("image '" + images[0].Path + "' cannot be read: " + OIIOError(nullptr));
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  this->Internals->Width = spec.width;
+  this->Internals->Height = spec.height;
+  in->close();
+  if (this->Internals->Width < 1 || this->Internals->Height < 1)
+  {
+    return fail("image '" + images[0].Path + "' is empty");
+  }
+
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Internals->Width - 1, 0, this->Internals->Height - 1, 0,
+    static_cast<int>(images.size()) - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFImageFolderReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  const std::string dir = this->DirectoryName ? this->DirectoryName : "";
+  auto fail = [&](const std::string& what) {
+    vtkErrorMacro(<< "Cannot read image folder '" << dir << "': " << what);
+    if (output)
+    {
+      output->Initialize();
+    }
+    return 0;
+  };
+  const std::vector<Image>& images = this->Internals->Images;
+  if (!output)
+  {
+    return fail("the output is not a vtkImageData");
+  }
+  if (images.empty())
+  {
+    return fail("no images (the information pass failed)");
+  }
+  const int width = this->Internals->Width, height = this->Internals->Height;
+  const int m = static_cast<int>(images.size());
+  if (!vtkBTFSample::Allocate(output, width, height, m))
+  {
+    std::ostringstream msg;
+    msg << "cannot allocate a sample of " << width << " x " << height << " x " << m << " texels";
+    return fail(msg.str());
+  }
+  float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
+
+  // Exact decoding tables for the two common integer depths.
+  std::vector<float> table8(256), table16;
+  for (int v = 0; v < 256; ++v)
+  {
+    table8[v] = static_cast<float>(SRGBToLinear(v / 255.0) * this->Scale);
+  }
+
+  const size_t texels = static_cast<size_t>(width) * height;
+  std::vector<float> linear(3 * texels);
+  for (int k = 0; k < m; ++k)
+  {
+    const std::string& path = images[k].Path;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+    {
+      return fail("image '" + path + "' cannot be read: " + OIIOError(nullptr));
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width != width || spec.height != height || spec.depth != 1)
+    {
+      std::ostringstream msg;
+      msg << "image '" << path << "' is " << spec.width << " x " << spec.height;
+      if (spec.depth != 1)
+      {
+        msg << " x " << spec.depth;
+      }
+      msg << ", but '" << images[0].Path << "' is " << width << " x " << height;
+      return fail(msg.str());
+    }
+    if (spec.nchannels < 1)
+    {
+      return fail("image '" + path + "' has no channels");
+    }
+    // Grey (plus alpha) is one channel to replicate; otherwise R, G, B.
+    const int channels = spec.nchannels >= 3 ? 3 : 1;
+    const OIIO::TypeDesc format = spec.format;
+    const bool isFloat = format.is_floating_point();
+    bool ok = true;
+    if (format == OIIO::TypeDesc::UINT8)
+    {
+      std::vector<uint8_t> raw(channels * texels);
+      ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data());
+      for (size_t i = 0; ok && i < raw.size(); ++i)
+      {
+        linear[i] = table8[raw[i]];
+      }
+    }
+    else if (format == OIIO::TypeDesc::UINT16)
+    {
+      if (table16.empty())
+      {
+        table16.resize(65536);
+        for (int v = 0; v < 65536; ++v)
+        {
+          table16[v] = static_cast<float>(SRGBToLinear(v / 65535.0) * this->Scale);
+        }
+      }
+      std::vector<uint16_t> raw(channels * texels);
+      ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, raw.data());
+      for (size_t i = 0; ok && i < raw.size(); ++i)
+      {
+        linear[i] = table16[raw[i]];
+      }
+    }
+    else
+    {
+      // Other integer types come normalized to [0, 1] from OpenImageIO.
+      ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, linear.data());
+      for (size_t i = 0; ok && i < channels * texels; ++i)
+      {
+        const double value = isFloat ? linear[i] : SRGBToLinear(linear[i]);
+        linear[i] = static_cast<float>(value * this->Scale);
+      }
+    }
+    if (!ok)
+    {
+      return fail("image '" + path + "' cannot be read: " + OIIOError(in.get()));
+    }
+    in->close();
+
+    // Picture row 0 is the top, texel row height - 1.
+    float* image = btf + 3 * static_cast<size_t>(k) * texels;
+    for (int row = 0; row < height; ++row)
+    {
+      const int y = height - 1 - row;
+      for (int x = 0; x < width; ++x)
+      {
+        const size_t src = static_cast<size_t>(row) * width + x;
+        float* dst = image + 3 * (static_cast<size_t>(y) * width + x);
+        for (int c = 0; c < 3; ++c)
+        {
+          const float value = linear[channels * src + (channels == 3 ? c : 0)];
+          if (!std::isfinite(value))
+          {
+            std::ostringstream msg;
+            msg << "image " << k << " ('" << path << "'), texel (" << x << ", " << y
+                << "), channel " << c << " has the value " << value << ", which is not finite";
+            return fail(msg.str());
+          }
+          dst[c] = value;
+        }
+      }
+    }
+    this->UpdateProgress(static_cast<double>(k + 1) / m);
+  }
+
+  vtkNew<vtkDoubleArray> views, lights;
+  views->SetName(vtkBTFSample::VIEW_DIRECTIONS());
+  lights->SetName(vtkBTFSample::LIGHT_DIRECTIONS());
+  for (vtkDoubleArray* array : { views.Get(), lights.Get() })
+  {
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(m);
+  }
+  for (int k = 0; k < m; ++k)
+  {
+    double d[3];
+    Direction(images[k].ThetaV, images[k].PhiV, d);
+    views->SetTypedTuple(k, d);
+    Direction(images[k].ThetaL, images[k].PhiL, d);
+    lights->SetTypedTuple(k, d);
+  }
+  output->GetFieldData()->AddArray(views);
+  output->GetFieldData()->AddArray(lights);
+  const std::string problem = vtkBTFSample::Validate(output);
+  if (!problem.empty())
+  {
+    return fail("the images do not make a valid BTF sample: " + problem);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFImageFolderReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DirectoryName: " << (this->DirectoryName ? this->DirectoryName : "(none)")
+     << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "RequireAllPairs: " << this->RequireAllPairs << "\n";
+  os << indent << "NumberOfImages: " << this->GetNumberOfImages() << "\n";
+  os << indent << "NumberOfIgnoredFiles: " << this->NumberOfIgnoredFiles << "\n";
 }

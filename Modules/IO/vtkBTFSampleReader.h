@@ -1,4 +1,28 @@
-// SCAFFOLD: placeholder until the reader is written.
+/**
+ * @class   vtkBTFSampleReader
+ * @brief   Read a BTF sample written by vtkBTFSampleWriter.
+ *
+ * The output is a BTF sample (see vtkBTFSample): dimensions (X, Y, M), the
+ * `BTF` float RGB array, the `ViewDirections` and `LightDirections` arrays
+ * exactly as written (doubles) and the `AngularGrid` when the file has one.
+ * RequestInformation reads only the file's header.
+ *
+ * Every inconsistency is an error that names the file and the problem, and
+ * the output is left empty: a file that is not OpenEXR, an OpenEXR file
+ * without the vtkbtf tag or of another version, missing or ill-sized
+ * attributes, a data window that does not match the dimensions, counts that
+ * overflow or claim more data than the file holds, a truncated file, NaN or
+ * infinite values (the error names the image, texel and channel), and
+ * directions that are not unit vectors on the upper hemisphere or do not
+ * match the `AngularGrid` (vtkBTFSample::Validate).
+ *
+ * Before OpenEXR sees the file, the reader walks the header itself and checks
+ * every size in it against the file's length, so a damaged header cannot make
+ * OpenEXR allocate or seek beyond what the file holds.
+ *
+ * @sa vtkBTFSampleWriter
+ */
+
 #ifndef vtkBTFSampleReader_h
 #define vtkBTFSampleReader_h
 
@@ -10,11 +34,37 @@ class VTKBTFIO_EXPORT vtkBTFSampleReader : public vtkImageAlgorithm
 public:
   static vtkBTFSampleReader* New();
   vtkTypeMacro(vtkBTFSampleReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Name of the file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * 1 if name's header is that of a readable vtkbtf sample file, else 0
+   * (no error message).
+   */
+  int CanReadFile(const char* name);
+
+  /**
+   * Pixel type of the file seen by the last information pass:
+   * vtkBTFSampleWriter::FLOAT32 (0) or HALF (1); -1 before or after a failure.
+   */
+  vtkGetMacro(FilePixelType, int);
 
 protected:
-  vtkBTFSampleReader() { this->SetNumberOfInputPorts(0); }
-  ~vtkBTFSampleReader() override = default;
+  vtkBTFSampleReader();
+  ~vtkBTFSampleReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  int FilePixelType = -1;
 
 private:
   vtkBTFSampleReader(const vtkBTFSampleReader&) = delete;

@@ -1,6 +1,359 @@
-// SCAFFOLD: placeholder until the writer is written.
 #include "vtkBTFSampleWriter.h"
 
+#include "vtkBTFAngularGrid.h"
+#include "vtkBTFSample.h"
+#include "vtkBTFSampleFileFormat.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfIntAttribute.h>
+#include <ImfOpaqueAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+#include <ImfVecAttribute.h>
+#include <half.h>
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#ifdef _WIN32
+#include <process.h>
+#define vtkBTFGetPid _getpid
+#else
+#include <unistd.h>
+#define vtkBTFGetPid getpid
+#endif
 
 vtkStandardNewMacro(vtkBTFSampleWriter);
+
+namespace
+{
+namespace Format = vtkBTFSampleFileFormat;
+
+// An output stream that remembers a failure: OutputFile's destructor writes
+// the offset table and swallows any exception, so a failed final write
+// (disk full) would otherwise go unnoticed.
+class CheckedOStream : public Imf::OStream
+{
+public:
+  explicit CheckedOStream(const std::string& name)
+    : Imf::OStream(name.c_str())
+    , File(name, std::ios::binary | std::ios::out | std::ios::trunc)
+  {
+  }
+  bool IsOpen() const { return this->File.is_open(); }
+  void write(const char c[], int n) override
+  {
+    this->File.write(c, n);
+    this->Check();
+  }
+  uint64_t tellp() override { return static_cast<uint64_t>(this->File.tellp()); }
+  void seekp(uint64_t pos) override
+  {
+    this->File.seekp(static_cast<std::streamoff>(pos));
+    this->Check();
+  }
+  bool Close()
+  {
+    this->File.close();
+    return !this->Failed && !this->File.fail();
+  }
+
+private:
+  void Check()
+  {
+    if (!this->File)
+    {
+      this->Failed = true;
+      throw std::runtime_error("writing the file failed (" + std::string(std::strerror(errno)) +
+        ")");
+    }
+  }
+  std::ofstream File;
+  bool Failed = false;
+};
+
+// OpaqueAttribute can only be filled through readValueFrom, so its bytes
+// come from this stream.
+class MemoryIStream : public Imf::IStream
+{
+public:
+  explicit MemoryIStream(const std::string& bytes)
+    : Imf::IStream("memory")
+    , Bytes(bytes)
+  {
+  }
+  bool read(char c[], int n) override
+  {
+    if (n < 0 || this->Position + static_cast<uint64_t>(n) > this->Bytes.size())
+    {
+      throw std::runtime_error("attribute buffer overrun");
+    }
+    std::memcpy(c, this->Bytes.data() + this->Position, static_cast<size_t>(n));
+    this->Position += static_cast<uint64_t>(n);
+    return this->Position < this->Bytes.size();
+  }
+  uint64_t tellg() override { return this->Position; }
+  void seekg(uint64_t pos) override { this->Position = pos; }
+
+private:
+  const std::string& Bytes;
+  uint64_t Position = 0;
+};
+
+Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes)
+{
+  Imf::OpaqueAttribute attribute(type);
+  MemoryIStream stream(bytes);
+  attribute.readValueFrom(stream, static_cast<int>(bytes.size()), 2);
+  return attribute;
+}
+
+std::vector<double> Directions(vtkImageData* input, const char* name, int m)
+{
+  vtkDataArray* array = input->GetFieldData()->GetArray(name);
+  std::vector<double> values(3 * static_cast<size_t>(m));
+  for (int k = 0; k < m; ++k)
+  {
+    array->GetTuple(k, &values[3 * static_cast<size_t>(k)]);
+  }
+  return values;
+}
+
+// Copy image k of the sample into a buffer of file scanlines (top row
+// first), converting to T; throws with the texel on a value T cannot hold.
+template <typename T>
+void FillImage(const float* btf, int x, int y, int k, std::vector<T>& buffer)
+{
+  const size_t imageStart = static_cast<size_t>(k) * x * y;
+  for (int j = 0; j < y; ++j)
+  {
+    const float* src = btf + 3 * (imageStart + static_cast<size_t>(j) * x);
+    T* dst = buffer.data() + 3 * static_cast<size_t>(y - 1 - j) * x;
+    for (int i = 0; i < 3 * x; ++i)
+    {
+      const float value = src[i];
+      const T converted = static_cast<T>(value);
+      if (!std::isfinite(value) || !std::isfinite(static_cast<float>(converted)))
+      {
+        std::ostringstream msg;
+        msg << "image " << k << ", texel (" << i / 3 << ", " << j << "), channel " << i % 3
+            << " has the value " << value
+            << (std::isfinite(value) ? ", which overflows a half" : ", which is not finite");
+        throw std::runtime_error(msg.str());
+      }
+      dst[i] = converted;
+    }
+  }
+}
+
+template <typename T>
+void WriteImages(Imf::OutputFile& file, Imf::PixelType type, const float* btf, int x, int y, int m,
+  vtkBTFSampleWriter* self)
+{
+  std::vector<T> buffer(3 * static_cast<size_t>(x) * y);
+  const size_t xStride = 3 * sizeof(T);
+  for (int k = 0; k < m; ++k)
+  {
+    FillImage(btf, x, y, k, buffer);
+    Imf::FrameBuffer frameBuffer;
+    const char* names[3] = { "R", "G", "B" };
+    for (int c = 0; c < 3; ++c)
+    {
+      frameBuffer.insert(names[c],
+        Imf::Slice::Make(type, buffer.data() + c, Imath::V2i(0, k * y), x, y, xStride, xStride * x));
+    }
+    file.setFrameBuffer(frameBuffer);
+    file.writePixels(y);
+    self->UpdateProgress(static_cast<double>(k + 1) / m);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBTFSampleWriter::vtkBTFSampleWriter()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFSampleWriter::~vtkBTFSampleWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSampleWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSampleWriter::Write()
+{
+  if (this->GetNumberOfInputConnections(0) < 1)
+  {
+    vtkErrorMacro(<< "Cannot write sample file '" << (this->FileName ? this->FileName : "")
+                  << "': the writer has no input");
+    return 0;
+  }
+  this->Succeeded = false;
+  this->Modified();
+  this->Update();
+  return this->Succeeded ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSampleWriter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The file holds the whole sample.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSampleWriter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  this->Succeeded = false;
+  const std::string name = this->FileName ? this->FileName : "";
+  auto fail = [&](const std::string& what) {
+    vtkErrorMacro(<< "Cannot write sample file '" << name << "': " << what);
+    return 0;
+  };
+  if (name.empty())
+  {
+    return fail("no FileName is set");
+  }
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  const std::string problem = vtkBTFSample::Validate(input);
+  if (!problem.empty())
+  {
+    return fail("the input is not a valid BTF sample: " + problem);
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  const int x = dims[0], y = dims[1], m = dims[2];
+  // The stacked picture's height and the direction attributes' byte counts
+  // are ints in OpenEXR.
+  if (static_cast<long long>(y) * m > INT_MAX || 24LL * m > INT_MAX)
+  {
+    std::ostringstream msg;
+    msg << "a sample of " << x << " x " << y << " x " << m
+        << " does not fit one OpenEXR image (Y * M must stay below 2^31)";
+    return fail(msg.str());
+  }
+
+  Imf::Header header(x, y * m);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  const Imf::PixelType type = this->PixelType == HALF ? Imf::HALF : Imf::FLOAT;
+  header.channels().insert("R", Imf::Channel(type));
+  header.channels().insert("G", Imf::Channel(type));
+  header.channels().insert("B", Imf::Channel(type));
+  header.insert(Format::FormatAttribute, Imf::StringAttribute(Format::FormatTag));
+  header.insert(Format::VersionAttribute, Imf::IntAttribute(Format::Version));
+  header.insert(Format::DimensionsAttribute, Imf::V3iAttribute(Imath::V3i(x, y, m)));
+  header.insert(Format::ViewDirectionsAttribute,
+    MakeOpaque(Format::DoubleArrayType,
+      Format::EncodeDoubles(Directions(input, vtkBTFSample::VIEW_DIRECTIONS(), m))));
+  header.insert(Format::LightDirectionsAttribute,
+    MakeOpaque(Format::DoubleArrayType,
+      Format::EncodeDoubles(Directions(input, vtkBTFSample::LIGHT_DIRECTIONS(), m))));
+  vtkNew<vtkBTFAngularGrid> grid;
+  if (grid->ReadFrom(input))
+  {
+    const int* n = grid->GetResolution();
+    header.insert(Format::AngularGridAttribute,
+      MakeOpaque(Format::Int32ArrayType, Format::EncodeInt32s({ n[0], n[1], n[2], n[3] })));
+  }
+
+  std::ostringstream tmpName;
+  tmpName << name << ".tmp-" << vtkBTFGetPid();
+  const std::string tmp = tmpName.str();
+  std::string error;
+  {
+    CheckedOStream stream(tmp);
+    if (!stream.IsOpen())
+    {
+      return fail("cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
+    }
+    try
+    {
+      Imf::OutputFile file(stream, header);
+      const float* btf = vtkBTFSample::GetBTFArray(input)->GetPointer(0);
+      if (type == Imf::HALF)
+      {
+        WriteImages<half>(file, type, btf, x, y, m, this);
+      }
+      else
+      {
+        WriteImages<float>(file, type, btf, x, y, m, this);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    catch (...)
+    {
+      error = "unknown OpenEXR error";
+    }
+    // The offset table is written when the OutputFile goes out of scope.
+    if (!stream.Close() && error.empty())
+    {
+      error = "writing the file failed";
+    }
+  }
+  if (error.empty())
+  {
+#ifdef _WIN32
+    std::remove(name.c_str()); // rename does not replace on Windows
+#endif
+    if (std::rename(tmp.c_str(), name.c_str()) != 0)
+    {
+      error = "cannot rename '" + tmp + "' to it (" + std::strerror(errno) + ")";
+    }
+  }
+  if (!error.empty())
+  {
+    std::remove(tmp.c_str());
+    return fail(error);
+  }
+  this->Succeeded = true;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFSampleWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "PixelType: " << (this->PixelType == HALF ? "HALF" : "FLOAT32") << "\n";
+}

@@ -1,4 +1,28 @@
-// SCAFFOLD: placeholder until the writer is written.
+/**
+ * @class   vtkBTFSampleWriter
+ * @brief   Write a BTF sample to a lossless OpenEXR file.
+ *
+ * The input is a BTF sample (see vtkBTFSample), checked with
+ * vtkBTFSample::Validate before anything is written. The file is one
+ * single-part scanline OpenEXR image, ZIP compressed, of X x (Y * M) pixels
+ * with channels R, G, B: the M images stacked top to bottom, image 0 first,
+ * each upright (its texel row y = 0 is its bottom scanline). The header
+ * holds a format tag and version, the dimensions, the view and light
+ * directions as doubles and the `AngularGrid` when the sample has one;
+ * vtkBTFSampleReader reads it back.
+ *
+ * With PixelType FLOAT32 the round trip is bit-exact. With HALF each value is
+ * rounded to the nearest half (ties to even) and the reader returns exactly
+ * that half; values too large for a half (above 65504) are an error, as are
+ * non-finite values in either type. The directions are always exact.
+ *
+ * The file is first written to `<FileName>.tmp-<pid>` and renamed onto
+ * FileName only when complete, so a failed write leaves no file (and an
+ * older file of that name untouched).
+ *
+ * @sa vtkBTFSampleReader
+ */
+
 #ifndef vtkBTFSampleWriter_h
 #define vtkBTFSampleWriter_h
 
@@ -10,10 +34,49 @@ class VTKBTFIO_EXPORT vtkBTFSampleWriter : public vtkImageAlgorithm
 public:
   static vtkBTFSampleWriter* New();
   vtkTypeMacro(vtkBTFSampleWriter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PixelTypes
+  {
+    FLOAT32 = 0,
+    HALF = 1
+  };
+
+  ///@{
+  /**
+   * Name of the file to write.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Pixel type of the file: FLOAT32 (default, exact) or HALF.
+   */
+  vtkSetClampMacro(PixelType, int, FLOAT32, HALF);
+  vtkGetMacro(PixelType, int);
+  void SetPixelTypeToFloat32() { this->SetPixelType(FLOAT32); }
+  void SetPixelTypeToHalf() { this->SetPixelType(HALF); }
+  ///@}
+
+  /**
+   * Write the input to FileName. Returns 1 on success, 0 on failure (with an
+   * error message, and no file left behind).
+   */
+  virtual int Write();
 
 protected:
-  vtkBTFSampleWriter() = default;
-  ~vtkBTFSampleWriter() override = default;
+  vtkBTFSampleWriter();
+  ~vtkBTFSampleWriter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  int PixelType = FLOAT32;
+  bool Succeeded = false;
 
 private:
   vtkBTFSampleWriter(const vtkBTFSampleWriter&) = delete;

@@ -32,8 +32,7 @@ vtkSmartPointer<vtkPolyData> GridLines(int lines, int along)
       const double fixed = static_cast<double>(i) / lines;
       const double running = static_cast<double>(j) / steps;
       double d[3];
-      vtkBTFConcentricMap::SquareToDirection(
-        along ? fixed : running, along ? running : fixed, d);
+      vtkBTFConcentricMap::SquareToDirection(along ? fixed : running, along ? running : fixed, d);
       cells->InsertCellPoint(points->InsertNextPoint(d));
     }
   }

@@ -15,8 +15,8 @@ bool Near(const double a[3], const double b[3], double tolerance, const char* wh
   {
     if (!(std::abs(a[i] - b[i]) <= tolerance))
     {
-      std::cerr << what << ": (" << a[0] << ", " << a[1] << ", " << a[2] << ") != (" << b[0]
-                << ", " << b[1] << ", " << b[2] << ")\n";
+      std::cerr << what << ": (" << a[0] << ", " << a[1] << ", " << a[2] << ") != (" << b[0] << ", "
+                << b[1] << ", " << b[2] << ")\n";
       return false;
     }
   }

@@ -1,0 +1,46 @@
+"""vtkBTFFactorize from Python: a sample built with numpy, its spectrum and
+reconstruction compared with numpy's own SVD."""
+
+import numpy as np
+import pytest
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+import vtkbtf
+
+
+def make_sample(values, grid):
+    """values: (M, Y, X, 3) array on the given angular grid."""
+    m, y, x, _ = values.shape
+    sample = vtkImageData()
+    assert vtkbtf.vtkBTFSample.Allocate(sample, x, y, m)
+    angular = vtkbtf.vtkBTFAngularGrid()
+    angular.SetResolution(*grid)
+    angular.StoreIn(sample)
+    numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample))[:] = values.reshape(-1, 3)
+    return sample
+
+
+@pytest.mark.parametrize("method", ["Exact", "Gram", "Randomized"])
+def test_spectrum_matches_numpy(method):
+    rng = np.random.default_rng(7)
+    values = rng.random((16, 5, 6, 3)).astype(np.float32)
+    sample = make_sample(values, (2, 2, 2, 2))
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    getattr(factorize, "SetMethodTo" + method)()
+    factorize.SetNumberOfTerms(4)
+    factorize.SetOversampling(12)
+    factorize.Update()
+    model = factorize.GetOutput()
+    assert model.GetNumberOfTerms() == 4
+    for c in range(3):
+        a = values[..., c].reshape(16, 30).T.astype(np.float64)  # texels x images
+        expected = np.linalg.svd(a, compute_uv=False)
+        spectrum = numpy_support.vtk_to_numpy(model.GetSpectrum(c))
+        assert spectrum[:4] == pytest.approx(expected[:4], rel=1e-5)
+        g = numpy_support.vtk_to_numpy(model.GetGeometryMaps(c)).astype(np.float64)
+        p = numpy_support.vtk_to_numpy(model.GetPAFs(c)).astype(np.float64)
+        u, s, vt = np.linalg.svd(a)
+        best = (u[:, :4] * s[:4]) @ vt[:4]
+        assert np.abs(g @ p.T - best).max() < 1e-4 * np.abs(a).max()

@@ -1,0 +1,572 @@
+#include "vtkBTFFactorize.h"
+
+#include "vtkBTFModel.h"
+#include "vtkBTFSample.h"
+#include "vtkDataObject.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkInformationIntegerRequestKey.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+extern "C"
+{
+  void dgesdd_(const char* jobz, const int* m, const int* n, double* a, const int* lda, double* s,
+    double* u, const int* ldu, double* vt, const int* ldvt, double* work, const int* lwork,
+    int* iwork, int* info);
+  void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
+    double* w, double* work, const int* lwork, int* iwork, const int* liwork, int* info);
+}
+
+vtkStandardNewMacro(vtkBTFFactorize);
+vtkInformationKeyMacro(vtkBTFFactorize, DATA_TERMS, Integer);
+
+namespace
+{
+// A request key whose value, after execution, is stored under DATA_TERMS in
+// the output's information, so that the pipeline re-executes only when a
+// consumer asks for a different number of terms.
+class vtkBTFTermsRequestKey : public vtkInformationIntegerRequestKey
+{
+public:
+  vtkBTFTermsRequestKey(const char* name, const char* location)
+    : vtkInformationIntegerRequestKey(name, location)
+  {
+    this->DataKey = vtkBTFFactorize::DATA_TERMS();
+  }
+};
+
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+
+// One channel of the sample as the texels x images matrix A: entry (x, k) is
+// sum_j weight[j] * BTF[k][x][j].
+struct ChannelMatrix
+{
+  const float* Data;
+  vtkIdType Texels;
+  vtkIdType Images;
+  double Weight[3];
+
+  void Block(vtkIdType k0, vtkIdType count, Matrix& block) const
+  {
+    block.resize(this->Texels, count);
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      const float* image = this->Data + 3 * (k0 + j) * this->Texels;
+      double* column = block.col(j).data();
+      for (vtkIdType x = 0; x < this->Texels; ++x)
+      {
+        const float* rgb = image + 3 * x;
+        column[x] = this->Weight[0] * rgb[0] + this->Weight[1] * rgb[1] + this->Weight[2] * rgb[2];
+      }
+    }
+  }
+
+  double Energy() const
+  {
+    double sum = 0.0;
+    Matrix block;
+    for (vtkIdType k = 0; k < this->Images; k += 256)
+    {
+      this->Block(k, std::min<vtkIdType>(256, this->Images - k), block);
+      sum += block.squaredNorm();
+    }
+    return sum;
+  }
+};
+
+// The factors of one channel: A ~ U diag(sigma) V^T, columns sorted by
+// decreasing singular value.
+struct Factors
+{
+  Vector Sigma;
+  Matrix U;
+  Matrix V;
+};
+
+int ToInt(vtkIdType value, const char* what)
+{
+  if (value > VTK_INT_MAX)
+  {
+    throw std::runtime_error(std::string(what) + " exceeds LAPACK's 32-bit sizes");
+  }
+  return static_cast<int>(value);
+}
+
+Factors ExactSVD(const ChannelMatrix& a, int terms)
+{
+  Matrix dense;
+  a.Block(0, a.Images, dense);
+  const int m = ToInt(a.Texels, "the number of texels");
+  const int n = ToInt(a.Images, "the number of images");
+  const int k = std::min(m, n);
+  Vector sigma(k);
+  Matrix u(m, k), vt(k, n);
+  std::vector<int> iwork(8 * static_cast<size_t>(k));
+  int info = 0, lwork = -1;
+  double query = 0.0;
+  dgesdd_("S", &m, &n, dense.data(), &m, sigma.data(), u.data(), &m, vt.data(), &k, &query, &lwork,
+    iwork.data(), &info);
+  lwork = static_cast<int>(query);
+  std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
+  dgesdd_("S", &m, &n, dense.data(), &m, sigma.data(), u.data(), &m, vt.data(), &k, work.data(),
+    &lwork, iwork.data(), &info);
+  if (info != 0)
+  {
+    throw std::runtime_error("LAPACK dgesdd failed (info " + std::to_string(info) + ")");
+  }
+  Factors f;
+  f.Sigma = sigma;
+  f.U = u.leftCols(terms);
+  f.V = vt.topRows(terms).transpose();
+  return f;
+}
+
+Factors GramSVD(const ChannelMatrix& a, int terms)
+{
+  Matrix dense;
+  a.Block(0, a.Images, dense);
+  const int n = ToInt(a.Images, "the number of images");
+  Matrix gram = Matrix::Zero(n, n);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(dense.transpose());
+  Vector eigenvalues(n);
+  int info = 0, lwork = -1, liwork = -1, iquery = 0;
+  double query = 0.0;
+  dsyevd_(
+    "V", "L", &n, gram.data(), &n, eigenvalues.data(), &query, &lwork, &iquery, &liwork, &info);
+  lwork = static_cast<int>(query);
+  liwork = iquery;
+  std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
+  std::vector<int> iwork(static_cast<size_t>(std::max(liwork, 1)));
+  dsyevd_("V", "L", &n, gram.data(), &n, eigenvalues.data(), work.data(), &lwork, iwork.data(),
+    &liwork, &info);
+  if (info != 0)
+  {
+    throw std::runtime_error("LAPACK dsyevd failed (info " + std::to_string(info) + ")");
+  }
+  // dsyevd sorts ascending; the spectrum is the square root, descending.
+  const int k = std::min<int>(n, ToInt(a.Texels, "the number of texels"));
+  Factors f;
+  f.Sigma.resize(k);
+  for (int i = 0; i < k; ++i)
+  {
+    f.Sigma[i] = std::sqrt(std::max(eigenvalues[n - 1 - i], 0.0));
+  }
+  f.V = gram.rowwise().reverse().leftCols(terms);
+  // U = A V / sigma; the caller multiplies by sigma again, so keep A V here
+  // and divide only where sigma is not zero.
+  Matrix av = dense * f.V;
+  f.U = Matrix::Zero(a.Texels, terms);
+  for (int i = 0; i < terms; ++i)
+  {
+    if (f.Sigma[i] > 0.0)
+    {
+      f.U.col(i) = av.col(i) / f.Sigma[i];
+    }
+  }
+  return f;
+}
+
+Matrix Orthonormalize(const Matrix& y)
+{
+  Eigen::HouseholderQR<Matrix> qr(y);
+  return qr.householderQ() * Matrix::Identity(y.rows(), y.cols());
+}
+
+Factors RandomizedSVD(const ChannelMatrix& a, int terms, int oversampling, int iterations,
+  vtkIdType blockSize, unsigned int seed)
+{
+  const vtkIdType k =
+    std::min<vtkIdType>(terms + oversampling, std::min<vtkIdType>(a.Texels, a.Images));
+  std::mt19937_64 generator(seed);
+  std::normal_distribution<double> normal;
+  Matrix omega(a.Images, k);
+  for (vtkIdType j = 0; j < k; ++j)
+  {
+    for (vtkIdType i = 0; i < a.Images; ++i)
+    {
+      omega(i, j) = normal(generator);
+    }
+  }
+  Matrix block;
+  // Y = A Z and Z = A^T Q, each A read once, block by block.
+  auto multiply = [&](const Matrix& z)
+  {
+    Matrix y = Matrix::Zero(a.Texels, z.cols());
+    for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
+    {
+      const vtkIdType count = std::min(blockSize, a.Images - k0);
+      a.Block(k0, count, block);
+      y.noalias() += block * z.middleRows(k0, count);
+    }
+    return y;
+  };
+  auto multiplyTransposed = [&](const Matrix& q)
+  {
+    Matrix z(a.Images, q.cols());
+    for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
+    {
+      const vtkIdType count = std::min(blockSize, a.Images - k0);
+      a.Block(k0, count, block);
+      z.middleRows(k0, count).noalias() = block.transpose() * q;
+    }
+    return z;
+  };
+  Matrix q = Orthonormalize(multiply(omega));
+  for (int it = 0; it < iterations; ++it)
+  {
+    q = Orthonormalize(multiply(Orthonormalize(multiplyTransposed(q))));
+  }
+  // B = Q^T A (k x images), stored transposed; its SVD gives the factors.
+  Matrix bt = multiplyTransposed(q);
+  Eigen::BDCSVD<Matrix> svd(bt, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Factors f;
+  f.Sigma = svd.singularValues();
+  f.V = svd.matrixU().leftCols(terms);
+  f.U = q * svd.matrixV().leftCols(terms);
+  return f;
+}
+
+// Principal axes of the sample's colours (uncentred second moments, as the
+// SVD is uncentred): rows of an orthonormal transform, largest first, each
+// with a positive sum so that the first is a positive luminance.
+void DecorrelatingTransform(const float* data, vtkIdType values, double t[9])
+{
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  for (vtkIdType i = 0; i < values; ++i)
+  {
+    const Eigen::Vector3d c(data[3 * i], data[3 * i + 1], data[3 * i + 2]);
+    moments.noalias() += c * c.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);
+  for (int r = 0; r < 3; ++r)
+  {
+    Eigen::Vector3d axis = eigen.eigenvectors().col(2 - r);
+    if (axis.sum() < 0.0)
+    {
+      axis = -axis;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      t[3 * r + c] = axis[c];
+    }
+  }
+}
+
+// The first non-finite value of the sample, described; empty if none.
+std::string FindNonFinite(const float* data, int width, int height, vtkIdType images)
+{
+  const vtkIdType texels = static_cast<vtkIdType>(width) * height;
+  const vtkIdType count = 3 * texels * images;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (!std::isfinite(data[i]))
+    {
+      const vtkIdType texel = (i / 3) % texels;
+      std::ostringstream msg;
+      msg << "the sample has a non-finite value (" << data[i] << ") at texel (" << texel % width
+          << ", " << texel / width << "), image " << (i / 3) / texels << ", channel " << i % 3;
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+
+// Make each term's sign deterministic and independent of the method: the
+// PAF's entries sum to a non-negative value.
+void FixSigns(Factors& f)
+{
+  for (Eigen::Index i = 0; i < f.V.cols(); ++i)
+  {
+    if (f.V.col(i).sum() < 0.0)
+    {
+      f.V.col(i) = -f.V.col(i);
+      f.U.col(i) = -f.U.col(i);
+    }
+  }
+}
+
+double Residual(const Vector& sigma, int terms, double energy)
+{
+  if (!(energy > 0.0))
+  {
+    return 0.0;
+  }
+  double kept = 0.0;
+  for (int i = 0; i < std::min<int>(terms, static_cast<int>(sigma.size())); ++i)
+  {
+    kept += sigma[i] * sigma[i];
+  }
+  return std::max(0.0, energy - kept) / energy;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkInformationIntegerRequestKey* vtkBTFFactorize::REQUESTED_TERMS()
+{
+  static vtkInformationIntegerRequestKey* key =
+    new vtkBTFTermsRequestKey("REQUESTED_TERMS", "vtkBTFFactorize");
+  return key;
+}
+
+//------------------------------------------------------------------------------
+vtkBTFFactorize::vtkBTFFactorize()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFFactorize::~vtkBTFFactorize() = default;
+
+//------------------------------------------------------------------------------
+vtkBTFModel* vtkBTFFactorize::GetOutput()
+{
+  return vtkBTFModel::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFFactorize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFFactorize::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkBTFModel");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkBTFFactorize::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(outputVector);
+  }
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestData(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFFactorize::RequestDataObject(vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!vtkBTFModel::GetData(outInfo))
+  {
+    vtkNew<vtkBTFModel> model;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), model);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFFactorize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* sample = vtkImageData::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkBTFModel* model = vtkBTFModel::GetData(outInfo);
+  model->Initialize();
+  this->ComputedTerms = 0;
+  this->RelativeResidual = 0.0;
+
+  const std::string problem = vtkBTFSample::Validate(sample);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "invalid BTF sample: " << problem);
+    return 0;
+  }
+  if (this->NumberOfTerms < 1 && this->ResidualBudget <= 0.0)
+  {
+    vtkErrorMacro(<< "NumberOfTerms is " << this->NumberOfTerms << "; it must be at least 1");
+    return 0;
+  }
+  int dims[3];
+  sample->GetDimensions(dims);
+  const vtkIdType texels = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const vtkIdType images = dims[2];
+  const float* data = vtkBTFSample::GetBTFArray(sample)->GetPointer(0);
+  const std::string nonFinite = FindNonFinite(data, dims[0], dims[1], images);
+  if (!nonFinite.empty())
+  {
+    vtkErrorMacro(<< nonFinite);
+    return 0;
+  }
+
+  // Terms to compute: the request of a consumer, else the budget's maximum
+  // or the fixed number; never more than the rank allows.
+  int wanted = this->ResidualBudget > 0.0 ? this->MaximumNumberOfTerms : this->NumberOfTerms;
+  if (outInfo->Has(REQUESTED_TERMS()))
+  {
+    const int requested = outInfo->Get(REQUESTED_TERMS());
+    if (requested < 1)
+    {
+      vtkErrorMacro(<< "a consumer requested " << requested << " terms; at least 1 is needed");
+      return 0;
+    }
+    wanted = std::min(wanted, requested);
+  }
+  const vtkIdType rank = std::min(texels, images);
+  if (wanted > rank && this->ResidualBudget > 0.0 && !outInfo->Has(REQUESTED_TERMS()))
+  {
+    wanted = static_cast<int>(rank);
+  }
+  else if (wanted > rank)
+  {
+    vtkWarningMacro(<< wanted << " terms requested, but the sample's rank is at most " << rank
+                    << " (" << texels << " texels, " << images << " images); using " << rank);
+    wanted = static_cast<int>(rank);
+  }
+
+  double transform[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  if (this->ColorMode == Decorrelated)
+  {
+    DecorrelatingTransform(data, texels * images, transform);
+  }
+
+  std::vector<Factors> factors(3);
+  std::vector<double> energies(3);
+  try
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ChannelMatrix a{ data, texels, images,
+        { transform[3 * c], transform[3 * c + 1], transform[3 * c + 2] } };
+      energies[c] = a.Energy();
+      switch (this->Method)
+      {
+        case Exact:
+          factors[c] = ExactSVD(a, wanted);
+          break;
+        case Gram:
+          factors[c] = GramSVD(a, wanted);
+          break;
+        default:
+          factors[c] = RandomizedSVD(a, wanted, this->Oversampling, this->PowerIterations,
+            this->BlockSize, this->Seed + 7919u * c);
+      }
+      FixSigns(factors[c]);
+      this->UpdateProgress((c + 1) / 3.0);
+      if (this->AbortExecute)
+      {
+        return 0;
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "factorization failed: " << e.what());
+    return 0;
+  }
+
+  int terms = wanted;
+  if (this->ResidualBudget > 0.0)
+  {
+    for (terms = 1; terms < wanted; ++terms)
+    {
+      bool within = true;
+      for (int c = 0; c < 3; ++c)
+      {
+        within &= Residual(factors[c].Sigma, terms, energies[c]) <= this->ResidualBudget;
+      }
+      if (within)
+      {
+        break;
+      }
+    }
+  }
+
+  if (!model->Allocate(dims[0], dims[1], images, terms, 3))
+  {
+    vtkErrorMacro(<< "cannot allocate a model of " << terms << " terms");
+    return 0;
+  }
+  vtkNew<vtkDoubleArray> energyArray;
+  energyArray->SetName("TotalEnergy");
+  for (int c = 0; c < 3; ++c)
+  {
+    const Factors& f = factors[c];
+    // Below this, a singular value is rounding noise of the method: eps for
+    // a direct SVD, sqrt(eps) for the square root of a Gram eigenvalue.
+    const double noise = this->Method == Gram ? std::sqrt(images * 1e-16) : 1e-13;
+    const double zero = noise * (f.Sigma.size() ? f.Sigma[0] : 0.0);
+    float* g = model->GetGeometryMaps(c)->GetPointer(0);
+    float* p = model->GetPAFs(c)->GetPointer(0);
+    for (int i = 0; i < terms; ++i)
+    {
+      const bool kept = f.Sigma[i] > zero;
+      for (vtkIdType x = 0; x < texels; ++x)
+      {
+        g[x * terms + i] = kept ? static_cast<float>(f.U(x, i) * f.Sigma[i]) : 0.0f;
+      }
+      for (vtkIdType k = 0; k < images; ++k)
+      {
+        p[k * terms + i] = kept ? static_cast<float>(f.V(k, i)) : 0.0f;
+      }
+    }
+    vtkDoubleArray* spectrum = model->GetSpectrum(c);
+    spectrum->SetNumberOfTuples(f.Sigma.size());
+    for (Eigen::Index i = 0; i < f.Sigma.size(); ++i)
+    {
+      spectrum->SetValue(i, f.Sigma[i]);
+    }
+    energyArray->InsertNextValue(energies[c]);
+    this->RelativeResidual =
+      std::max(this->RelativeResidual, Residual(f.Sigma, terms, energies[c]));
+  }
+  if (this->ColorMode == Decorrelated)
+  {
+    model->SetColorTransform(transform);
+    model->SetColorModel(vtkBTFModel::LinearTransform);
+  }
+  vtkFieldData* fd = model->GetFieldData();
+  for (const char* name : { vtkBTFSample::VIEW_DIRECTIONS(), vtkBTFSample::LIGHT_DIRECTIONS(),
+         vtkBTFSample::ANGULAR_GRID() })
+  {
+    if (vtkAbstractArray* array = sample->GetFieldData()->GetAbstractArray(name))
+    {
+      fd->AddArray(array);
+    }
+  }
+  fd->AddArray(energyArray);
+  this->ComputedTerms = terms;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFFactorize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
+  os << indent << "ResidualBudget: " << this->ResidualBudget << "\n";
+  os << indent << "MaximumNumberOfTerms: " << this->MaximumNumberOfTerms << "\n";
+  os << indent << "ColorMode: " << this->ColorMode << "\n";
+  os << indent << "Oversampling: " << this->Oversampling << "\n";
+  os << indent << "PowerIterations: " << this->PowerIterations << "\n";
+  os << indent << "BlockSize: " << this->BlockSize << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,179 @@
+/**
+ * @class   vtkBTFFactorize
+ * @brief   Factorize a BTF sample into geometry maps and eigen PAFs.
+ *
+ * Per colour channel, the sample is the matrix A (texels x images) whose
+ * column k is image k. Its truncated SVD A ~ sum_i lambda_i u_i v_i^T gives
+ * the model of vtkBTFModel: geometry maps G = U_N Lambda_N (the singular
+ * values merged in, paper eq. 5) and eigen PAFs P = V_N.
+ *
+ * Methods:
+ * - Exact: a dense SVD of A in double precision (LAPACK dgesdd on OpenBLAS).
+ *   The spectrum holds every singular value.
+ * - Gram: the eigen-decomposition of the images x images Gram matrix A^T A
+ *   (LAPACK dsyevd), with G = A V_N. Cheaper in memory for many texels, but a
+ *   singular value below about sqrt(eps) lambda_1 loses its precision (it is
+ *   the square root of an eigenvalue computed to eps lambda_1^2).
+ * - Randomized: the randomized truncated SVD of Halko, Martinsson and Tropp
+ *   (2011): a Gaussian test matrix with Oversampling extra columns,
+ *   PowerIterations subspace iterations re-orthonormalized each half step,
+ *   A read in blocks of BlockSize images, so that the memory beyond the
+ *   input is O((texels + images) (N + Oversampling)). The spectrum holds the
+ *   N + Oversampling values computed.
+ *
+ * Terms: NumberOfTerms, or, when ResidualBudget > 0, the smallest N (at most
+ * MaximumNumberOfTerms) whose relative residual e = sum_{i>N} lambda_i^2 /
+ * sum lambda_i^2 (paper Table 1) is at most the budget in every channel. A
+ * downstream consumer may ask for fewer terms through REQUESTED_TERMS() in
+ * its update request; then only those are computed. N above the rank
+ * min(texels, images) is clamped with a warning; terms whose singular value
+ * is numerically zero (below 1e-13 lambda_1, or for Gram below
+ * sqrt(M * 1e-16) lambda_1) are stored as exact zeros.
+ *
+ * Colour: PerChannel factorizes R, G and B; Decorrelated first rotates RGB
+ * into the principal axes of the sample's colours (an orthonormal transform,
+ * the first axis close to luminance) and factorizes those channels, and
+ * records the transform in the model.
+ *
+ * Values are accumulated in double precision. NaN or Inf in the sample is
+ * rejected with the texel, image and channel named.
+ */
+
+#ifndef vtkBTFFactorize_h
+#define vtkBTFFactorize_h
+
+#include "vtkAlgorithm.h"
+#include "vtkBTFFactorizationModule.h" // For export macro
+
+class vtkBTFModel;
+class vtkInformationIntegerRequestKey;
+
+class VTKBTFFACTORIZATION_EXPORT vtkBTFFactorize : public vtkAlgorithm
+{
+public:
+  static vtkBTFFactorize* New();
+  vtkTypeMacro(vtkBTFFactorize, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    Exact = 0,
+    Gram = 1,
+    Randomized = 2
+  };
+
+  enum ColorModes
+  {
+    PerChannel = 0,
+    Decorrelated = 1
+  };
+
+  ///@{
+  /**
+   * The decomposition used. Default Randomized.
+   */
+  vtkSetClampMacro(Method, int, Exact, Randomized);
+  vtkGetMacro(Method, int);
+  void SetMethodToExact() { this->SetMethod(Exact); }
+  void SetMethodToGram() { this->SetMethod(Gram); }
+  void SetMethodToRandomized() { this->SetMethod(Randomized); }
+  ///@}
+
+  ///@{
+  /**
+   * Number of terms N kept per channel when ResidualBudget is 0. Must be at
+   * least 1. Default 12.
+   */
+  vtkSetMacro(NumberOfTerms, int);
+  vtkGetMacro(NumberOfTerms, int);
+  ///@}
+
+  ///@{
+  /**
+   * When positive, choose the smallest N with relative residual at most this
+   * value (up to MaximumNumberOfTerms). Default 0 (off).
+   */
+  vtkSetClampMacro(ResidualBudget, double, 0.0, 1.0);
+  vtkGetMacro(ResidualBudget, double);
+  vtkSetClampMacro(MaximumNumberOfTerms, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfTerms, int);
+  ///@}
+
+  ///@{
+  /**
+   * PerChannel (default) or Decorrelated.
+   */
+  vtkSetClampMacro(ColorMode, int, PerChannel, Decorrelated);
+  vtkGetMacro(ColorMode, int);
+  void SetColorModeToPerChannel() { this->SetColorMode(PerChannel); }
+  void SetColorModeToDecorrelated() { this->SetColorMode(Decorrelated); }
+  ///@}
+
+  ///@{
+  /**
+   * Parameters of the randomized method: extra columns of the test matrix
+   * (default 10), subspace iterations (default 2), images per block of A
+   * (default 256), and the seed of the Gaussian test matrix (default 1).
+   */
+  vtkSetClampMacro(Oversampling, int, 0, 1000);
+  vtkGetMacro(Oversampling, int);
+  vtkSetClampMacro(PowerIterations, int, 0, 50);
+  vtkGetMacro(PowerIterations, int);
+  vtkSetClampMacro(BlockSize, int, 1, VTK_INT_MAX);
+  vtkGetMacro(BlockSize, int);
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  /**
+   * Terms N and relative residual e(N) of the last execution (the largest
+   * residual over the channels).
+   */
+  vtkGetMacro(ComputedTerms, int);
+  vtkGetMacro(RelativeResidual, double);
+
+  /**
+   * Key a downstream algorithm sets in its request for this filter's output
+   * to ask for only that many terms.
+   */
+  static vtkInformationIntegerRequestKey* REQUESTED_TERMS();
+
+  /**
+   * Key in the output model's information recording the terms it holds.
+   */
+  static vtkInformationIntegerKey* DATA_TERMS();
+
+  vtkBTFModel* GetOutput();
+  void SetInputData(vtkDataObject* input) { this->SetInputDataObject(0, input); }
+
+  vtkTypeBool ProcessRequest(
+    vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;
+
+protected:
+  vtkBTFFactorize();
+  ~vtkBTFFactorize() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformationVector* outputVector);
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+
+  int Method = Randomized;
+  int NumberOfTerms = 12;
+  double ResidualBudget = 0.0;
+  int MaximumNumberOfTerms = 40;
+  int ColorMode = PerChannel;
+  int Oversampling = 10;
+  int PowerIterations = 2;
+  int BlockSize = 256;
+  unsigned int Seed = 1;
+  int ComputedTerms = 0;
+  double RelativeResidual = 0.0;
+
+private:
+  vtkBTFFactorize(const vtkBTFFactorize&) = delete;
+  void operator=(const vtkBTFFactorize&) = delete;
+};
+
+#endif

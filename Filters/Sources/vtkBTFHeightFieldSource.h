@@ -1,0 +1,284 @@
+/**
+ * @class   vtkBTFHeightFieldSource
+ * @brief   A BTF sample ray-traced from a periodic height field with an albedo.
+ *
+ * The source has no input. Its output is a BTF sample (see vtkBTFSample):
+ * a vtkImageData of dimensions (X, Y, M) with the point data array `BTF`
+ * (float RGB) and the field data `ViewDirections`, `LightDirections` and,
+ * on a regular grid, `AngularGrid`.
+ *
+ * **Patterns.** The built-ins follow Table 2 of Liu et al. 2004, each with
+ * its own RGB albedo so that sheets of the sample are readable:
+ * - Tube: four parallel half-cylinders along y (radius 0.1 X) on a blue-grey
+ *   floor.
+ * - Hole: a plate of thickness 0.08 min(X, Y) with a 4 x 4 grid of round
+ *   holes (radius 0.32 of the cell, a bevel one texel wide) over a dark floor.
+ * - Bean: 4 x 4 staggered half-ellipsoids (semi-axes 0.42, 0.26 and 0.22 of
+ *   the cell) at fixed orientations, in four colours, on a dark floor.
+ * - Weave: a plain weave of four threads along x (red) and four along y
+ *   (cream), elliptical cross-sections whose centre lines go over and under
+ *   each other in alternation, over a dark floor.
+ * - User: the height image (point scalars, first component, in texel units)
+ *   and the optional albedo image (RGB in [0, 1]; unsigned char images are
+ *   divided by 255; a single component is grey; without an image the albedo
+ *   is 0.7 grey). Each image spans one period, which is the whole sample;
+ *   pixel (p, q) of a W x H image is the node at ((p + 1/2) X / W,
+ *   (q + 1/2) Y / H) in texel units.
+ * Built-ins are sampled on a periodic node grid of Oversampling nodes per
+ * texel; their albedo is evaluated analytically at the hit point. All
+ * heights are multiplied by HeightScale.
+ *
+ * **Geometry.** Texel (i, j) covers [i, i+1] x [j, j+1] in texel units, with
+ * height in texel units along +z. The surface is the bilinear interpolant of
+ * the node heights, periodic in x and y; its shading normal is
+ * normalize(-gx, -gy, 1), where the gradient (gx, gy) is the bilinear
+ * interpolant of per-node central differences (smooth shading over the
+ * bilinear geometry). The reference plane is z = max height: a primary ray
+ * for texel (i, j) starts at a point of the texel on that plane and runs
+ * along -v, so flat tops stay still and lower parts show parallax. Rays per
+ * texel are placed uniformly at random in the texel (Jitter on) from a hash
+ * of (Seed, texel, ray), or on a fixed Hammersley pattern (Jitter off; one
+ * ray sits at the texel centre). The same placement serves every view, and
+ * every value depends only on its own (texel, view, light), so the output is
+ * bit for bit the same for any number of threads.
+ *
+ * **Ray marching.** Primary rays march in steps of half a node spacing
+ * (horizontally) from the reference plane down to the lowest height, and the
+ * first crossing is refined by 24 bisections. The hit depends on (texel,
+ * view, ray) only, so it is traced once per view and reused for every light.
+ *
+ * **Shadows (the approximation).** For each light the visibility of every
+ * node of the height grid is computed once by marching its shadow ray (half
+ * a node spacing per step, periodic wrap, exit as soon as the ray is above
+ * the maximum height). The visibility V at a hit is the bilinear
+ * interpolation of those node values, so a shadow edge is placed to within
+ * one node spacing (half a texel for built-ins) and drawn with a soft edge of
+ * that width.
+ *
+ * **Shading.** A value is the radiance toward v under unit irradiance from
+ * the direction l at normal incidence: for a hit with unit normal n and
+ * albedo a,
+ *
+ *   f = V(l) max(0, n.l) [a / pi + ks (e + 8) / (8 pi) max(0, n.h)^e],
+ *
+ * with h = normalize(v + l), ks = SpecularAlbedo, e = SpecularExponent,
+ * averaged over the rays of the texel. A flat field thus gives
+ * a cos(theta_l) / pi plus the specular term. A view or light with z <= 0
+ * gives 0.
+ *
+ * **Directions.** By default the output is the regular Omega grid of
+ * AngularResolution (n_sv, n_tv, n_sl, n_tl), in the image order of
+ * vtkBTFAngularGrid. With both ViewDirections and LightDirections set (M x 3
+ * arrays, unit vectors, z >= -1e-6), image k is the pair (view k, light k)
+ * and the output has no `AngularGrid`.
+ *
+ * Invalid parameters (texture size or angular resolution below 1, rays per
+ * texel below 1, direction arrays missing one of the two, of other shapes or
+ * lengths, non-unit or below the horizon, a User pattern without a height
+ * image, non-finite heights or albedos) make RequestData fail with an error.
+ *
+ * The work runs on vtkSMPTools over the rows of texels of each view, with
+ * progress reported and AbortExecute checked between views.
+ */
+
+#ifndef vtkBTFHeightFieldSource_h
+#define vtkBTFHeightFieldSource_h
+
+#include "vtkBTFSourcesModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // For the image and direction members
+
+class vtkDataArray;
+class vtkImageData;
+
+class VTKBTFSOURCES_EXPORT vtkBTFHeightFieldSource : public vtkImageAlgorithm
+{
+public:
+  static vtkBTFHeightFieldSource* New();
+  vtkTypeMacro(vtkBTFHeightFieldSource, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PatternType
+  {
+    Tube = 0,
+    Hole = 1,
+    Bean = 2,
+    Weave = 3,
+    User = 4
+  };
+
+  ///@{
+  /**
+   * The height field: one of the built-ins or User. Default Tube.
+   */
+  vtkSetClampMacro(Pattern, int, Tube, User);
+  vtkGetMacro(Pattern, int);
+  void SetPatternToTube() { this->SetPattern(Tube); }
+  void SetPatternToHole() { this->SetPattern(Hole); }
+  void SetPatternToBean() { this->SetPattern(Bean); }
+  void SetPatternToWeave() { this->SetPattern(Weave); }
+  void SetPatternToUser() { this->SetPattern(User); }
+  ///@}
+
+  /**
+   * Set the pattern by its name ("tube", "hole", "bean", "weave" or "user",
+   * any case). Returns false, leaving the pattern unchanged, for another name.
+   */
+  bool SetPatternByName(const char* name);
+
+  /**
+   * The lower-case name of a pattern, or nullptr for an invalid value.
+   */
+  static const char* GetPatternName(int pattern);
+  const char* GetPatternAsString() { return GetPatternName(this->Pattern); }
+
+  ///@{
+  /**
+   * Texels of the sample, X x Y. Default 128 x 128.
+   */
+  vtkSetVector2Macro(TextureSize, int);
+  vtkGetVector2Macro(TextureSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * The regular Omega grid (n_sv, n_tv, n_sl, n_tl) used when no explicit
+   * direction list is set. Default 8 x 8 x 8 x 8 = 4,096 images.
+   */
+  vtkSetVector4Macro(AngularResolution, int);
+  vtkGetVector4Macro(AngularResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * An explicit list of (view, light) pairs: two M x 3 arrays of unit
+   * directions. When both are set they replace the grid. Set both to nullptr
+   * to go back to the grid.
+   */
+  virtual void SetViewDirections(vtkDataArray* directions);
+  virtual void SetLightDirections(vtkDataArray* directions);
+  vtkDataArray* GetViewDirections();
+  vtkDataArray* GetLightDirections();
+  ///@}
+
+  ///@{
+  /**
+   * Primary rays per texel. Default 4.
+   */
+  vtkSetMacro(RaysPerTexel, int);
+  vtkGetMacro(RaysPerTexel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the ray placement. Default 1.
+   */
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  ///@{
+  /**
+   * Jitter the rays uniformly inside the texel (on, the default) or place
+   * them on a fixed pattern (off).
+   */
+  vtkSetMacro(Jitter, bool);
+  vtkGetMacro(Jitter, bool);
+  vtkBooleanMacro(Jitter, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The height image of the User pattern (2D, point scalars in texel units).
+   */
+  virtual void SetHeightImage(vtkImageData* image);
+  vtkImageData* GetHeightImage();
+  ///@}
+
+  ///@{
+  /**
+   * The optional albedo image of the User pattern (2D, RGB in [0, 1]).
+   */
+  virtual void SetAlbedoImage(vtkImageData* image);
+  vtkImageData* GetAlbedoImage();
+  ///@}
+
+  ///@{
+  /**
+   * Specular albedo ks of the normalized Blinn-Phong lobe. Default 0.1.
+   */
+  vtkSetClampMacro(SpecularAlbedo, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SpecularAlbedo, double);
+  ///@}
+
+  ///@{
+  /**
+   * Specular exponent e. Default 32.
+   */
+  vtkSetClampMacro(SpecularExponent, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SpecularExponent, double);
+  ///@}
+
+  ///@{
+  /**
+   * Factor on every height (the relief). Default 1.
+   */
+  vtkSetClampMacro(HeightScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(HeightScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Height-grid nodes per texel for the built-in patterns. Default 2.
+   */
+  vtkSetClampMacro(Oversampling, int, 1, 16);
+  vtkGetMacro(Oversampling, int);
+  ///@}
+
+  /**
+   * Fill image with the height field as the source sees it: the node grid
+   * (dimensions NX x NY x 1, origin and spacing in texel units), point data
+   * `Height` (float, after HeightScale) and `Albedo` (float RGB at the
+   * nodes). Returns false, with an error, when the parameters are invalid.
+   */
+  bool GenerateHeightField(vtkImageData* image);
+
+  /**
+   * Number of (texel, view, light, ray) evaluations of the last run.
+   */
+  vtkGetMacro(NumberOfEvaluations, double);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkBTFHeightFieldSource();
+  ~vtkBTFHeightFieldSource() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Pattern = Tube;
+  int TextureSize[2] = { 128, 128 };
+  int AngularResolution[4] = { 8, 8, 8, 8 };
+  int RaysPerTexel = 4;
+  unsigned int Seed = 1;
+  bool Jitter = true;
+  double SpecularAlbedo = 0.1;
+  double SpecularExponent = 32.0;
+  double HeightScale = 1.0;
+  int Oversampling = 2;
+  double NumberOfEvaluations = 0.0;
+
+  vtkSmartPointer<vtkDataArray> ViewDirections;
+  vtkSmartPointer<vtkDataArray> LightDirections;
+  vtkSmartPointer<vtkImageData> HeightImage;
+  vtkSmartPointer<vtkImageData> AlbedoImage;
+
+private:
+  vtkBTFHeightFieldSource(const vtkBTFHeightFieldSource&) = delete;
+  void operator=(const vtkBTFHeightFieldSource&) = delete;
+
+  class Internals;
+};
+
+#endif
