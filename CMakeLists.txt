@@ -30,6 +30,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor
+  CommonComputationalGeometry
   CommonCore
   CommonDataModel
   CommonExecutionModel

@@ -1,5 +1,6 @@
 set(classes
-  vtkBTFFactorize)
+  vtkBTFFactorize
+  vtkBTFReparameterize)
 
 vtk_module_add_module(vtkbtf::Factorization
   CLASSES ${classes})

@@ -20,10 +20,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -64,6 +66,11 @@ int32_t Int32At(const std::string& bytes, size_t offset)
 std::string ScanHeader(const std::string& name, std::map<std::string, RawAttribute>& attributes,
   uint64_t& headerEnd, uint64_t& fileSize)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(name, ec))
+  {
+    return "it is a directory, not a file";
+  }
   std::ifstream file(name, std::ios::binary);
   if (!file)
   {
@@ -74,7 +81,7 @@ std::string ScanHeader(const std::string& name, std::map<std::string, RawAttribu
   file.seekg(0, std::ios::beg);
   if (end < 0 || !file)
   {
-    return "the file cannot be read (is it a directory?)";
+    return "the file cannot be read";
   }
   fileSize = static_cast<uint64_t>(end);
   const std::string truncated = "the file is truncated inside its OpenEXR header";

@@ -1,2 +1,3 @@
 vtkbtf_add_python_tests(
-  test_factorize.py)
+  test_factorize.py
+  test_reparameterize.py)

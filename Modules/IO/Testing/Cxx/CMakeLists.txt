@@ -4,3 +4,7 @@ vtk_add_test_cxx(vtkBTFIOCxxTests tests
   TestBTFSampleFile.cxx
   TestBTFUBO2014Reader.cxx)
 vtk_test_cxx_executable(vtkBTFIOCxxTests tests)
+
+# The tests write their own PNG and OpenEXR files with the libraries.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../vtkbtfIODependencies.cmake")
+target_link_libraries(vtkBTFIOCxxTests PRIVATE OpenEXR::OpenEXR OpenImageIO::OpenImageIO)

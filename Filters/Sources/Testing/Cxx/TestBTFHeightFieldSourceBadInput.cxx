@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceBadInput(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceDeterminism(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceDirections(int, char*[])
+{
+  return EXIT_FAILURE;
+}

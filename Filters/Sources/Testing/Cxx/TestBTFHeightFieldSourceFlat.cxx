@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceFlat(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceMasking(int, char*[])
+{
+  return EXIT_FAILURE;
+}

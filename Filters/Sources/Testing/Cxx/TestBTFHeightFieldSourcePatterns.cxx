@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourcePatterns(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFHeightFieldSourceShadow(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFParametricQuadricPatch(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,5 @@
+#include <cstdlib>
+int TestBTFSurfaceFrames(int, char*[])
+{
+  return EXIT_FAILURE;
+}

@@ -1,0 +1,1173 @@
+#include "vtkBTFHeightFieldSource.h"
+
+#include "vtkBTFAngularGrid.h"
+#include "vtkBTFSample.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <new>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFHeightFieldSource);
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+const char* const PatternNames[] = { "tube", "hole", "bean", "weave", "user" };
+
+double Fract(double x)
+{
+  return x - std::floor(x);
+}
+
+double Wrap(double x, double period)
+{
+  double w = x - period * std::floor(x / period);
+  // Rounding can land exactly on the period.
+  return w < period ? w : 0.0;
+}
+
+double SmoothStep(double t)
+{
+  t = std::min(std::max(t, 0.0), 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+void SetRGB(double rgb[3], double r, double g, double b)
+{
+  rgb[0] = r;
+  rgb[1] = g;
+  rgb[2] = b;
+}
+
+//------------------------------------------------------------------------------
+// The built-in patterns, analytic in texel units over the period (PX, PY).
+// Each returns the height before HeightScale and, if rgb is given, the albedo.
+struct Patterns
+{
+  int Pattern;
+  double PX, PY;
+
+  double Evaluate(double x, double y, double* rgb) const
+  {
+    x = Wrap(x, this->PX);
+    y = Wrap(y, this->PY);
+    switch (this->Pattern)
+    {
+      case vtkBTFHeightFieldSource::Tube:
+        return this->Tube(x, rgb);
+      case vtkBTFHeightFieldSource::Hole:
+        return this->Hole(x, y, rgb);
+      case vtkBTFHeightFieldSource::Bean:
+        return this->Bean(x, y, rgb);
+      default:
+        return this->Weave(x, y, rgb);
+    }
+  }
+
+  // Four half-cylinders along y, radius 0.4 of their spacing.
+  double Tube(double x, double* rgb) const
+  {
+    const double spacing = this->PX / 4.0;
+    const double r = 0.4 * spacing;
+    const double dx = std::fmod(x, spacing) - 0.5 * spacing;
+    const double s = r * r - dx * dx;
+    if (rgb)
+    {
+      if (s > 0.0)
+      {
+        SetRGB(rgb, 0.80, 0.55, 0.33);
+      }
+      else
+      {
+        SetRGB(rgb, 0.22, 0.28, 0.45);
+      }
+    }
+    return s > 0.0 ? std::sqrt(s) : 0.0;
+  }
+
+  // A plate with a 4 x 4 grid of round holes and a one-texel bevel.
+  double Hole(double x, double y, double* rgb) const
+  {
+    const double cx = this->PX / 4.0, cy = this->PY / 4.0;
+    const double dx = std::fmod(x, cx) - 0.5 * cx;
+    const double dy = std::fmod(y, cy) - 0.5 * cy;
+    const double d = std::hypot(dx, dy);
+    const double r = 0.32 * std::min(cx, cy);
+    const double thickness = 0.08 * std::min(this->PX, this->PY);
+    const double bevel = 1.0;
+    if (rgb)
+    {
+      if (d < r - 0.5 * bevel)
+      {
+        SetRGB(rgb, 0.10, 0.08, 0.07);
+      }
+      else
+      {
+        SetRGB(rgb, 0.78, 0.74, 0.64);
+      }
+    }
+    return thickness * SmoothStep((d - (r - 0.5 * bevel)) / bevel);
+  }
+
+  // 4 x 4 staggered half-ellipsoids at fixed orientations, in four colours.
+  double Bean(double x, double y, double* rgb) const
+  {
+    static const double colours[4][3] = { { 0.66, 0.24, 0.14 }, { 0.86, 0.70, 0.28 },
+      { 0.34, 0.56, 0.24 }, { 0.52, 0.32, 0.58 } };
+    const double cx = this->PX / 4.0, cy = this->PY / 4.0;
+    const double c = std::min(cx, cy);
+    const double a = 0.42 * c, b = 0.26 * c, height = 0.22 * c;
+    double best = 0.0;
+    int bestColour = -1;
+    const int q0 = static_cast<int>(std::floor(y / cy));
+    for (int q = q0 - 1; q <= q0 + 1; ++q)
+    {
+      const int qm = ((q % 4) + 4) % 4;
+      const double shift = (qm % 2) ? 0.5 : 0.0;
+      const int p0 = static_cast<int>(std::floor(x / cx - shift));
+      for (int p = p0 - 1; p <= p0 + 1; ++p)
+      {
+        const int pm = ((p % 4) + 4) % 4;
+        const double angle = Pi / 180.0 * ((pm * 47 + qm * 113 + 20) % 180);
+        const double dx = x - (p + 0.5 + shift) * cx;
+        const double dy = y - (q + 0.5) * cy;
+        const double u = dx * std::cos(angle) + dy * std::sin(angle);
+        const double w = -dx * std::sin(angle) + dy * std::cos(angle);
+        const double s = 1.0 - (u / a) * (u / a) - (w / b) * (w / b);
+        if (s > 0.0)
+        {
+          const double h = height * std::sqrt(s);
+          if (h > best)
+          {
+            best = h;
+            bestColour = (pm + 2 * qm + qm / 2) % 4;
+          }
+        }
+      }
+    }
+    if (rgb)
+    {
+      if (bestColour >= 0)
+      {
+        SetRGB(rgb, colours[bestColour][0], colours[bestColour][1], colours[bestColour][2]);
+      }
+      else
+      {
+        SetRGB(rgb, 0.16, 0.14, 0.12);
+      }
+    }
+    return best;
+  }
+
+  // A plain weave: four threads along x and four along y whose centre lines
+  // go over and under in alternation.
+  double Weave(double x, double y, double* rgb) const
+  {
+    const double sx = this->PX / 4.0, sy = this->PY / 4.0;
+    const double s = std::min(sx, sy);
+    const double amplitude = 0.12 * s, thickness = 0.2 * s, base = amplitude + 0.02 * s;
+    // Thread along x number j, at y = (j + 1/2) sy.
+    const int j = std::min(static_cast<int>(y / sy), 3);
+    const int i = std::min(static_cast<int>(x / sx), 3);
+    const double dy = y - (j + 0.5) * sy;
+    const double dx = x - (i + 0.5) * sx;
+    const double wx = 0.42 * sy, wy = 0.42 * sx;
+    double hx = -1.0, hy = -1.0;
+    if (std::abs(dy) < wx)
+    {
+      const double centre = amplitude * std::cos(Pi * (x / sx - 0.5) + Pi * j);
+      hx = base + centre + thickness * std::sqrt(1.0 - (dy / wx) * (dy / wx));
+    }
+    if (std::abs(dx) < wy)
+    {
+      const double centre = -amplitude * std::cos(Pi * (y / sy - 0.5) + Pi * i);
+      hy = base + centre + thickness * std::sqrt(1.0 - (dx / wy) * (dx / wy));
+    }
+    const double h = std::max(std::max(hx, hy), 0.0);
+    if (rgb)
+    {
+      if (hx <= 0.0 && hy <= 0.0)
+      {
+        SetRGB(rgb, 0.06, 0.06, 0.08);
+      }
+      else if (hx >= hy)
+      {
+        SetRGB(rgb, 0.74, 0.18, 0.14);
+      }
+      else
+      {
+        SetRGB(rgb, 0.90, 0.82, 0.56);
+      }
+    }
+    return h;
+  }
+};
+
+//------------------------------------------------------------------------------
+// Bilinear lookup on a periodic node grid: node (i, j) sits at
+// ((i + 1/2) dx, (j + 1/2) dy) in texel units.
+struct Cell
+{
+  int I00, I10, I01, I11;
+  double FX, FY;
+};
+
+struct NodeGrid
+{
+  int NX = 0, NY = 0;
+  double DX = 1.0, DY = 1.0, PX = 1.0, PY = 1.0;
+
+  void Locate(double x, double y, Cell& c) const
+  {
+    x = Wrap(x, this->PX);
+    y = Wrap(y, this->PY);
+    const double u = x / this->DX - 0.5;
+    const double v = y / this->DY - 0.5;
+    const double fu = std::floor(u), fv = std::floor(v);
+    c.FX = u - fu;
+    c.FY = v - fv;
+    int i0 = static_cast<int>(fu), j0 = static_cast<int>(fv);
+    i0 = i0 < 0 ? this->NX - 1 : (i0 >= this->NX ? i0 - this->NX : i0);
+    j0 = j0 < 0 ? this->NY - 1 : (j0 >= this->NY ? j0 - this->NY : j0);
+    const int i1 = i0 + 1 < this->NX ? i0 + 1 : 0;
+    const int j1 = j0 + 1 < this->NY ? j0 + 1 : 0;
+    c.I00 = j0 * this->NX + i0;
+    c.I10 = j0 * this->NX + i1;
+    c.I01 = j1 * this->NX + i0;
+    c.I11 = j1 * this->NX + i1;
+  }
+
+  static double Interpolate(const float* values, const Cell& c)
+  {
+    return (1.0 - c.FY) * ((1.0 - c.FX) * values[c.I00] + c.FX * values[c.I10]) +
+      c.FY * ((1.0 - c.FX) * values[c.I01] + c.FX * values[c.I11]);
+  }
+};
+
+//------------------------------------------------------------------------------
+struct HeightField
+{
+  NodeGrid Grid;
+  std::vector<float> H, GX, GY;
+  double HMin = 0.0, HMax = 0.0;
+  double Step = 0.5;
+  double MaxTravel = 8.0;
+
+  Patterns Analytic;
+  bool User = false;
+  NodeGrid AlbedoGrid;
+  std::vector<float> AlbedoRGB[3];
+  double ConstantAlbedo = 0.7;
+
+  double Height(double x, double y) const
+  {
+    Cell c;
+    this->Grid.Locate(x, y, c);
+    return NodeGrid::Interpolate(this->H.data(), c);
+  }
+
+  void Albedo(double x, double y, double rgb[3]) const
+  {
+    if (!this->User)
+    {
+      this->Analytic.Evaluate(x, y, rgb);
+    }
+    else if (this->AlbedoRGB[0].empty())
+    {
+      rgb[0] = rgb[1] = rgb[2] = this->ConstantAlbedo;
+    }
+    else
+    {
+      Cell c;
+      this->AlbedoGrid.Locate(x, y, c);
+      for (int k = 0; k < 3; ++k)
+      {
+        rgb[k] = NodeGrid::Interpolate(this->AlbedoRGB[k].data(), c);
+      }
+    }
+  }
+
+  void Finish()
+  {
+    const int nx = this->Grid.NX, ny = this->Grid.NY;
+    this->GX.resize(this->H.size());
+    this->GY.resize(this->H.size());
+    for (int j = 0; j < ny; ++j)
+    {
+      const int jm = (j + ny - 1) % ny, jp = (j + 1) % ny;
+      for (int i = 0; i < nx; ++i)
+      {
+        const int im = (i + nx - 1) % nx, ip = (i + 1) % nx;
+        this->GX[j * nx + i] = static_cast<float>(
+          (this->H[j * nx + ip] - this->H[j * nx + im]) / (2.0 * this->Grid.DX));
+        this->GY[j * nx + i] = static_cast<float>(
+          (this->H[jp * nx + i] - this->H[jm * nx + i]) / (2.0 * this->Grid.DY));
+      }
+    }
+    const auto range = std::minmax_element(this->H.begin(), this->H.end());
+    this->HMin = *range.first;
+    this->HMax = *range.second;
+    this->Step = 0.5 * std::min(this->Grid.DX, this->Grid.DY);
+    this->MaxTravel = 8.0 * std::max(this->Grid.PX, this->Grid.PY);
+  }
+};
+
+//------------------------------------------------------------------------------
+// What a primary ray sees: the cell of the hit on the node grid (shared by
+// the visibility maps), the shading normal and albedo / pi.
+struct Hit
+{
+  Cell Where;
+  double N[3];
+  double A[3];
+};
+
+void TracePrimary(const HeightField& f, double x0, double y0, const double v[3], Hit& hit)
+{
+  const double top = f.HMax;
+  const double drop = f.HMax - f.HMin;
+  double t = 0.0;
+  double g = top - f.Height(x0, y0);
+  if (drop > 0.0 && g > 0.0)
+  {
+    const double vxy = std::hypot(v[0], v[1]);
+    double tEnd = drop / v[2];
+    double dt = tEnd;
+    if (vxy > 0.0)
+    {
+      // Near the horizon, stop after MaxTravel (8 periods): the ray skims.
+      tEnd = std::min(tEnd, f.MaxTravel / vxy);
+      dt = std::min(tEnd, f.Step / vxy);
+    }
+    double tLo = 0.0, tHi = -1.0;
+    for (long n = 1;; ++n)
+    {
+      const double tn = std::min(n * dt, tEnd);
+      g = top - tn * v[2] - f.Height(x0 - tn * v[0], y0 - tn * v[1]);
+      if (g <= 0.0)
+      {
+        tHi = tn;
+        break;
+      }
+      tLo = tn;
+      if (tn >= tEnd)
+      {
+        break;
+      }
+    }
+    if (tHi < 0.0)
+    {
+      t = tLo;
+    }
+    else
+    {
+      for (int k = 0; k < 24; ++k)
+      {
+        const double tm = 0.5 * (tLo + tHi);
+        g = top - tm * v[2] - f.Height(x0 - tm * v[0], y0 - tm * v[1]);
+        (g > 0.0 ? tLo : tHi) = tm;
+      }
+      t = 0.5 * (tLo + tHi);
+    }
+  }
+  const double x = x0 - t * v[0], y = y0 - t * v[1];
+  f.Grid.Locate(x, y, hit.Where);
+  const double gx = NodeGrid::Interpolate(f.GX.data(), hit.Where);
+  const double gy = NodeGrid::Interpolate(f.GY.data(), hit.Where);
+  const double norm = 1.0 / std::sqrt(gx * gx + gy * gy + 1.0);
+  hit.N[0] = -gx * norm;
+  hit.N[1] = -gy * norm;
+  hit.N[2] = norm;
+  f.Albedo(x, y, hit.A);
+  for (double& a : hit.A)
+  {
+    a /= Pi;
+  }
+}
+
+// Visibility (0 or 1) toward l of the nodes of rows [j0, j1) of the grid.
+void ComputeVisibility(const HeightField& f, const double l[3], int j0, int j1, float* vis)
+{
+  const NodeGrid& grid = f.Grid;
+  const double lxy = std::hypot(l[0], l[1]);
+  const double eps = 1e-5 * (1.0 + f.HMax - f.HMin);
+  for (int j = j0; j < j1; ++j)
+  {
+    for (int i = 0; i < grid.NX; ++i)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(j) * grid.NX + i;
+      const double z0 = f.H[id];
+      if (!(l[2] > 0.0))
+      {
+        vis[id] = 0.0f;
+        continue;
+      }
+      if (lxy <= 1e-12 || z0 >= f.HMax)
+      {
+        vis[id] = 1.0f;
+        continue;
+      }
+      const double rise = l[2] / lxy;
+      const double ux = l[0] / lxy, uy = l[1] / lxy;
+      // Near the horizon, a ray not blocked within MaxTravel (8 periods) is lit.
+      const double dMax = std::min((f.HMax - z0) / rise, f.MaxTravel);
+      const double x0 = (i + 0.5) * grid.DX, y0 = (j + 0.5) * grid.DY;
+      float visible = 1.0f;
+      for (long n = 1;; ++n)
+      {
+        const double d = n * f.Step;
+        if (d > dMax)
+        {
+          break;
+        }
+        if (f.Height(x0 + d * ux, y0 + d * uy) > z0 + d * rise + eps)
+        {
+          visible = 0.0f;
+          break;
+        }
+      }
+      vis[id] = visible;
+    }
+  }
+}
+
+// splitmix64: a fixed, well-mixed hash for the ray placement.
+uint64_t Mix(uint64_t z)
+{
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double RadicalInverse2(uint32_t bits)
+{
+  bits = (bits << 16u) | (bits >> 16u);
+  bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+  bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+  bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+  bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+  return bits * 2.3283064365386963e-10;
+}
+
+std::string CheckDirections(vtkDataArray* array, const char* name)
+{
+  std::ostringstream msg;
+  if (array->GetNumberOfComponents() != 3)
+  {
+    msg << name << " has " << array->GetNumberOfComponents() << " components, expected 3";
+    return msg.str();
+  }
+  if (array->GetNumberOfTuples() < 1)
+  {
+    msg << name << " is empty";
+    return msg.str();
+  }
+  for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
+  {
+    double d[3];
+    array->GetTuple(k, d);
+    const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!std::isfinite(length) || std::abs(length - 1.0) > 1e-4)
+    {
+      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
+          << ") is not a unit vector";
+      return msg.str();
+    }
+    if (d[2] < -1e-6)
+    {
+      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
+          << ") is below the horizon";
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+
+// The scalars of a 2D image, or the reason there are none.
+vtkDataArray* ImageValues(vtkImageData* image, const char* what, std::string& error)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  std::ostringstream msg;
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
+  {
+    msg << "the " << what << " image has dimensions " << dims[0] << " x " << dims[1] << " x "
+        << dims[2] << ", expected a 2D image";
+    error = msg.str();
+    return nullptr;
+  }
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  if (!values && image->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    values = image->GetPointData()->GetArray(0);
+  }
+  if (!values || values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    msg << "the " << what << " image has no point scalars";
+    error = msg.str();
+    return nullptr;
+  }
+  return values;
+}
+
+// The unique directions of a list and, per entry, the index of its direction.
+void Unique(vtkDataArray* array, std::vector<std::array<double, 3>>& unique,
+  std::vector<int>& index)
+{
+  std::map<std::array<double, 3>, int> seen;
+  index.resize(array->GetNumberOfTuples());
+  for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
+  {
+    std::array<double, 3> d;
+    array->GetTuple(k, d.data());
+    auto it = seen.find(d);
+    if (it == seen.end())
+    {
+      it = seen.emplace(d, static_cast<int>(unique.size())).first;
+      unique.push_back(d);
+    }
+    index[k] = it->second;
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+class vtkBTFHeightFieldSource::Internals
+{
+public:
+  // Build the height field for the current parameters; false with a message
+  // on invalid input.
+  static bool BuildField(vtkBTFHeightFieldSource* self, HeightField& f, std::string& error)
+  {
+    const int X = self->TextureSize[0], Y = self->TextureSize[1];
+    std::ostringstream msg;
+    if (X < 1 || Y < 1)
+    {
+      msg << "the texture size " << X << " x " << Y << " has a dimension below 1";
+      error = msg.str();
+      return false;
+    }
+    f.Grid.PX = X;
+    f.Grid.PY = Y;
+    if (self->Pattern != User)
+    {
+      f.User = false;
+      f.Analytic.Pattern = self->Pattern;
+      f.Analytic.PX = X;
+      f.Analytic.PY = Y;
+      f.Grid.NX = X * self->Oversampling;
+      f.Grid.NY = Y * self->Oversampling;
+      f.Grid.DX = f.Grid.PX / f.Grid.NX;
+      f.Grid.DY = f.Grid.PY / f.Grid.NY;
+      f.H.resize(static_cast<size_t>(f.Grid.NX) * f.Grid.NY);
+      vtkSMPTools::For(0, f.Grid.NY, [&](int j0, int j1) {
+        for (int j = j0; j < j1; ++j)
+        {
+          for (int i = 0; i < f.Grid.NX; ++i)
+          {
+            f.H[static_cast<size_t>(j) * f.Grid.NX + i] = static_cast<float>(self->HeightScale *
+              f.Analytic.Evaluate((i + 0.5) * f.Grid.DX, (j + 0.5) * f.Grid.DY, nullptr));
+          }
+        }
+      });
+      f.Finish();
+      return true;
+    }
+
+    f.User = true;
+    if (!self->HeightImage)
+    {
+      error = "the User pattern needs a height image (SetHeightImage)";
+      return false;
+    }
+    vtkDataArray* heights = ImageValues(self->HeightImage, "height", error);
+    if (!heights)
+    {
+      return false;
+    }
+    int dims[3];
+    self->HeightImage->GetDimensions(dims);
+    f.Grid.NX = dims[0];
+    f.Grid.NY = dims[1];
+    f.Grid.DX = f.Grid.PX / f.Grid.NX;
+    f.Grid.DY = f.Grid.PY / f.Grid.NY;
+    f.H.resize(static_cast<size_t>(dims[0]) * dims[1]);
+    for (vtkIdType k = 0; k < heights->GetNumberOfTuples(); ++k)
+    {
+      const double h = heights->GetComponent(k, 0);
+      if (!std::isfinite(h))
+      {
+        msg << "the height image has a non-finite value at pixel " << k;
+        error = msg.str();
+        return false;
+      }
+      f.H[k] = static_cast<float>(self->HeightScale * h);
+    }
+    f.Finish();
+
+    if (self->AlbedoImage)
+    {
+      vtkDataArray* albedo = ImageValues(self->AlbedoImage, "albedo", error);
+      if (!albedo)
+      {
+        return false;
+      }
+      const int nc = albedo->GetNumberOfComponents();
+      if (nc != 1 && nc != 3 && nc != 4)
+      {
+        msg << "the albedo image has " << nc << " components, expected 1, 3 or 4";
+        error = msg.str();
+        return false;
+      }
+      const double scale = albedo->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+      self->AlbedoImage->GetDimensions(dims);
+      f.AlbedoGrid.NX = dims[0];
+      f.AlbedoGrid.NY = dims[1];
+      f.AlbedoGrid.PX = X;
+      f.AlbedoGrid.PY = Y;
+      f.AlbedoGrid.DX = f.AlbedoGrid.PX / dims[0];
+      f.AlbedoGrid.DY = f.AlbedoGrid.PY / dims[1];
+      for (auto& channel : f.AlbedoRGB)
+      {
+        channel.resize(albedo->GetNumberOfTuples());
+      }
+      for (vtkIdType k = 0; k < albedo->GetNumberOfTuples(); ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const double a = scale * albedo->GetComponent(k, nc == 1 ? 0 : c);
+          if (!std::isfinite(a))
+          {
+            msg << "the albedo image has a non-finite value at pixel " << k;
+            error = msg.str();
+            return false;
+          }
+          f.AlbedoRGB[c][k] = static_cast<float>(std::min(std::max(a, 0.0), 1.0));
+        }
+      }
+    }
+    return true;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkBTFHeightFieldSource::vtkBTFHeightFieldSource()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFHeightFieldSource::~vtkBTFHeightFieldSource() = default;
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::SetPatternByName(const char* name)
+{
+  if (!name)
+  {
+    return false;
+  }
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (int p = Tube; p <= User; ++p)
+  {
+    if (lower == PatternNames[p])
+    {
+      this->SetPattern(p);
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBTFHeightFieldSource::GetPatternName(int pattern)
+{
+  return pattern >= Tube && pattern <= User ? PatternNames[pattern] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::SetViewDirections(vtkDataArray* directions)
+{
+  if (this->ViewDirections != directions)
+  {
+    this->ViewDirections = directions;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::SetLightDirections(vtkDataArray* directions)
+{
+  if (this->LightDirections != directions)
+  {
+    this->LightDirections = directions;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkBTFHeightFieldSource::GetViewDirections()
+{
+  return this->ViewDirections;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkBTFHeightFieldSource::GetLightDirections()
+{
+  return this->LightDirections;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::SetHeightImage(vtkImageData* image)
+{
+  if (this->HeightImage != image)
+  {
+    this->HeightImage = image;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkBTFHeightFieldSource::GetHeightImage()
+{
+  return this->HeightImage;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::SetAlbedoImage(vtkImageData* image)
+{
+  if (this->AlbedoImage != image)
+  {
+    this->AlbedoImage = image;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkBTFHeightFieldSource::GetAlbedoImage()
+{
+  return this->AlbedoImage;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkBTFHeightFieldSource::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (vtkObject* o : { static_cast<vtkObject*>(this->ViewDirections),
+         static_cast<vtkObject*>(this->LightDirections),
+         static_cast<vtkObject*>(this->HeightImage), static_cast<vtkObject*>(this->AlbedoImage) })
+  {
+    if (o)
+    {
+      t = std::max(t, o->GetMTime());
+    }
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::GenerateHeightField(vtkImageData* image)
+{
+  if (!image)
+  {
+    vtkErrorMacro("GenerateHeightField: no image given");
+    return false;
+  }
+  HeightField f;
+  std::string error;
+  if (!Internals::BuildField(this, f, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  image->Initialize();
+  image->SetDimensions(f.Grid.NX, f.Grid.NY, 1);
+  image->SetSpacing(f.Grid.DX, f.Grid.DY, 1.0);
+  image->SetOrigin(0.5 * f.Grid.DX, 0.5 * f.Grid.DY, 0.0);
+  vtkNew<vtkFloatArray> height;
+  height->SetName("Height");
+  height->SetNumberOfTuples(static_cast<vtkIdType>(f.H.size()));
+  vtkNew<vtkFloatArray> albedo;
+  albedo->SetName("Albedo");
+  albedo->SetNumberOfComponents(3);
+  albedo->SetNumberOfTuples(static_cast<vtkIdType>(f.H.size()));
+  for (int j = 0; j < f.Grid.NY; ++j)
+  {
+    for (int i = 0; i < f.Grid.NX; ++i)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(j) * f.Grid.NX + i;
+      height->SetValue(id, f.H[id]);
+      double rgb[3];
+      f.Albedo((i + 0.5) * f.Grid.DX, (j + 0.5) * f.Grid.DY, rgb);
+      albedo->SetTuple(id, rgb);
+    }
+  }
+  image->GetPointData()->SetScalars(height);
+  image->GetPointData()->AddArray(albedo);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFHeightFieldSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkIdType m = 1;
+  if (this->ViewDirections && this->LightDirections)
+  {
+    m = this->ViewDirections->GetNumberOfTuples();
+  }
+  else
+  {
+    m = static_cast<vtkIdType>(this->AngularResolution[0]) * this->AngularResolution[1] *
+      this->AngularResolution[2] * this->AngularResolution[3];
+  }
+  const int extent[6] = { 0, std::max(this->TextureSize[0], 1) - 1, 0,
+    std::max(this->TextureSize[1], 1) - 1, 0,
+    static_cast<int>(std::min<vtkIdType>(std::max<vtkIdType>(m, 1), VTK_INT_MAX)) - 1 };
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFHeightFieldSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+  this->NumberOfEvaluations = 0.0;
+
+  const int X = this->TextureSize[0], Y = this->TextureSize[1];
+  const int R = this->RaysPerTexel;
+  if (R < 1)
+  {
+    vtkErrorMacro("RaysPerTexel is " << R << ", expected at least 1");
+    return 0;
+  }
+
+  // The (view, light) pairs: unique views and lights, and per view the list
+  // of (image, light) it is paired with.
+  std::vector<std::array<double, 3>> views, lights;
+  std::vector<std::vector<std::pair<vtkIdType, int>>> pairs;
+  vtkNew<vtkBTFAngularGrid> grid;
+  const bool explicitList = this->ViewDirections || this->LightDirections;
+  vtkIdType m = 0;
+  if (explicitList)
+  {
+    if (!this->ViewDirections || !this->LightDirections)
+    {
+      vtkErrorMacro("an explicit direction list needs both ViewDirections and LightDirections");
+      return 0;
+    }
+    for (auto named : { std::make_pair(this->ViewDirections.Get(), "ViewDirections"),
+           std::make_pair(this->LightDirections.Get(), "LightDirections") })
+    {
+      const std::string problem = CheckDirections(named.first, named.second);
+      if (!problem.empty())
+      {
+        vtkErrorMacro(<< problem);
+        return 0;
+      }
+    }
+    m = this->ViewDirections->GetNumberOfTuples();
+    if (this->LightDirections->GetNumberOfTuples() != m)
+    {
+      vtkErrorMacro("ViewDirections has " << m << " directions but LightDirections has "
+                                          << this->LightDirections->GetNumberOfTuples());
+      return 0;
+    }
+    std::vector<int> viewIndex, lightIndex;
+    Unique(this->ViewDirections, views, viewIndex);
+    Unique(this->LightDirections, lights, lightIndex);
+    pairs.resize(views.size());
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      pairs[viewIndex[k]].emplace_back(k, lightIndex[k]);
+    }
+  }
+  else
+  {
+    const int* n = this->AngularResolution;
+    if (n[0] < 1 || n[1] < 1 || n[2] < 1 || n[3] < 1)
+    {
+      vtkErrorMacro("the angular resolution " << n[0] << " x " << n[1] << " x " << n[2] << " x "
+                                              << n[3] << " has a dimension below 1");
+      return 0;
+    }
+    grid->SetResolution(this->AngularResolution);
+    m = grid->GetNumberOfImages();
+    for (int itv = 0; itv < n[1]; ++itv)
+    {
+      for (int isv = 0; isv < n[0]; ++isv)
+      {
+        std::array<double, 3> d;
+        grid->GetViewDirection(grid->GetImageIndex(isv, itv, 0, 0), d.data());
+        views.push_back(d);
+      }
+    }
+    for (int itl = 0; itl < n[3]; ++itl)
+    {
+      for (int isl = 0; isl < n[2]; ++isl)
+      {
+        std::array<double, 3> d;
+        grid->GetLightDirection(grid->GetImageIndex(0, 0, isl, itl), d.data());
+        lights.push_back(d);
+      }
+    }
+    pairs.resize(views.size());
+    for (int itv = 0; itv < n[1]; ++itv)
+    {
+      for (int isv = 0; isv < n[0]; ++isv)
+      {
+        for (int itl = 0; itl < n[3]; ++itl)
+        {
+          for (int isl = 0; isl < n[2]; ++isl)
+          {
+            pairs[itv * n[0] + isv].emplace_back(
+              grid->GetImageIndex(isv, itv, isl, itl), itl * n[2] + isl);
+          }
+        }
+      }
+    }
+  }
+  if (m > VTK_INT_MAX)
+  {
+    vtkErrorMacro("too many images: " << m);
+    return 0;
+  }
+
+  HeightField field;
+  std::string error;
+  if (!Internals::BuildField(this, field, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  if (!vtkBTFSample::Allocate(output, X, Y, static_cast<int>(m)))
+  {
+    vtkErrorMacro("cannot allocate a sample of " << X << " x " << Y << " x " << m << " texels");
+    output->Initialize();
+    return 0;
+  }
+  output->GetPointData()->SetActiveScalars(vtkBTFSample::BTF_ARRAY());
+  if (explicitList)
+  {
+    vtkNew<vtkDoubleArray> v, l;
+    v->DeepCopy(this->ViewDirections);
+    l->DeepCopy(this->LightDirections);
+    v->SetName(vtkBTFSample::VIEW_DIRECTIONS());
+    l->SetName(vtkBTFSample::LIGHT_DIRECTIONS());
+    output->GetFieldData()->AddArray(v);
+    output->GetFieldData()->AddArray(l);
+  }
+  else
+  {
+    grid->StoreIn(output);
+  }
+  float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
+
+  // Ray placement in each texel, the same for every view.
+  std::vector<double> jitter(2 * static_cast<size_t>(X) * Y * R);
+  for (vtkIdType t = 0; t < static_cast<vtkIdType>(X) * Y; ++t)
+  {
+    for (int r = 0; r < R; ++r)
+    {
+      double* p = &jitter[2 * (t * R + r)];
+      if (this->Jitter)
+      {
+        const uint64_t h = Mix(Mix((static_cast<uint64_t>(this->Seed) << 32) ^ t) + r);
+        p[0] = (h >> 11) * 0x1.0p-53;
+        p[1] = (Mix(h) >> 11) * 0x1.0p-53;
+      }
+      else
+      {
+        p[0] = (r + 0.5) / R;
+        p[1] = Fract(RadicalInverse2(static_cast<uint32_t>(r)) + 0.5 / R);
+      }
+    }
+  }
+
+  const size_t nodes = static_cast<size_t>(field.Grid.NX) * field.Grid.NY;
+  // Visibility maps are made for batches of lights that fit in 256 MB.
+  const size_t batch =
+    std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
+  const double ks = this->SpecularAlbedo, e = this->SpecularExponent;
+  const double specularNorm = ks * (e + 8.0) / (8.0 * Pi);
+  const vtkIdType texels = static_cast<vtkIdType>(X) * Y;
+
+  // Progress in units of work: a node per light map, a texel-ray per pair.
+  const double total = static_cast<double>(lights.size()) * nodes + static_cast<double>(m) * texels * R;
+  double done = 0.0;
+  this->UpdateProgress(0.0);
+
+  std::vector<float> maps;
+  for (size_t l0 = 0; l0 < lights.size(); l0 += batch)
+  {
+    const size_t l1 = std::min(lights.size(), l0 + batch);
+    try
+    {
+      maps.resize((l1 - l0) * nodes);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("cannot allocate the visibility maps");
+      output->Initialize();
+      return 0;
+    }
+    for (size_t li = l0; li < l1; ++li)
+    {
+      float* vis = maps.data() + (li - l0) * nodes;
+      const double* l = lights[li].data();
+      vtkSMPTools::For(0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
+      done += nodes;
+      this->UpdateProgress(done / total);
+      if (this->GetAbortExecute())
+      {
+        output->Initialize();
+        return 1;
+      }
+    }
+
+    for (size_t vi = 0; vi < views.size(); ++vi)
+    {
+      // This view's pairs whose light is in the batch.
+      std::vector<std::pair<vtkIdType, int>> todo;
+      for (const auto& p : pairs[vi])
+      {
+        if (p.second >= static_cast<int>(l0) && p.second < static_cast<int>(l1))
+        {
+          todo.push_back(p);
+        }
+      }
+      if (todo.empty())
+      {
+        continue;
+      }
+      const double* v = views[vi].data();
+      if (v[2] > 0.0)
+      {
+        vtkSMPTools::For(0, Y, [&](int j0, int j1) {
+          std::vector<Hit> hits(static_cast<size_t>(X) * R);
+          for (int j = j0; j < j1; ++j)
+          {
+            for (int i = 0; i < X; ++i)
+            {
+              const vtkIdType t = static_cast<vtkIdType>(j) * X + i;
+              for (int r = 0; r < R; ++r)
+              {
+                const double* p = &jitter[2 * (t * R + r)];
+                TracePrimary(field, i + p[0], j + p[1], v, hits[static_cast<size_t>(i) * R + r]);
+              }
+            }
+            for (const auto& pair : todo)
+            {
+              const double* l = lights[pair.second].data();
+              if (!(l[2] > 0.0))
+              {
+                continue;
+              }
+              const float* vis = maps.data() + (pair.second - l0) * nodes;
+              double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
+              const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+              for (double& c : h)
+              {
+                c /= hn;
+              }
+              float* out = btf + 3 * (pair.first * texels + static_cast<vtkIdType>(j) * X);
+              for (int i = 0; i < X; ++i)
+              {
+                double sum[3] = { 0.0, 0.0, 0.0 };
+                for (int r = 0; r < R; ++r)
+                {
+                  const Hit& hit = hits[static_cast<size_t>(i) * R + r];
+                  const double nl = hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2];
+                  if (nl <= 0.0)
+                  {
+                    continue;
+                  }
+                  const double visible = NodeGrid::Interpolate(vis, hit.Where);
+                  if (visible <= 0.0)
+                  {
+                    continue;
+                  }
+                  const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
+                  const double specular =
+                    (specularNorm > 0.0 && nh > 0.0) ? specularNorm * std::pow(nh, e) : 0.0;
+                  const double w = visible * nl;
+                  for (int c = 0; c < 3; ++c)
+                  {
+                    sum[c] += w * (hit.A[c] + specular);
+                  }
+                }
+                for (int c = 0; c < 3; ++c)
+                {
+                  out[3 * i + c] = static_cast<float>(sum[c] / R);
+                }
+              }
+            }
+          }
+        });
+      }
+      done += static_cast<double>(todo.size()) * texels * R;
+      this->UpdateProgress(done / total);
+      if (this->GetAbortExecute())
+      {
+        output->Initialize();
+        return 1;
+      }
+    }
+  }
+  this->NumberOfEvaluations = static_cast<double>(m) * texels * R;
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Pattern: " << GetPatternName(this->Pattern) << "\n";
+  os << indent << "TextureSize: " << this->TextureSize[0] << " x " << this->TextureSize[1] << "\n";
+  os << indent << "AngularResolution: " << this->AngularResolution[0] << " x "
+     << this->AngularResolution[1] << " x " << this->AngularResolution[2] << " x "
+     << this->AngularResolution[3] << "\n";
+  os << indent << "ViewDirections: " << this->ViewDirections.Get() << "\n";
+  os << indent << "LightDirections: " << this->LightDirections.Get() << "\n";
+  os << indent << "RaysPerTexel: " << this->RaysPerTexel << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "Jitter: " << (this->Jitter ? "On" : "Off") << "\n";
+  os << indent << "HeightImage: " << this->HeightImage.Get() << "\n";
+  os << indent << "AlbedoImage: " << this->AlbedoImage.Get() << "\n";
+  os << indent << "SpecularAlbedo: " << this->SpecularAlbedo << "\n";
+  os << indent << "SpecularExponent: " << this->SpecularExponent << "\n";
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
+  os << indent << "Oversampling: " << this->Oversampling << "\n";
+}
