@@ -326,59 +326,15 @@ vtkInformationIntegerRequestKey* vtkBTFFactorize::REQUESTED_TERMS()
 }
 
 //------------------------------------------------------------------------------
-vtkBTFFactorize::vtkBTFFactorize()
-{
-  this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(1);
-}
+vtkBTFFactorize::vtkBTFFactorize() = default;
 
 //------------------------------------------------------------------------------
 vtkBTFFactorize::~vtkBTFFactorize() = default;
 
 //------------------------------------------------------------------------------
-vtkBTFModel* vtkBTFFactorize::GetOutput()
-{
-  return vtkBTFModel::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-//------------------------------------------------------------------------------
 int vtkBTFFactorize::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkBTFFactorize::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkBTFModel");
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-vtkTypeBool vtkBTFFactorize::ProcessRequest(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
-  {
-    return this->RequestDataObject(outputVector);
-  }
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
-  {
-    return this->RequestData(request, inputVector, outputVector);
-  }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
-}
-
-//------------------------------------------------------------------------------
-int vtkBTFFactorize::RequestDataObject(vtkInformationVector* outputVector)
-{
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!vtkBTFModel::GetData(outInfo))
-  {
-    vtkNew<vtkBTFModel> model;
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), model);
-  }
   return 1;
 }
 

@@ -42,17 +42,17 @@
 #ifndef vtkBTFFactorize_h
 #define vtkBTFFactorize_h
 
-#include "vtkAlgorithm.h"
 #include "vtkBTFFactorizationModule.h" // For export macro
+#include "vtkBTFModelAlgorithm.h"
 
-class vtkBTFModel;
+class vtkInformationIntegerKey;
 class vtkInformationIntegerRequestKey;
 
-class VTKBTFFACTORIZATION_EXPORT vtkBTFFactorize : public vtkAlgorithm
+class VTKBTFFACTORIZATION_EXPORT vtkBTFFactorize : public vtkBTFModelAlgorithm
 {
 public:
   static vtkBTFFactorize* New();
-  vtkTypeMacro(vtkBTFFactorize, vtkAlgorithm);
+  vtkTypeMacro(vtkBTFFactorize, vtkBTFModelAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Methods
@@ -143,21 +143,13 @@ public:
    */
   static vtkInformationIntegerKey* DATA_TERMS();
 
-  vtkBTFModel* GetOutput();
-  void SetInputData(vtkDataObject* input) { this->SetInputDataObject(0, input); }
-
-  vtkTypeBool ProcessRequest(
-    vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;
-
 protected:
   vtkBTFFactorize();
   ~vtkBTFFactorize() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformationVector* outputVector);
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector);
+    vtkInformationVector* outputVector) override;
 
   int Method = Randomized;
   int NumberOfTerms = 12;

@@ -219,7 +219,9 @@ int vtkBTFSurfaceFrames::RequestData(
 
   // The same tangents, skipping degenerate triangles, for the points where
   // vtkPolyDataTangents fails.
+  // Also the sums of dP/dt, for the handedness of the bitangent.
   std::vector<double> robust(3 * static_cast<size_t>(np), 0.0);
+  std::vector<double> alongT(3 * static_cast<size_t>(np), 0.0);
   {
     auto it = vtk::TakeSmartPointer(triangles->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -260,9 +262,11 @@ int vtkBTFSurfaceFrames::RequestData(
       for (int k = 0; k < 3; ++k)
       {
         const double t = (dv2 * a[k] - dv1 * b[k]) / det;
+        const double bt = (du1 * b[k] - du2 * a[k]) / det;
         for (int corner = 0; corner < 3; ++corner)
         {
           robust[3 * ids[corner] + k] += t;
+          alongT[3 * ids[corner] + k] += bt;
         }
       }
     }
@@ -272,6 +276,10 @@ int vtkBTFSurfaceFrames::RequestData(
   tangents->SetName("Tangents");
   tangents->SetNumberOfComponents(3);
   tangents->SetNumberOfTuples(np);
+  vtkNew<vtkFloatArray> bitangents;
+  bitangents->SetName("Bitangents");
+  bitangents->SetNumberOfComponents(3);
+  bitangents->SetNumberOfTuples(np);
   for (vtkIdType i = 0; i < np; ++i)
   {
     double n[3], t[3] = { 0.0, 0.0, 0.0 };
@@ -297,6 +305,10 @@ int vtkBTFSurfaceFrames::RequestData(
       }
     }
     tangents->SetTuple(i, t);
+    const double b[3] = { n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+      n[0] * t[1] - n[1] * t[0] };
+    const double sign = Dot(b, &alongT[3 * i]) < 0.0 ? -1.0 : 1.0;
+    bitangents->SetTuple3(i, sign * b[0], sign * b[1], sign * b[2]);
   }
 
   // Tiled texture coordinates, of the input's type and name.
@@ -313,7 +325,7 @@ int vtkBTFSurfaceFrames::RequestData(
 
   output->ShallowCopy(surface);
   vtkPointData* pd = output->GetPointData();
-  for (const char* name : { "Normals", "Tangents" })
+  for (const char* name : { "Normals", "Tangents", "Bitangents" })
   {
     pd->RemoveArray(name);
   }
@@ -331,6 +343,7 @@ int vtkBTFSurfaceFrames::RequestData(
   }
   pd->SetNormals(normals);
   pd->SetTangents(tangents);
+  pd->AddArray(bitangents);
   pd->SetTCoords(tiled);
   return 1;
 }

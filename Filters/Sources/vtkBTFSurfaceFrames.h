@@ -17,11 +17,14 @@
  *   result), it is recomputed from the incident triangles that are not
  *   degenerate, and if there are none, replaced by a unit vector
  *   perpendicular to the normal. No tangent is ever NaN;
+ * - `Bitangents`: s N x T with the handedness s = +1 or -1 chosen so that
+ *   it points the way the second texture coordinate grows. Then (T, B, N)
+ *   is the orthonormal local frame of the BTF directions, texel x along T
+ *   and texel y along B. Note that vtkParametricFunctionSource (VTK 9.1)
+ *   runs its second texture coordinate against v, so there s = -1: a
+ *   renderer that assumes B = N x T sees the texture mirrored;
  * - the texture coordinates multiplied by TilingFactor, so that the BTF
  *   repeats TilingFactor times across the [0, 1] parameter range.
- *
- * The bitangent is B = N x T, so (T, B, N) is a right-handed orthonormal
- * frame: the local frame of the BTF directions.
  */
 
 #ifndef vtkBTFSurfaceFrames_h

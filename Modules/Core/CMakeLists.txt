@@ -2,6 +2,7 @@ set(classes
   vtkBTFAngularGrid
   vtkBTFConcentricMap
   vtkBTFModel
+  vtkBTFModelAlgorithm
   vtkBTFSample)
 
 vtk_module_add_module(vtkbtf::Core

@@ -60,6 +60,9 @@ void vtkBTFModel::Initialize()
   this->GeometryMaps.clear();
   this->PAFs.clear();
   this->Spectra.clear();
+  this->Quantization = Float32;
+  this->GeometryScales.clear();
+  this->PAFScales.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -85,6 +88,12 @@ bool vtkBTFModel::Allocate(int width, int height, vtkIdType m, int n, int channe
       this->GeometryMaps.push_back(maps);
       this->PAFs.push_back(pafs);
       this->Spectra.push_back(NewArray<vtkDoubleArray>("Spectrum", 0, 1));
+      auto geometryScales = NewArray<vtkDoubleArray>("GeometryScales", n, 1);
+      auto pafScales = NewArray<vtkDoubleArray>("PAFScales", n, 1);
+      geometryScales->FillValue(1.0);
+      pafScales->FillValue(1.0);
+      this->GeometryScales.push_back(geometryScales);
+      this->PAFScales.push_back(pafScales);
     }
   }
   catch (const std::bad_alloc&)
@@ -116,6 +125,18 @@ vtkFloatArray* vtkBTFModel::GetPAFs(int c)
 vtkDoubleArray* vtkBTFModel::GetSpectrum(int c)
 {
   return c >= 0 && c < this->GetNumberOfChannels() ? this->Spectra[c].Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkDoubleArray* vtkBTFModel::GetGeometryScales(int c)
+{
+  return c >= 0 && c < this->GetNumberOfChannels() ? this->GeometryScales[c].Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkDoubleArray* vtkBTFModel::GetPAFScales(int c)
+{
+  return c >= 0 && c < this->GetNumberOfChannels() ? this->PAFScales[c].Get() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -218,6 +239,7 @@ void vtkBTFModel::CopyStructure(vtkBTFModel* src)
     src->InverseColorTransform, src->InverseColorTransform + 9, this->InverseColorTransform);
   this->Tiling[0] = src->Tiling[0];
   this->Tiling[1] = src->Tiling[1];
+  this->Quantization = src->Quantization;
 }
 
 //------------------------------------------------------------------------------
@@ -237,6 +259,8 @@ void vtkBTFModel::ShallowCopy(vtkDataObject* src)
   this->GeometryMaps = model->GeometryMaps;
   this->PAFs = model->PAFs;
   this->Spectra = model->Spectra;
+  this->GeometryScales = model->GeometryScales;
+  this->PAFScales = model->PAFScales;
   this->Modified();
 }
 
@@ -257,8 +281,16 @@ void vtkBTFModel::DeepCopy(vtkDataObject* src)
   this->GeometryMaps.clear();
   this->PAFs.clear();
   this->Spectra.clear();
+  this->GeometryScales.clear();
+  this->PAFScales.clear();
   for (int c = 0; c < model->GetNumberOfChannels(); ++c)
   {
+    auto geometryScales = vtkSmartPointer<vtkDoubleArray>::New();
+    geometryScales->DeepCopy(model->GeometryScales[c]);
+    this->GeometryScales.push_back(geometryScales);
+    auto pafScales = vtkSmartPointer<vtkDoubleArray>::New();
+    pafScales->DeepCopy(model->PAFScales[c]);
+    this->PAFScales.push_back(pafScales);
     auto maps = vtkSmartPointer<vtkFloatArray>::New();
     maps->DeepCopy(model->GeometryMaps[c]);
     this->GeometryMaps.push_back(maps);
@@ -305,5 +337,6 @@ void vtkBTFModel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
   os << indent << "NumberOfChannels: " << this->GetNumberOfChannels() << "\n";
   os << indent << "ColorModel: " << this->ColorModel << "\n";
+  os << indent << "Quantization: " << this->Quantization << "\n";
   os << indent << "Tiling: " << this->Tiling[0] << ", " << this->Tiling[1] << "\n";
 }

@@ -93,6 +93,26 @@ public:
   void GetInverseColorTransform(double t[9]) const;
   ///@}
 
+  enum Quantizations
+  {
+    Float32 = 0,
+    Float16 = 1,
+    Int8 = 2
+  };
+
+  ///@{
+  /**
+   * The storage precision the values are exact in (vtkBTFQuantize). For
+   * Int8, geometry map term i of channel c is an integer in [-127, 127]
+   * times GetGeometryScales(c)[i], and likewise for the PAFs; the float
+   * arrays hold those products. Default Float32 (scales all 1).
+   */
+  vtkSetClampMacro(Quantization, int, Float32, Int8);
+  vtkGetMacro(Quantization, int);
+  vtkDoubleArray* GetGeometryScales(int c);
+  vtkDoubleArray* GetPAFScales(int c);
+  ///@}
+
   ///@{
   /**
    * How many times the texture repeats across a unit of the surface's
@@ -143,6 +163,9 @@ protected:
   std::vector<vtkSmartPointer<vtkFloatArray>> GeometryMaps;
   std::vector<vtkSmartPointer<vtkFloatArray>> PAFs;
   std::vector<vtkSmartPointer<vtkDoubleArray>> Spectra;
+  int Quantization = Float32;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> GeometryScales;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> PAFScales;
 
 private:
   vtkBTFModel(const vtkBTFModel&) = delete;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -63,6 +64,15 @@ std::string Angles(double theta, double phi)
   std::ostringstream s;
   s << "(theta " << theta << ", phi " << phi << ")";
   return s.str();
+}
+
+// Colour as stored: OpenImageIO would otherwise premultiply an unassociated
+// alpha (PNG, TIFF) into it.
+std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path)
+{
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  return OIIO::ImageInput::open(path, &config);
 }
 
 std::string OIIOError(const OIIO::ImageInput* in)
@@ -225,7 +235,7 @@ int vtkBTFImageFolderReader::RequestInformation(
   }
 
   // The size comes from the first image; RequestData checks every image.
-  auto in = OIIO::ImageInput::open(images[0].Path);
+  auto in = OpenImage(images[0].Path);
   if (!in)
   {
     return fail("image '" + images[0].Path + "' cannot be read: " + OIIOError(nullptr));
@@ -296,7 +306,7 @@ int vtkBTFImageFolderReader::RequestData(
   for (int k = 0; k < m; ++k)
   {
     const std::string& path = images[k].Path;
-    auto in = OIIO::ImageInput::open(path);
+    auto in = OpenImage(path);
     if (!in)
     {
       return fail("image '" + path + "' cannot be read: " + OIIOError(nullptr));

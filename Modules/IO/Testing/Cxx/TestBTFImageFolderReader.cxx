@@ -1,6 +1,412 @@
-// SCAFFOLD: placeholder until the test is written; it fails on purpose.
-#include <cstdlib>
+// vtkBTFImageFolderReader on folders of tiny images written here with
+// OpenImageIO: exact sRGB decoding of 8- and 16-bit images, grey and alpha
+// handling, linear float and half EXR, the angle names, the image order, the
+// orientation, and each kind of bad folder.
+#include "vtkBTFImageFolderReader.h"
+#include "vtkBTFSample.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
+
+#include <OpenImageIO/imageio.h>
+#include <half.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#ifdef _WIN32
+#include <process.h>
+#define getpid _getpid
+#else
+#include <unistd.h>
+#endif
+
+namespace
+{
+namespace fs = std::filesystem;
+
+fs::path WorkDir;
+
+const int W = 4, H = 3;
+
+// The sRGB transfer function (IEC 61966-2-1), value c in [0, 1].
+double SRGB(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+std::string Folder(const std::string& name)
+{
+  const fs::path dir = WorkDir / name;
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+bool WriteImage(const std::string& path, int w, int h, int channels, OIIO::TypeDesc type,
+  const void* data, bool unassociatedAlpha = false)
+{
+  auto out = OIIO::ImageOutput::create(path);
+  OIIO::ImageSpec spec(w, h, channels, type);
+  if (unassociatedAlpha)
+  {
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+  }
+  if (!out || !out->open(path, spec) || !out->write_image(type, data) || !out->close())
+  {
+    std::cerr << "cannot write " << path << ": " << OIIO::geterror() << "\n";
+    return false;
+  }
+  return true;
+}
+
+// 8-bit value of picture row `row` (0 = top), column x, channel c, image k.
+int Value8(int k, int x, int row, int c)
+{
+  return (37 * k + 11 * x + 53 * row + 89 * c) % 256;
+}
+
+int Value16(int k, int x, int row, int c)
+{
+  return ((37 * k + 1111 * x + 5353 * row + 8989 * c) * 7) % 65536;
+}
+
+template <typename T>
+std::vector<T> Pixels(int k, int channels, int (*value)(int, int, int, int), int alpha)
+{
+  std::vector<T> data;
+  for (int row = 0; row < H; ++row)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        data.push_back(static_cast<T>(c == 3 ? alpha : value(k, x, row, c)));
+      }
+    }
+  }
+  return data;
+}
+
+struct Result
+{
+  bool Failed = false;
+  std::string Message;
+  vtkSmartPointer<vtkImageData> Output;
+  int Ignored = 0;
+};
+
+Result Read(const std::string& dir, double scale = 1.0, bool allPairs = true)
+{
+  vtkNew<vtkBTFImageFolderReader> reader;
+  vtkNew<vtkTest::ErrorObserver> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  if (!dir.empty())
+  {
+    reader->SetDirectoryName(dir.c_str());
+  }
+  reader->SetScale(scale);
+  reader->SetRequireAllPairs(allPairs);
+  reader->Update();
+  Result result;
+  result.Failed = errors->GetError();
+  result.Message = errors->GetErrorMessage();
+  result.Output = reader->GetOutput();
+  result.Ignored = reader->GetNumberOfIgnoredFiles();
+  return result;
+}
+
+bool ExpectFailure(const std::string& dir, const std::string& fragment, const char* what)
+{
+  const Result result = Read(dir);
+  if (!result.Failed || result.Message.find("'" + dir + "'") == std::string::npos ||
+    result.Message.find(fragment) == std::string::npos || result.Output->GetNumberOfPoints() != 0)
+  {
+    std::cerr << what << ": expected an error naming the folder with '" << fragment << "', got '"
+              << result.Message << "'\n";
+    return false;
+  }
+  return true;
+}
+
+bool Near(const double* a, double x, double y, double z, double tolerance)
+{
+  return std::abs(a[0] - x) <= tolerance && std::abs(a[1] - y) <= tolerance &&
+    std::abs(a[2] - z) <= tolerance;
+}
+
+bool TestSRGBFolder()
+{
+  const std::string dir = Folder("srgb");
+  bool ok = true;
+  // Sorted by (theta_l, phi_l, theta_v, phi_v), these are images 0 to 3.
+  ok &= WriteImage(dir + "/tl0_pl0_tv15_pv0.png", W, H, 3, OIIO::TypeDesc::UINT8,
+    Pixels<uint8_t>(0, 3, Value8, 0).data());
+  ok &= WriteImage(dir + "/tl0_pl0_tv30_pv60.5.png", W, H, 1, OIIO::TypeDesc::UINT8,
+    Pixels<uint8_t>(1, 1, Value8, 0).data());
+  ok &= WriteImage(dir + "/meas_tl045_pl090_tv015_pv000_v2.png", W, H, 4, OIIO::TypeDesc::UINT8,
+    Pixels<uint8_t>(2, 4, Value8, 100).data(), true);
+  ok &= WriteImage(dir + "/tl45_pl90_tv30_pv60.5.png", W, H, 3, OIIO::TypeDesc::UINT16,
+    Pixels<uint16_t>(3, 3, Value16, 0).data());
+  // Ignored: other names, a hidden file, a directory.
+  std::ofstream(dir + "/readme.txt") << "not an image\n";
+  std::ofstream(dir + "/tl1_pl2.png") << "half a name\n";
+  std::ofstream(dir + "/.tl0_pl0_tv0_pv0.png") << "hidden\n";
+  fs::create_directories(dir + "/tl5_pl0_tv5_pv0.d");
+  if (!ok)
+  {
+    return false;
+  }
+
+  for (double scale : { 1.0, 0.5 })
+  {
+    const Result result = Read(dir, scale);
+    int dims[3];
+    result.Output->GetDimensions(dims);
+    if (result.Failed || dims[0] != W || dims[1] != H || dims[2] != 4 || result.Ignored != 4 ||
+      !vtkBTFSample::Validate(result.Output).empty())
+    {
+      std::cerr << "srgb folder: " << result.Message << ", dims " << dims[0] << " x " << dims[1]
+                << " x " << dims[2] << ", " << result.Ignored << " ignored\n";
+      return false;
+    }
+    const float* v = vtkBTFSample::GetBTFArray(result.Output)->GetPointer(0);
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int y = 0; y < H; ++y)
+      {
+        for (int x = 0; x < W; ++x)
+        {
+          const int row = H - 1 - y; // picture row 0 is the top
+          for (int c = 0; c < 3; ++c)
+          {
+            double expected;
+            switch (k)
+            {
+              case 0:
+                expected = SRGB(Value8(0, x, row, c) / 255.0);
+                break;
+              case 1: // grey, replicated
+                expected = SRGB(Value8(1, x, row, 0) / 255.0);
+                break;
+              case 2: // alpha dropped, colour as stored
+                expected = SRGB(Value8(2, x, row, c) / 255.0);
+                break;
+              default:
+                expected = SRGB(Value16(3, x, row, c) / 65535.0);
+            }
+            const float want = static_cast<float>(expected * scale);
+            const float got = v[3 * ((static_cast<size_t>(k) * H + y) * W + x) + c];
+            if (got != want)
+            {
+              std::cerr << "image " << k << " texel (" << x << ", " << y << ") channel " << c
+                        << " scale " << scale << ": " << got << ", expected " << want << "\n";
+              ok = false;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  vtkNew<vtkBTFImageFolderReader> reader;
+  reader->SetDirectoryName(dir.c_str());
+  reader->Update();
+  vtkImageData* out = reader->GetOutput();
+  const char* order[4] = { "tl0_pl0_tv15_pv0.png", "tl0_pl0_tv30_pv60.5.png",
+    "meas_tl045_pl090_tv015_pv000_v2.png", "tl45_pl90_tv30_pv60.5.png" };
+  for (int k = 0; k < 4; ++k)
+  {
+    if (!reader->GetImageFileName(k) || fs::path(reader->GetImageFileName(k)).filename() != order[k])
+    {
+      std::cerr << "image " << k << " is " << (reader->GetImageFileName(k) ? reader->GetImageFileName(k) : "none")
+                << ", expected " << order[k] << "\n";
+      ok = false;
+    }
+  }
+  vtkDataArray* views = out->GetFieldData()->GetArray("ViewDirections");
+  vtkDataArray* lights = out->GetFieldData()->GetArray("LightDirections");
+  const double pi = 3.14159265358979323846;
+  double d[3];
+  views->GetTuple(0, d);
+  ok &= Near(d, std::sin(pi / 12), 0.0, std::cos(pi / 12), 1e-15);
+  views->GetTuple(3, d);
+  const double phi = 60.5 * pi / 180.0;
+  ok &= Near(d, 0.5 * std::cos(phi), 0.5 * std::sin(phi), std::sqrt(0.75), 1e-15);
+  lights->GetTuple(1, d);
+  ok &= Near(d, 0.0, 0.0, 1.0, 0.0);
+  lights->GetTuple(2, d);
+  ok &= Near(d, 0.0, std::sqrt(0.5), std::sqrt(0.5), 1e-15);
+  if (!ok)
+  {
+    std::cerr << "srgb folder: wrong order or directions\n";
+  }
+  return ok;
+}
+
+// All 256 levels in one grey image, against known points of the curve.
+bool TestRamp()
+{
+  const std::string dir = Folder("ramp");
+  std::vector<uint8_t> ramp(256);
+  for (int i = 0; i < 256; ++i)
+  {
+    ramp[i] = static_cast<uint8_t>(i);
+  }
+  if (!WriteImage(dir + "/tl0_pl0_tv0_pv0.png", 16, 16, 1, OIIO::TypeDesc::UINT8, ramp.data()))
+  {
+    return false;
+  }
+  const Result result = Read(dir);
+  if (result.Failed)
+  {
+    std::cerr << "ramp: " << result.Message << "\n";
+    return false;
+  }
+  const float* v = vtkBTFSample::GetBTFArray(result.Output)->GetPointer(0);
+  auto level = [&](int i) { return v[3 * ((15 - i / 16) * 16 + i % 16)]; };
+  bool ok = level(0) == 0.0f && level(255) == 1.0f &&
+    level(10) == static_cast<float>(10.0 / 255.0 / 12.92) &&
+    std::abs(level(128) - 0.21586050011389926) < 1e-7 &&
+    std::abs(level(188) - 0.5028864580325687) < 1e-7;
+  for (int i = 1; i < 256; ++i)
+  {
+    ok &= level(i) > level(i - 1) && level(i) == static_cast<float>(SRGB(i / 255.0));
+  }
+  if (!ok)
+  {
+    std::cerr << "ramp: levels 10, 128, 188 decode to " << level(10) << " " << level(128) << " "
+              << level(188) << "\n";
+  }
+  return ok;
+}
+
+bool TestEXRFolder()
+{
+  const std::string dir = Folder("exr");
+  std::vector<float> values(3 * W * H);
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    values[i] = static_cast<float>(i) * 0.37f - 2.0f; // negative, above 1, not sRGB
+  }
+  values[5] = 1e-30f;
+  values[6] = 1234.5f;
+  std::vector<half> halves(values.begin(), values.end());
+  bool ok = WriteImage(dir + "/tl0_pl0_tv10_pv20.exr", W, H, 3, OIIO::TypeDesc::FLOAT, values.data());
+  ok &= WriteImage(dir + "/tl60_pl180_tv10_pv20.exr", W, H, 3, OIIO::TypeDesc::HALF, halves.data());
+  const Result result = Read(dir);
+  if (!ok || result.Failed || result.Output->GetDimensions()[2] != 2)
+  {
+    std::cerr << "exr folder: " << result.Message << "\n";
+    return false;
+  }
+  const float* v = vtkBTFSample::GetBTFArray(result.Output)->GetPointer(0);
+  for (int k = 0; k < 2; ++k)
+  {
+    for (int y = 0; y < H; ++y)
+    {
+      for (int x = 0; x < W; ++x)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const size_t src = 3 * (static_cast<size_t>(H - 1 - y) * W + x) + c;
+          const float want = k == 0 ? values[src] : static_cast<float>(halves[src]);
+          if (v[3 * ((static_cast<size_t>(k) * H + y) * W + x) + c] != want)
+          {
+            std::cerr << "exr image " << k << " texel (" << x << ", " << y << ") is not linear\n";
+            return false;
+          }
+        }
+      }
+    }
+  }
+  double light[3];
+  result.Output->GetFieldData()->GetArray("LightDirections")->GetTuple(1, light);
+  // theta 60, phi 180: (-sin 60, sin 60 * sin 180 ~ 0, cos 60).
+  return Near(light, -std::sqrt(0.75), 0.0, 0.5, 1e-15);
+}
+
+bool TestBadFolders()
+{
+  bool ok = true;
+  std::vector<uint8_t> grey(W * H, 128), wide((W + 1) * H, 128);
+
+  const std::string missing = Folder("missing");
+  for (const char* name :
+    { "tl0_pl0_tv15_pv0.png", "tl0_pl0_tv30_pv0.png", "tl45_pl90_tv15_pv0.png" })
+  {
+    ok &= WriteImage(missing + "/" + name, W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  }
+  ok &= ExpectFailure(missing,
+    "no image for the light (theta 45, phi 90) and the view (theta 30, phi 0)", "missing image");
+  const Result sparse = Read(missing, 1.0, false);
+  if (sparse.Failed || sparse.Output->GetDimensions()[2] != 3)
+  {
+    std::cerr << "a sparse set with RequireAllPairs off: " << sparse.Message << "\n";
+    ok = false;
+  }
+
+  const std::string sizes = Folder("sizes");
+  ok &= WriteImage(sizes + "/tl0_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &= WriteImage(sizes + "/tl0_pl0_tv10_pv0.png", W + 1, H, 1, OIIO::TypeDesc::UINT8, wide.data());
+  ok &= ExpectFailure(sizes,
+    "image '" + sizes + "/tl0_pl0_tv10_pv0.png' is 5 x 3, but '" + sizes +
+      "/tl0_pl0_tv0_pv0.png' is 4 x 3",
+    "mismatched size");
+
+  const std::string dups = Folder("dups");
+  ok &= WriteImage(dups + "/tl15_pl0_tv30_pv60.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &= WriteImage(dups + "/tl015_pl000_tv030_pv060.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &= ExpectFailure(dups, "have the same four angles", "duplicate angles");
+
+  const std::string horizon = Folder("horizon");
+  ok &= WriteImage(horizon + "/tl95_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &= ExpectFailure(horizon, "theta = 95 degrees, outside [0, 90]", "below the horizon");
+
+  const std::string broken = Folder("broken");
+  std::ofstream(broken + "/tl0_pl0_tv0_pv0.png") << "not a PNG\n";
+  ok &= ExpectFailure(broken, "image '" + broken + "/tl0_pl0_tv0_pv0.png' cannot be read", "broken");
+
+  const std::string nan = Folder("nan");
+  std::vector<float> values(3 * W * H, 0.25f);
+  values[3 * 1 + 2] = std::numeric_limits<float>::quiet_NaN(); // picture row 0, x 1, B
+  ok &= WriteImage(nan + "/tl0_pl0_tv0_pv0.exr", W, H, 3, OIIO::TypeDesc::FLOAT, values.data());
+  ok &= ExpectFailure(nan, "texel (1, 2), channel 2 has the value nan", "NaN");
+
+  ok &= ExpectFailure((WorkDir / "no-such-folder").string(), "does not exist", "missing folder");
+  ok &= ExpectFailure(Folder("empty"), "no file is named like", "empty folder");
+  ok &= ExpectFailure(missing + "/tl0_pl0_tv15_pv0.png", "not a directory", "a file");
+  const Result unset = Read("");
+  if (!unset.Failed || unset.Message.find("no DirectoryName") == std::string::npos)
+  {
+    std::cerr << "no DirectoryName: '" << unset.Message << "'\n";
+    ok = false;
+  }
+  return ok;
+}
+}
+
 int TestBTFImageFolderReader(int, char*[])
 {
-  return EXIT_FAILURE;
+  WorkDir =
+    fs::temp_directory_path() / ("vtkbtf-TestBTFImageFolderReader-" + std::to_string(getpid()));
+  fs::remove_all(WorkDir);
+  fs::create_directories(WorkDir);
+  bool ok = TestSRGBFolder();
+  ok &= TestRamp();
+  ok &= TestEXRFolder();
+  ok &= TestBadFolders();
+  fs::remove_all(WorkDir);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -493,7 +493,11 @@ std::string Save(const std::string& name, const std::string& data)
 Run Read(const std::string& path, int port, vtkBTFUBO2014Reader* existing = nullptr)
 {
   Run run;
-  run.Reader = existing ? existing : vtkSmartPointer<vtkBTFUBO2014Reader>::New();
+  run.Reader = existing;
+  if (!run.Reader)
+  {
+    run.Reader = vtkSmartPointer<vtkBTFUBO2014Reader>::New();
+  }
   run.Reader->SetFileName(path.empty() ? nullptr : path.c_str());
   vtkNew<ErrorCounter> errors, executiveErrors;
   const unsigned long tag = run.Reader->AddObserver(vtkCommand::ErrorEvent, errors);

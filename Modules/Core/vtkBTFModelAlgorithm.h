@@ -1,0 +1,67 @@
+/**
+ * @class   vtkBTFModelAlgorithm
+ * @brief   Superclass for algorithms that produce a vtkBTFModel.
+ *
+ * Like vtkImageAlgorithm for images: it creates vtkBTFModel outputs (VTK's
+ * data object factory does not know the type) and dispatches the pipeline
+ * passes to RequestInformation, RequestUpdateExtent and RequestData. By
+ * default it has one input port accepting a vtkBTFModel and one output
+ * port; subclasses change the ports and their information.
+ */
+
+#ifndef vtkBTFModelAlgorithm_h
+#define vtkBTFModelAlgorithm_h
+
+#include "vtkAlgorithm.h"
+#include "vtkBTFCoreModule.h" // For export macro
+
+class vtkBTFModel;
+
+class VTKBTFCORE_EXPORT vtkBTFModelAlgorithm : public vtkAlgorithm
+{
+public:
+  vtkAbstractTypeMacro(vtkBTFModelAlgorithm, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The model on an output port.
+   */
+  vtkBTFModel* GetOutput();
+  vtkBTFModel* GetOutput(int port);
+  ///@}
+
+  /**
+   * Set the input of port 0 without a pipeline connection.
+   */
+  void SetInputData(vtkDataObject* input);
+
+  vtkTypeBool ProcessRequest(
+    vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;
+
+protected:
+  vtkBTFModelAlgorithm();
+  ~vtkBTFModelAlgorithm() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+
+  /**
+   * Create a vtkBTFModel on every output port whose type name is
+   * vtkBTFModel; other ports get VTK's data object for their type name.
+   */
+  virtual int RequestDataObject(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  virtual int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  virtual int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  virtual int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) = 0;
+
+private:
+  vtkBTFModelAlgorithm(const vtkBTFModelAlgorithm&) = delete;
+  void operator=(const vtkBTFModelAlgorithm&) = delete;
+};
+
+#endif
