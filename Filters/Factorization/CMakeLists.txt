@@ -1,5 +1,6 @@
 set(classes
   vtkBTFFactorize
+  vtkBTFQuantize
   vtkBTFReparameterize)
 
 vtk_module_add_module(vtkbtf::Factorization

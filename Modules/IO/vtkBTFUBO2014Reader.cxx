@@ -1054,7 +1054,7 @@ void Decode(const Header& header, vtkImageData* factors, vtkImageData* sample)
       if (logYUV)
       {
         const double y = std::exp(v[0]) - DynamicRangeEpsilon;
-        const double u = v[1] * y + DynamicRangeEpsilon;
+        const double u = v[1] * (y + DynamicRangeEpsilon);
         const double w = v[2] * (y + DynamicRangeEpsilon);
         v[0] = y + 1.13983 * w;
         v[1] = y - 0.39465 * u - 0.5806 * w;

@@ -44,3 +44,27 @@ def test_spectrum_matches_numpy(method):
         u, s, vt = np.linalg.svd(a)
         best = (u[:, :4] * s[:4]) @ vt[:4]
         assert np.abs(g @ p.T - best).max() < 1e-4 * np.abs(a).max()
+
+
+def test_quantize_modes_order_their_errors():
+    rng = np.random.default_rng(11)
+    sample = make_sample(rng.random((16, 4, 4, 3)).astype(np.float32), (2, 2, 2, 2))
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    factorize.SetNumberOfTerms(5)
+    quantize = vtkbtf.vtkBTFQuantize()
+    quantize.SetInputConnection(factorize.GetOutputPort())
+    errors = []
+    for mode in ("Float32", "Float16", "Int8"):
+        getattr(quantize, "SetQuantizationTo" + mode)()
+        quantize.Update()
+        errors.append(quantize.GetAddedRMSE())
+        g = numpy_support.vtk_to_numpy(quantize.GetOutput().GetGeometryMaps(0))
+        if mode == "Float16":
+            assert np.array_equal(g, g.astype(np.float16).astype(np.float32))
+        if mode == "Int8":
+            scales = numpy_support.vtk_to_numpy(quantize.GetOutput().GetGeometryScales(0))
+            levels = g / scales
+            assert np.allclose(levels, np.round(levels), atol=1e-3)
+            assert np.abs(levels).max() <= 127.0 + 1e-3
+    assert errors[0] == 0.0 < errors[1] < errors[2]

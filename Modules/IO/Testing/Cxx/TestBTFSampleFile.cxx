@@ -195,8 +195,25 @@ bool Rewrite(const std::string& src, const std::string& dst,
     in.setFrameBuffer(frameBuffer);
     in.readPixels(dw.min.y, dw.max.y);
     edit(header, pixels, w);
+    // OpenEXR writes only from buffers of the channels' own types.
+    std::vector<half> halves(pixels.begin(), pixels.end());
+    Imf::FrameBuffer outBuffer;
+    for (int c = 0; c < 3; ++c)
+    {
+      const Imf::Channel* channel = header.channels().findChannel(names[c]);
+      if (channel && channel->type == Imf::HALF)
+      {
+        outBuffer.insert(names[c],
+          Imf::Slice::Make(Imf::HALF, halves.data() + c, dw, 3 * sizeof(half), 3 * sizeof(half) * w));
+      }
+      else
+      {
+        outBuffer.insert(names[c],
+          Imf::Slice::Make(Imf::FLOAT, pixels.data() + c, dw, 3 * sizeof(float), 3 * sizeof(float) * w));
+      }
+    }
     Imf::OutputFile out(dst.c_str(), header);
-    out.setFrameBuffer(frameBuffer);
+    out.setFrameBuffer(outBuffer);
     out.writePixels(h);
   }
   catch (const std::exception& e)
