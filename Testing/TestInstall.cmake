@@ -11,7 +11,19 @@ endif ()
 execute_process(
   COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${PREFIX}/${PYTHON_DESTINATION}"
           "${PYTHON}" -c
-          "import vtkbtf, os; assert os.path.realpath(vtkbtf.__file__).startswith(os.path.realpath('${PREFIX}')), vtkbtf.__file__; names = [n for n in dir(vtkbtf) if n.startswith('vtkBTF')]; classes = [getattr(vtkbtf, n) for n in names if isinstance(getattr(vtkbtf, n), type)]; [c() for c in classes]; print(len(classes), 'classes')"
+          "import vtkbtf, os, sys
+assert os.path.realpath(vtkbtf.__file__).startswith(os.path.realpath('${PREFIX}')), vtkbtf.__file__
+classes = [getattr(vtkbtf, n) for n in dir(vtkbtf) if n.startswith('vtkBTF') and isinstance(getattr(vtkbtf, n), type)]
+made = 0
+for c in classes:
+    try:
+        c()
+        made += 1
+    except TypeError as e:
+        if 'abstract' not in str(e):
+            raise
+print(len(classes), 'classes,', made, 'instantiated')
+sys.exit(0 if made > 0 else 1)"
   WORKING_DIRECTORY "${PREFIX}"
   RESULT_VARIABLE result
   OUTPUT_VARIABLE output

@@ -9,6 +9,8 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkBTFAngularGrid);
 
 //------------------------------------------------------------------------------
@@ -75,6 +77,51 @@ void vtkBTFAngularGrid::GetLightDirection(vtkIdType k, double l[3]) const
   this->GetImageCell(k, cell);
   vtkBTFConcentricMap::SquareToDirection(
     (cell[2] + 0.5) / this->Resolution[2], (cell[3] + 0.5) / this->Resolution[3], l);
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFAngularGrid::GetInterpolationWeights(
+  const double v[3], const double l[3], bool linear, vtkIdType images[16], double weights[16]) const
+{
+  double square[4];
+  vtkBTFConcentricMap::DirectionToSquare(v, square);
+  vtkBTFConcentricMap::DirectionToSquare(l, square + 2);
+  // Per dimension: the two neighbouring cells and the weight of the upper.
+  int lower[4], upper[4];
+  double t[4];
+  for (int d = 0; d < 4; ++d)
+  {
+    const int n = this->Resolution[d];
+    const double u = std::min(std::max(square[d] * n - 0.5, 0.0), n - 1.0);
+    if (!linear)
+    {
+      lower[d] = upper[d] = std::min(n - 1, static_cast<int>(square[d] * n));
+      t[d] = 0.0;
+      continue;
+    }
+    lower[d] = std::min(static_cast<int>(u), n - 1);
+    upper[d] = std::min(lower[d] + 1, n - 1);
+    t[d] = u - lower[d];
+  }
+  int count = 0;
+  for (int corner = 0; corner < 16; ++corner)
+  {
+    double w = 1.0;
+    int cell[4];
+    for (int d = 0; d < 4; ++d)
+    {
+      const bool high = (corner >> d) & 1;
+      w *= high ? t[d] : 1.0 - t[d];
+      cell[d] = high ? upper[d] : lower[d];
+    }
+    if (w > 0.0)
+    {
+      images[count] = this->GetImageIndex(cell[0], cell[1], cell[2], cell[3]);
+      weights[count] = w;
+      ++count;
+    }
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------

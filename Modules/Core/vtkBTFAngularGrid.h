@@ -69,6 +69,17 @@ public:
   ///@}
 
   /**
+   * Weights of the grid images for the directions v and l (any length;
+   * below the horizon they are projected onto it, see vtkBTFConcentricMap).
+   * With linear true, quadrilinear interpolation between cell centres in
+   * (s_v, t_v, s_l, t_l), clamped to the outermost centres (the value is
+   * constant past them); otherwise the nearest cell. Fills up to 16 image
+   * indices and weights (summing to 1) and returns how many.
+   */
+  int GetInterpolationWeights(
+    const double v[3], const double l[3], bool linear, vtkIdType images[16], double weights[16]) const;
+
+  /**
    * Write `AngularGrid`, `ViewDirections` and `LightDirections` into the
    * field data of obj, replacing arrays of those names.
    */

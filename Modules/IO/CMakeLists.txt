@@ -7,7 +7,8 @@ set(classes
   vtkBTFUBO2014Reader)
 
 vtk_module_add_module(vtkbtf::IO
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkBTFSampleFileFormat.h)
 
 # Private: no public header of this module includes OpenEXR or OpenImageIO.
 vtk_module_link(vtkbtf::IO

@@ -133,7 +133,8 @@ int vtkBTFImageFolderReader::RequestInformation(
   images.clear();
   this->NumberOfIgnoredFiles = 0;
   const std::string dir = this->DirectoryName ? this->DirectoryName : "";
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     vtkErrorMacro(<< "Cannot read image folder '" << dir << "': " << what);
     this->Internals->Images.clear();
     return 0;
@@ -196,8 +197,8 @@ int vtkBTFImageFolderReader::RequestInformation(
   {
     return fail("no file is named like tl<theta>_pl<phi>_tv<theta>_pv<phi> (angles in degrees)");
   }
-  std::sort(images.begin(), images.end(),
-    [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
+  std::sort(
+    images.begin(), images.end(), [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
   for (size_t k = 1; k < images.size(); ++k)
   {
     if (images[k].Key() == images[k - 1].Key())
@@ -223,10 +224,10 @@ int vtkBTFImageFolderReader::RequestInformation(
         if (!present.count(std::make_tuple(light.first, light.second, view.first, view.second)))
         {
           std::ostringstream msg;
-          msg << "no image for the light " << Angles(light.first, light.second)
-              << " and the view " << Angles(view.first, view.second) << ": the folder has "
-              << images.size() << " images for " << lights.size() << " lights and "
-              << views.size() << " views, so some are missing (turn RequireAllPairs off for a "
+          msg << "no image for the light " << Angles(light.first, light.second) << " and the view "
+              << Angles(view.first, view.second) << ": the folder has " << images.size()
+              << " images for " << lights.size() << " lights and " << views.size()
+              << " views, so some are missing (turn RequireAllPairs off for a "
               << "sparse set of pairs)";
           return fail(msg.str());
         }
@@ -267,7 +268,8 @@ int vtkBTFImageFolderReader::RequestData(
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
   const std::string dir = this->DirectoryName ? this->DirectoryName : "";
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     vtkErrorMacro(<< "Cannot read image folder '" << dir << "': " << what);
     if (output)
     {

@@ -113,7 +113,8 @@ std::string ScanHeader(const std::string& name, std::map<std::string, RawAttribu
   }
   const size_t maxName = (version & 0x400) ? 255 : 31;
 
-  auto readString = [&](std::string& out) -> bool {
+  auto readString = [&](std::string& out) -> bool
+  {
     out.clear();
     char c;
     while (file.get(c))
@@ -190,7 +191,8 @@ std::string ParseHeader(const std::string& name, SampleHeader& header)
   {
     return problem;
   }
-  auto find = [&](const char* attributeName, const char* type, RawAttribute*& out) {
+  auto find = [&](const char* attributeName, const char* type, RawAttribute*& out)
+  {
     auto it = attributes.find(attributeName);
     if (it == attributes.end())
     {
@@ -269,9 +271,8 @@ std::string ParseHeader(const std::string& name, SampleHeader& header)
   if (window[0] != 0 || window[1] != 0 || window[2] != header.X - 1 || window[3] != height - 1)
   {
     msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
-        << window[3] << ") does not match the dimensions " << header.X << " x " << header.Y
-        << " x " << header.M << ", which need (0, 0) - (" << header.X - 1 << ", " << height - 1
-        << ")";
+        << window[3] << ") does not match the dimensions " << header.X << " x " << header.Y << " x "
+        << header.M << ", which need (0, 0) - (" << header.X - 1 << ", " << height - 1 << ")";
     return msg.str();
   }
 
@@ -369,19 +370,19 @@ std::string ParseHeader(const std::string& name, SampleHeader& header)
     return msg.str();
   }
   const double payload = static_cast<double>(fileSize - headerEnd - 8 * blocks);
-  const double rawBytes = static_cast<double>(header.X) * static_cast<double>(height) * 3.0 *
-    (header.Half ? 2.0 : 4.0);
+  const double rawBytes =
+    static_cast<double>(header.X) * static_cast<double>(height) * 3.0 * (header.Half ? 2.0 : 4.0);
   if (rawBytes > maxRatio * payload)
   {
-    msg << "the header claims " << header.X << " x " << header.Y << " x " << header.M
-        << " texels (" << rawBytes << " bytes of pixels), more than the file's " << fileSize
-        << " bytes can hold";
+    msg << "the header claims " << header.X << " x " << header.Y << " x " << header.M << " texels ("
+        << rawBytes << " bytes of pixels), more than the file's " << fileSize << " bytes can hold";
     return msg.str();
   }
 
   for (int d = 0; d < 2; ++d)
   {
-    const char* directions = d == 0 ? Format::ViewDirectionsAttribute : Format::LightDirectionsAttribute;
+    const char* directions =
+      d == 0 ? Format::ViewDirectionsAttribute : Format::LightDirectionsAttribute;
     if (!(problem = find(directions, Format::DoubleArrayType, attribute)).empty())
     {
       return problem;
@@ -488,7 +489,8 @@ int vtkBTFSampleReader::RequestData(
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
   const std::string name = this->FileName ? this->FileName : "";
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     vtkErrorMacro(<< "Cannot read sample file '" << name << "': " << what);
     if (output)
     {
@@ -576,7 +578,8 @@ int vtkBTFSampleReader::RequestData(
   {
     const std::vector<double>& values = d == 0 ? header.Views : header.Lights;
     vtkNew<vtkDoubleArray> directions;
-    directions->SetName(d == 0 ? vtkBTFSample::VIEW_DIRECTIONS() : vtkBTFSample::LIGHT_DIRECTIONS());
+    directions->SetName(
+      d == 0 ? vtkBTFSample::VIEW_DIRECTIONS() : vtkBTFSample::LIGHT_DIRECTIONS());
     directions->SetNumberOfComponents(3);
     directions->SetNumberOfTuples(m);
     std::copy(values.begin(), values.end(), directions->GetPointer(0));

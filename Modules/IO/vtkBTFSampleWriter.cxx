@@ -84,8 +84,8 @@ private:
     if (!this->File)
     {
       this->Failed = true;
-      throw std::runtime_error("writing the file failed (" + std::string(std::strerror(errno)) +
-        ")");
+      throw std::runtime_error(
+        "writing the file failed (" + std::string(std::strerror(errno)) + ")");
     }
   }
   std::ofstream File;
@@ -180,7 +180,8 @@ void WriteImages(Imf::OutputFile& file, Imf::PixelType type, const float* btf, i
     for (int c = 0; c < 3; ++c)
     {
       frameBuffer.insert(names[c],
-        Imf::Slice::Make(type, buffer.data() + c, Imath::V2i(0, k * y), x, y, xStride, xStride * x));
+        Imf::Slice::Make(
+          type, buffer.data() + c, Imath::V2i(0, k * y), x, y, xStride, xStride * x));
     }
     file.setFrameBuffer(frameBuffer);
     file.writePixels(y);
@@ -244,7 +245,8 @@ int vtkBTFSampleWriter::RequestData(
 {
   this->Succeeded = false;
   const std::string name = this->FileName ? this->FileName : "";
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     vtkErrorMacro(<< "Cannot write sample file '" << name << "': " << what);
     return 0;
   };

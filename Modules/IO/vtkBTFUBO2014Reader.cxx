@@ -99,8 +99,8 @@ float HalfToFloat(uint16_t half)
   }
   else if (exponent == 31)
   {
-    magnitude = mantissa ? std::numeric_limits<float>::quiet_NaN()
-                         : std::numeric_limits<float>::infinity();
+    magnitude =
+      mantissa ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
   }
   else
   {
@@ -118,8 +118,8 @@ double DecodeScalar(const unsigned char* p, int scalarSize)
     case 4:
       return FloatFromBits(LittleEndian32(p));
     default:
-      return DoubleFromBits(
-        static_cast<uint64_t>(LittleEndian32(p)) | (static_cast<uint64_t>(LittleEndian32(p + 4)) << 32));
+      return DoubleFromBits(static_cast<uint64_t>(LittleEndian32(p)) |
+        (static_cast<uint64_t>(LittleEndian32(p + 4)) << 32));
   }
 }
 
@@ -278,8 +278,8 @@ struct Header
   std::vector<double> LightDirections; // Views x Lights x 3
   uint32_t Width = 0;
   uint32_t Height = 0;
-  uint64_t Images = 0; // Views x Lights
-  uint64_t Texels = 0; // Width x Height
+  uint64_t Images = 0;          // Views x Lights
+  uint64_t Texels = 0;          // Width x Height
   std::vector<float> Rotations; // n x 9
 
   // DFMF
@@ -502,9 +502,9 @@ void ReadSampling(Source& source, Header& header)
   for (uint32_t v = 0; v < header.Views; ++v)
   {
     const std::string view = "view " + std::to_string(v);
-    const float theta = source.F32(view + "'s polar angle");
-    const float phi = source.F32(view + "'s azimuth");
-    Direction(theta, phi, view, &header.ViewDirections[3 * static_cast<size_t>(v)]);
+    const float viewTheta = source.F32(view + "'s polar angle");
+    const float viewPhi = source.F32(view + "'s azimuth");
+    Direction(viewTheta, viewPhi, view, &header.ViewDirections[3 * static_cast<size_t>(v)]);
     const uint32_t lights = source.U32(view + "'s light count");
     if (v == 0)
     {
@@ -535,8 +535,8 @@ void ReadSampling(Source& source, Header& header)
       const float theta = FloatFromBits(LittleEndian32(&bytes[8 * static_cast<size_t>(l)]));
       const float phi = FloatFromBits(LittleEndian32(&bytes[8 * static_cast<size_t>(l) + 4]));
       const size_t image = static_cast<size_t>(v) * header.Lights + l;
-      Direction(
-        theta, phi, "light " + std::to_string(l) + " of " + view, &header.LightDirections[3 * image]);
+      Direction(theta, phi, "light " + std::to_string(l) + " of " + view,
+        &header.LightDirections[3 * image]);
     }
   }
   header.Images = static_cast<uint64_t>(header.Views) * header.Lights;
@@ -550,14 +550,14 @@ void ReadSampling(Source& source, Header& header)
   header.Height = source.U32("the height");
   if (header.Width == 0 || header.Height == 0)
   {
-    Fail("the images are " + std::to_string(header.Width) + " x " +
-      std::to_string(header.Height) + " texels, which is empty");
+    Fail("the images are " + std::to_string(header.Width) + " x " + std::to_string(header.Height) +
+      " texels, which is empty");
   }
   if (header.Width > static_cast<uint32_t>(std::numeric_limits<int>::max()) ||
     header.Height > static_cast<uint32_t>(std::numeric_limits<int>::max()))
   {
-    Fail("the image size " + std::to_string(header.Width) + " x " +
-      std::to_string(header.Height) + " exceeds what a VTK extent holds");
+    Fail("the image size " + std::to_string(header.Width) + " x " + std::to_string(header.Height) +
+      " exceeds what a VTK extent holds");
   }
   header.Texels = static_cast<uint64_t>(header.Width) * header.Height;
   if (header.Texels > std::numeric_limits<uint32_t>::max())
@@ -588,7 +588,8 @@ void ReadHeightMap(Source& source, Header& header, bool read)
 {
   header.HeightMapSize[0] = source.U32("the height map's first dimension");
   header.HeightMapSize[1] = source.U32("the height map's second dimension");
-  const uint64_t count = CheckedProduct(header.HeightMapSize[0], header.HeightMapSize[1], "the height map");
+  const uint64_t count =
+    CheckedProduct(header.HeightMapSize[0], header.HeightMapSize[1], "the height map");
   source.NeedCount(count, 2, "the height map");
   if (!read)
   {
@@ -603,7 +604,8 @@ void ReadHeightMap(Source& source, Header& header, bool read)
   header.HeightMap.resize(static_cast<size_t>(count));
   for (size_t k = 0; k < header.HeightMap.size(); ++k)
   {
-    header.HeightMap[k] = HalfToFloat(static_cast<uint16_t>(bytes[2 * k] | (bytes[2 * k + 1] << 8)));
+    header.HeightMap[k] =
+      HalfToFloat(static_cast<uint16_t>(bytes[2 * k] | (bytes[2 * k + 1] << 8)));
     if (!std::isfinite(header.HeightMap[k]))
     {
       Fail("the height map value " + std::to_string(k) + " is not finite");
@@ -733,13 +735,13 @@ vtkSmartPointer<vtkDataArray> ReadMatrix(Source& source, int scalarSize, uint64_
   const uint64_t count = matrix == "singular values" ? components : rows * components;
   if (scalarSize == 8)
   {
-    ReadValues(source, count, scalarSize, vtkDoubleArray::SafeDownCast(array)->GetPointer(0),
-      label, matrix, components, width);
+    ReadValues(source, count, scalarSize, vtkDoubleArray::SafeDownCast(array)->GetPointer(0), label,
+      matrix, components, width);
   }
   else
   {
-    ReadValues(source, count, scalarSize, vtkFloatArray::SafeDownCast(array)->GetPointer(0),
-      label, matrix, components, width);
+    ReadValues(source, count, scalarSize, vtkFloatArray::SafeDownCast(array)->GetPointer(0), label,
+      matrix, components, width);
   }
   return array;
 }
@@ -787,14 +789,15 @@ Block ReadBlock(Source& source, const Header& header, const std::string& label, 
       std::to_string(header.Height) + " texels)");
   }
   const std::string what = label + ": the singular values, U and S*V^T";
-  const uint64_t values = CheckedSum(CheckedSum(block.Components,
-                                       CheckedProduct(block.Rows, block.Components, what), what),
+  const uint64_t values = CheckedSum(
+    CheckedSum(block.Components, CheckedProduct(block.Rows, block.Components, what), what),
     CheckedProduct(block.Columns, block.Components, what), what);
   source.NeedCount(values, static_cast<uint64_t>(block.ScalarSize), what);
 
   block.SingularValues = ReadMatrix(
     source, block.ScalarSize, 1, block.Components, label, "singular values", header.Width);
-  block.U = ReadMatrix(source, block.ScalarSize, block.Rows, block.Components, label, "U", header.Width);
+  block.U =
+    ReadMatrix(source, block.ScalarSize, block.Rows, block.Components, label, "U", header.Width);
   block.SxV = ReadMatrix(
     source, block.ScalarSize, block.Columns, block.Components, label, "S*V^T", header.Width);
   return block;
@@ -1032,8 +1035,10 @@ void Decode(const Header& header, vtkImageData* factors, vtkImageData* sample)
     for (int c = 0; c < 3; ++c)
     {
       const std::string suffix = std::to_string(c);
-      vtkDataArray* angular = factors->GetFieldData()->GetArray(("AngularFactors" + suffix).c_str());
-      vtkDataArray* spatial = factors->GetPointData()->GetArray(("SpatialFactors" + suffix).c_str());
+      vtkDataArray* angular =
+        factors->GetFieldData()->GetArray(("AngularFactors" + suffix).c_str());
+      vtkDataArray* spatial =
+        factors->GetPointData()->GetArray(("SpatialFactors" + suffix).c_str());
       const int components = spatial->GetNumberOfComponents();
       if (auto* a = vtkDoubleArray::SafeDownCast(angular))
       {
@@ -1042,8 +1047,8 @@ void Decode(const Header& header, vtkImageData* factors, vtkImageData* sample)
       }
       else
       {
-        Accumulate(vtkFloatArray::SafeDownCast(angular)->GetPointer(
-                     static_cast<vtkIdType>(m) * components),
+        Accumulate(
+          vtkFloatArray::SafeDownCast(angular)->GetPointer(static_cast<vtkIdType>(m) * components),
           vtkFloatArray::SafeDownCast(spatial)->GetPointer(0), components, texels, &image[c]);
       }
     }

@@ -18,8 +18,8 @@
 
 namespace btftest
 {
-// Counts the errors of an algorithm and keeps the last message, so that an
-// expected error does not reach the test's output as a failure.
+// Counts the errors of an algorithm and keeps their messages, so that an
+// expected error does not reach the test's output (where "ERROR:" fails it).
 class ErrorCatcher : public vtkCommand
 {
 public:
@@ -27,7 +27,8 @@ public:
   void Execute(vtkObject*, unsigned long, void* data) override
   {
     ++this->Count;
-    this->Message = data ? static_cast<const char*>(data) : "";
+    this->Message += data ? static_cast<const char*>(data) : "";
+    this->Message += "\n";
   }
   int Count = 0;
   std::string Message;

@@ -64,3 +64,32 @@ def test_model_evaluates_sum_of_products():
     expected = [float(np.dot(g[c][texel, :2].astype(float), p[c][4, :2].astype(float)))
                 for c in range(3)]
     assert rgb == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_interpolation_weights_reproduce_affine_functions():
+    grid = vtkbtf.vtkBTFAngularGrid()
+    grid.SetResolution(4, 5, 3, 4)
+    n = grid.GetResolution()
+
+    def affine(cell_or_square):
+        sv, tv, sl, tl = cell_or_square
+        return 0.3 + 1.1 * sv - 0.7 * tv + 0.4 * sl + 2.0 * tl
+
+    values = []
+    for k in range(grid.GetNumberOfImages()):
+        cell = [0, 0, 0, 0]
+        grid.GetImageCell(k, cell)
+        values.append(affine([(c + 0.5) / m for c, m in zip(cell, n)]))
+    for sv, tv, sl, tl in [(0.5, 0.5, 0.5, 0.5), (0.3, 0.6, 0.4, 0.7), (0.2, 0.2, 0.3, 0.8)]:
+        v = [0.0] * 3
+        l = [0.0] * 3
+        vtkbtf.vtkBTFConcentricMap.SquareToDirection(sv, tv, v)
+        vtkbtf.vtkBTFConcentricMap.SquareToDirection(sl, tl, l)
+        ids = [0] * 16
+        w = [0.0] * 16
+        count = grid.GetInterpolationWeights(v, l, True, ids, w)
+        assert sum(w[:count]) == pytest.approx(1.0)
+        assert sum(wi * values[i] for i, wi in zip(ids[:count], w[:count])) == pytest.approx(
+            affine([sv, tv, sl, tl]), abs=1e-12)
+        count = grid.GetInterpolationWeights(v, l, False, ids, w)
+        assert count == 1 and w[0] == 1.0

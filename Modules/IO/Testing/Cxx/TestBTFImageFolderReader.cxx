@@ -228,9 +228,11 @@ bool TestSRGBFolder()
     "meas_tl045_pl090_tv015_pv000_v2.png", "tl45_pl90_tv30_pv60.5.png" };
   for (int k = 0; k < 4; ++k)
   {
-    if (!reader->GetImageFileName(k) || fs::path(reader->GetImageFileName(k)).filename() != order[k])
+    if (!reader->GetImageFileName(k) ||
+      fs::path(reader->GetImageFileName(k)).filename() != order[k])
     {
-      std::cerr << "image " << k << " is " << (reader->GetImageFileName(k) ? reader->GetImageFileName(k) : "none")
+      std::cerr << "image " << k << " is "
+                << (reader->GetImageFileName(k) ? reader->GetImageFileName(k) : "none")
                 << ", expected " << order[k] << "\n";
       ok = false;
     }
@@ -303,7 +305,8 @@ bool TestEXRFolder()
   values[5] = 1e-30f;
   values[6] = 1234.5f;
   std::vector<half> halves(values.begin(), values.end());
-  bool ok = WriteImage(dir + "/tl0_pl0_tv10_pv20.exr", W, H, 3, OIIO::TypeDesc::FLOAT, values.data());
+  bool ok =
+    WriteImage(dir + "/tl0_pl0_tv10_pv20.exr", W, H, 3, OIIO::TypeDesc::FLOAT, values.data());
   ok &= WriteImage(dir + "/tl60_pl180_tv10_pv20.exr", W, H, 3, OIIO::TypeDesc::HALF, halves.data());
   const Result result = Read(dir);
   if (!ok || result.Failed || result.Output->GetDimensions()[2] != 2)
@@ -359,7 +362,8 @@ bool TestBadFolders()
 
   const std::string sizes = Folder("sizes");
   ok &= WriteImage(sizes + "/tl0_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
-  ok &= WriteImage(sizes + "/tl0_pl0_tv10_pv0.png", W + 1, H, 1, OIIO::TypeDesc::UINT8, wide.data());
+  ok &=
+    WriteImage(sizes + "/tl0_pl0_tv10_pv0.png", W + 1, H, 1, OIIO::TypeDesc::UINT8, wide.data());
   ok &= ExpectFailure(sizes,
     "image '" + sizes + "/tl0_pl0_tv10_pv0.png' is 5 x 3, but '" + sizes +
       "/tl0_pl0_tv0_pv0.png' is 4 x 3",
@@ -367,7 +371,8 @@ bool TestBadFolders()
 
   const std::string dups = Folder("dups");
   ok &= WriteImage(dups + "/tl15_pl0_tv30_pv60.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
-  ok &= WriteImage(dups + "/tl015_pl000_tv030_pv060.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &=
+    WriteImage(dups + "/tl015_pl000_tv030_pv060.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
   ok &= ExpectFailure(dups, "have the same four angles", "duplicate angles");
 
   const std::string horizon = Folder("horizon");
@@ -376,7 +381,8 @@ bool TestBadFolders()
 
   const std::string broken = Folder("broken");
   std::ofstream(broken + "/tl0_pl0_tv0_pv0.png") << "not a PNG\n";
-  ok &= ExpectFailure(broken, "image '" + broken + "/tl0_pl0_tv0_pv0.png' cannot be read", "broken");
+  ok &=
+    ExpectFailure(broken, "image '" + broken + "/tl0_pl0_tv0_pv0.png' cannot be read", "broken");
 
   const std::string nan = Folder("nan");
   std::vector<float> values(3 * W * H, 0.25f);

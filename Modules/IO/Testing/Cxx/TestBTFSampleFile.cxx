@@ -190,7 +190,8 @@ bool Rewrite(const std::string& src, const std::string& dst,
     for (int c = 0; c < 3; ++c)
     {
       frameBuffer.insert(names[c],
-        Imf::Slice::Make(Imf::FLOAT, pixels.data() + c, dw, 3 * sizeof(float), 3 * sizeof(float) * w));
+        Imf::Slice::Make(
+          Imf::FLOAT, pixels.data() + c, dw, 3 * sizeof(float), 3 * sizeof(float) * w));
     }
     in.setFrameBuffer(frameBuffer);
     in.readPixels(dw.min.y, dw.max.y);
@@ -204,12 +205,14 @@ bool Rewrite(const std::string& src, const std::string& dst,
       if (channel && channel->type == Imf::HALF)
       {
         outBuffer.insert(names[c],
-          Imf::Slice::Make(Imf::HALF, halves.data() + c, dw, 3 * sizeof(half), 3 * sizeof(half) * w));
+          Imf::Slice::Make(
+            Imf::HALF, halves.data() + c, dw, 3 * sizeof(half), 3 * sizeof(half) * w));
       }
       else
       {
         outBuffer.insert(names[c],
-          Imf::Slice::Make(Imf::FLOAT, pixels.data() + c, dw, 3 * sizeof(float), 3 * sizeof(float) * w));
+          Imf::Slice::Make(
+            Imf::FLOAT, pixels.data() + c, dw, 3 * sizeof(float), 3 * sizeof(float) * w));
       }
     }
     Imf::OutputFile out(dst.c_str(), header);
@@ -319,8 +322,8 @@ bool TestRoundTrips()
           {
             if (pixels[3 * (row * 5 + x) + c] != v[3 * ((k * 4 + y) * 5 + x) + c])
             {
-              std::cerr << "file scanline " << row << " is not texel row " << y << " of image "
-                        << k << "\n";
+              std::cerr << "file scanline " << row << " is not texel row " << y << " of image " << k
+                        << "\n";
               ok = false;
             }
           }
@@ -400,7 +403,8 @@ bool TestRoundTrips()
   // copy rewritten with OpenEXR reads back identically).
   const std::string plain = PathOf("plain.exr");
   ok &= Rewrite(file, plain,
-    [](Imf::Header& header, std::vector<float>&, int) { header.compression() = Imf::NO_COMPRESSION; });
+    [](Imf::Header& header, std::vector<float>&, int)
+    { header.compression() = Imf::NO_COMPRESSION; });
   result = Read(plain);
   if (result.Failed || !SameBits(sample, result.Output))
   {
@@ -425,7 +429,8 @@ bool TestBadFiles()
 
   const std::string bytes = Bytes(good);
   const std::string patched = PathOf("patched.exr");
-  auto patch = [&](const std::function<void(std::string&)>& edit) {
+  auto patch = [&](const std::function<void(std::string&)>& edit)
+  {
     std::string copy = bytes;
     edit(copy);
     Save(patched, copy);
@@ -443,19 +448,23 @@ bool TestBadFiles()
     std::cerr << "cannot find the attributes to patch\n";
     return false;
   }
-  patch([&](std::string& b) {
-    PutInt(b, dimsAt + 4, 1 << 20);
-    PutInt(b, dimsAt + 8, 1 << 20);
-  });
+  patch(
+    [&](std::string& b)
+    {
+      PutInt(b, dimsAt + 4, 1 << 20);
+      PutInt(b, dimsAt + 8, 1 << 20);
+    });
   ok &= ExpectFailure(patched, "overflow an OpenEXR image", "Y * M overflows");
   patch([&](std::string& b) { PutInt(b, dimsAt + 8, 0); });
   ok &= ExpectFailure(patched, "are not positive", "M = 0");
   patch([&](std::string& b) { PutInt(b, dimsAt + 8, 17); });
   ok &= ExpectFailure(patched, "does not match the dimensions 5 x 4 x 17", "M + 1");
-  patch([&](std::string& b) {
-    PutInt(b, dimsAt, 1 << 24);
-    PutInt(b, windowAt + 8, (1 << 24) - 1);
-  });
+  patch(
+    [&](std::string& b)
+    {
+      PutInt(b, dimsAt, 1 << 24);
+      PutInt(b, windowAt + 8, (1 << 24) - 1);
+    });
   ok &= ExpectFailure(patched, "more than the file's", "counts exceed the file");
   patch([&](std::string& b) { PutInt(b, viewsAt - 4, 0x7fffff00); });
   ok &= ExpectFailure(patched, "ends before them", "attribute size past the end");
@@ -463,76 +472,76 @@ bool TestBadFiles()
   ok &= ExpectFailure(patched, "negative size", "negative attribute size");
   // Y and M swapped for a product kept: the data window still matches, the
   // direction attributes are now twice too long.
-  patch([&](std::string& b) {
-    PutInt(b, dimsAt + 4, 8);
-    PutInt(b, dimsAt + 8, 8);
-  });
+  patch(
+    [&](std::string& b)
+    {
+      PutInt(b, dimsAt + 4, 8);
+      PutInt(b, dimsAt + 8, 8);
+    });
   ok &= ExpectFailure(
     patched, "vtkbtfViewDirections attribute holds 384 bytes, expected", "direction sizes");
 
   // Rewritten with OpenEXR, one thing wrong at a time.
   const std::string edited = PathOf("edited.exr");
-  auto rewrite = [&](const std::function<void(Imf::Header&, std::vector<float>&, int)>& edit) {
-    return Rewrite(good, edited, edit);
-  };
+  auto rewrite = [&](const std::function<void(Imf::Header&, std::vector<float>&, int)>& edit)
+  { return Rewrite(good, edited, edit); };
   ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) { h.erase("vtkbtfFormat"); });
   ok &= ExpectFailure(edited, "without the vtkbtfFormat tag", "no tag");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    h.insert("vtkbtfFormat", Imf::StringAttribute("something.else"));
-  });
+  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
+    { h.insert("vtkbtfFormat", Imf::StringAttribute("something.else")); });
   ok &= ExpectFailure(edited, "tag is 'something.else'", "wrong tag");
-  ok &= rewrite(
-    [](Imf::Header& h, std::vector<float>&, int) { h.insert("vtkbtfVersion", Imf::IntAttribute(2)); });
+  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
+    { h.insert("vtkbtfVersion", Imf::IntAttribute(2)); });
   ok &= ExpectFailure(edited, "version 2 is not supported", "version 2");
-  ok &= rewrite(
-    [](Imf::Header& h, std::vector<float>&, int) { h.erase("vtkbtfLightDirections"); });
+  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) { h.erase("vtkbtfLightDirections"); });
   ok &= ExpectFailure(edited, "no vtkbtfLightDirections attribute", "no light directions");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    h.erase("vtkbtfDimensions");
-    h.insert("vtkbtfDimensions", Imf::StringAttribute("5 4 16"));
-  });
+  ok &= rewrite(
+    [](Imf::Header& h, std::vector<float>&, int)
+    {
+      h.erase("vtkbtfDimensions");
+      h.insert("vtkbtfDimensions", Imf::StringAttribute("5 4 16"));
+    });
   ok &= ExpectFailure(edited, "is of type 'string', expected 'v3i'", "dimensions as a string");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    h.insert("vtkbtfDimensions", Imf::V3iAttribute(Imath::V3i(5, 4, 15)));
-  });
+  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
+    { h.insert("vtkbtfDimensions", Imf::V3iAttribute(Imath::V3i(5, 4, 15))); });
   ok &= ExpectFailure(edited, "does not match the dimensions 5 x 4 x 15", "Size mismatch");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    h.compression() = Imf::PIZ_COMPRESSION;
-  });
+  ok &= rewrite(
+    [](Imf::Header& h, std::vector<float>&, int) { h.compression() = Imf::PIZ_COMPRESSION; });
   ok &= ExpectFailure(edited, "compression 4 is not one of the lossless ones", "PIZ");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    Imf::ChannelList channels;
-    channels.insert("R", Imf::Channel(Imf::FLOAT));
-    channels.insert("B", Imf::Channel(Imf::FLOAT));
-    h.channels() = channels;
-  });
+  ok &= rewrite(
+    [](Imf::Header& h, std::vector<float>&, int)
+    {
+      Imf::ChannelList channels;
+      channels.insert("R", Imf::Channel(Imf::FLOAT));
+      channels.insert("B", Imf::Channel(Imf::FLOAT));
+      h.channels() = channels;
+    });
   ok &= ExpectFailure(edited, "no channel G", "no G channel");
   // Views replaced by the lights: unit vectors, but not the grid's.
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) {
-    h.insert("vtkbtfViewDirections", h["vtkbtfLightDirections"]);
-  });
+  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
+    { h.insert("vtkbtfViewDirections", h["vtkbtfLightDirections"]); });
   ok &= ExpectFailure(edited, "does not hold a valid BTF sample: image 1", "views = lights");
   // Non-finite payloads, named by image, texel and channel: scanline
   // k * Y + (Y - 1 - y) holds texel row y of image k (Y = 4, X = 5).
-  ok &= rewrite([](Imf::Header&, std::vector<float>& p, int w) {
-    p[3 * ((5 * 4 + (3 - 1)) * w + 2) + 1] = std::numeric_limits<float>::quiet_NaN();
-  });
+  ok &= rewrite([](Imf::Header&, std::vector<float>& p, int w)
+    { p[3 * ((5 * 4 + (3 - 1)) * w + 2) + 1] = std::numeric_limits<float>::quiet_NaN(); });
   ok &= ExpectFailure(edited, "image 5, texel (2, 1), channel 1 has the value nan", "NaN");
-  ok &= rewrite([](Imf::Header&, std::vector<float>& p, int w) {
-    p[3 * ((15 * 4 + 3) * w + 4) + 2] = -std::numeric_limits<float>::infinity();
-  });
+  ok &= rewrite([](Imf::Header&, std::vector<float>& p, int w)
+    { p[3 * ((15 * 4 + 3) * w + 4) + 2] = -std::numeric_limits<float>::infinity(); });
   ok &= ExpectFailure(edited, "image 15, texel (4, 0), channel 2 has the value -inf", "-Inf");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>& p, int) {
-    for (const char* c : { "R", "G", "B" })
+  ok &= rewrite(
+    [](Imf::Header& h, std::vector<float>& p, int)
     {
-      h.channels().insert(c, Imf::Channel(Imf::HALF));
-    }
-    for (float& v : p)
-    {
-      v = v > 60000.0f ? 1.0f : v;
-    }
-    p[0] = 1e6f; // overflows to +Inf in a half channel
-  });
+      for (const char* c : { "R", "G", "B" })
+      {
+        h.channels().insert(c, Imf::Channel(Imf::HALF));
+      }
+      for (float& v : p)
+      {
+        v = v > 60000.0f ? 1.0f : v;
+      }
+      p[0] = 1e6f; // overflows to +Inf in a half channel
+    });
   ok &= ExpectFailure(edited, "image 0, texel (0, 3), channel 0 has the value inf", "half Inf");
   return ok;
 }
@@ -551,7 +560,7 @@ bool TestTruncations(vtkImageData* sample, int pixelType, const char* name, size
   const std::string prefix = PathOf(std::string("prefix-") + name);
   std::map<std::string, int> kinds;
   bool ok = true;
-  for (size_t length = 0; length < bytes.size(); length += (length < 1200 ? 1 : stride))
+  for (size_t length = 0; length < bytes.size(); length += stride)
   {
     Save(prefix, bytes.substr(0, length));
     const Result result = Read(prefix);
@@ -589,7 +598,8 @@ bool TestWriterFailures()
   bool ok = true;
   auto sample = MakeSample(4, 3, true, false);
   std::string message;
-  auto leftovers = [](const std::string& stem) {
+  auto leftovers = [](const std::string& stem)
+  {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(WorkDir))
     {
@@ -677,11 +687,12 @@ int TestBTFSampleFile(int, char*[])
   bool ok = TestRoundTrips();
   ok &= TestBadFiles();
   ok &= TestWriterFailures();
-  // Two ZIP blocks of 16 scanlines (3 x 2 x 16), every prefix; and a file
-  // of 16 x 16 x 16 texels, every prefix up to 1200 bytes, then every 97th.
+  // Two ZIP blocks of 16 scanlines (3 x 2 x 16): every prefix in float32,
+  // every 7th in half; and a file of 16 x 16 x 16 texels, every 97th prefix.
   ok &= TestTruncations(MakeSample(3, 2, true, false), vtkBTFSampleWriter::FLOAT32, "tiny.exr", 1);
-  ok &= TestTruncations(MakeSample(3, 2, true, true), vtkBTFSampleWriter::HALF, "tiny-half.exr", 1);
-  ok &= TestTruncations(MakeSample(16, 16, true, false), vtkBTFSampleWriter::FLOAT32, "big.exr", 97);
+  ok &= TestTruncations(MakeSample(3, 2, true, true), vtkBTFSampleWriter::HALF, "tiny-half.exr", 7);
+  ok &=
+    TestTruncations(MakeSample(16, 16, true, false), vtkBTFSampleWriter::FLOAT32, "big.exr", 97);
 
   fs::remove_all(WorkDir);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

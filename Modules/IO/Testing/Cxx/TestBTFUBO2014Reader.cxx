@@ -149,8 +149,8 @@ struct Spec
 struct Layout
 {
   size_t Size = 0, Version = 0, XMLLength = 0, ChannelCount = 0, ViewCount = 0, View0Theta = 0,
-         LightCount0 = 0, LightCount1 = 0, Light0Theta = 0, Width = 0, Height = 0,
-         Rotation0 = 0, FMFHeaderVersion = 0, HeightMap = 0, ColorModel = 0;
+         LightCount0 = 0, LightCount1 = 0, Light0Theta = 0, Width = 0, Height = 0, Rotation0 = 0,
+         FMFHeaderVersion = 0, HeightMap = 0, ColorModel = 0;
   std::vector<size_t> BlockScalar, BlockComponents, BlockRows, BlockColumns, S, U, SV;
 };
 
@@ -376,7 +376,8 @@ Spec MakeSpec(const std::string& magic, bool rotations, uint32_t version,
     {
       // Each view's light list differs a little.
       spec.LightAngles.push_back(0.2f + 0.3f * static_cast<float>(l));
-      spec.LightAngles.push_back(1.0f + 0.7f * static_cast<float>(l) + 0.1f * static_cast<float>(v));
+      spec.LightAngles.push_back(
+        1.0f + 0.7f * static_cast<float>(l) + 0.1f * static_cast<float>(v));
     }
   }
   if (rotations)
@@ -387,8 +388,8 @@ Spec MakeSpec(const std::string& magic, bool rotations, uint32_t version,
   {
     for (size_t c = 0; c < scalarSizes.size(); ++c)
     {
-      spec.Blocks.push_back(MakeFactors(static_cast<int>(c), scalarSizes[c], components[c],
-        spec.Images(), spec.Texels()));
+      spec.Blocks.push_back(MakeFactors(
+        static_cast<int>(c), scalarSizes[c], components[c], spec.Images(), spec.Texels()));
     }
   }
   else
@@ -512,8 +513,8 @@ Run Read(const std::string& path, int port, vtkBTFUBO2014Reader* existing = null
   return run;
 }
 
-bool ExpectFailure(const std::string& what, const std::string& data, const std::string& fragment,
-  int port = 0)
+bool ExpectFailure(
+  const std::string& what, const std::string& data, const std::string& fragment, int port = 0)
 {
   const Run run = Read(Save("corrupt", data), port);
   if (run.Ok || run.Errors < 1 || run.Message.find("UBO2014 file '") == std::string::npos ||
@@ -546,8 +547,7 @@ bool CheckSample(const std::string& what, const Spec& spec, vtkImageData* sample
   if (dims[0] != static_cast<int>(spec.Width) || dims[1] != static_cast<int>(spec.Height) ||
     dims[2] != static_cast<int>(spec.Images()))
   {
-    std::cerr << what << ": dimensions " << dims[0] << " x " << dims[1] << " x " << dims[2]
-              << "\n";
+    std::cerr << what << ": dimensions " << dims[0] << " x " << dims[1] << " x " << dims[2] << "\n";
     return false;
   }
   if (sample->GetFieldData()->GetAbstractArray(vtkBTFSample::ANGULAR_GRID()))
@@ -818,7 +818,8 @@ bool CheckLazyPorts()
   const std::string model = Save("model5", Write(spec));
   ok &= ExpectFailure("colour model 5 on port 0", Write(spec), "colour model 5");
   Run model1 = Read(model, 1);
-  if (!model1.Ok || model1.Errors || !CheckFactors("colour model 5 port 1", spec, model1.Reader->GetOutput(1)))
+  if (!model1.Ok || model1.Errors ||
+    !CheckFactors("colour model 5 port 1", spec, model1.Reader->GetOutput(1)))
   {
     std::cerr << "lazy: port 1 of a colour model 5 file failed: " << model1.Message << "\n";
     ok = false;
@@ -902,7 +903,8 @@ bool CheckCorruptions()
   ok &= ExpectFailure("scalar size 3", d, "channel 1 ('G'): scalar size 3");
   d = valid;
   PutU32(d, at.BlockComponents[0], 1000000);
-  ok &= ExpectFailure("component count beyond the file", d, "truncated or corrupt: channel 0 ('R')");
+  ok &=
+    ExpectFailure("component count beyond the file", d, "truncated or corrupt: channel 0 ('R')");
   d = valid;
   PutU32(d, at.BlockComponents[2], 0xffffffffu);
   ok &= ExpectFailure("huge component count", d, "channel 2 ('B'): the component count 4294967295");
@@ -921,8 +923,8 @@ bool CheckCorruptions()
   ok &= ExpectFailure("NaN in U", d, "channel 1 ('G'): U[row 3, component 0] is NaN");
   d = valid;
   PutF32(d, at.SV[2] + 4 * (3 * 4 + 1), -std::numeric_limits<float>::infinity());
-  ok &= ExpectFailure(
-    "Inf in S*V^T", d, "channel 2 ('B'): S*V^T[texel 4 (x 1, stored row 1), component 1] is infinite");
+  ok &= ExpectFailure("Inf in S*V^T", d,
+    "channel 2 ('B'): S*V^T[texel 4 (x 1, stored row 1), component 1] is infinite");
   d = valid;
   PutF32(d, at.S[0] + 4, std::numeric_limits<float>::quiet_NaN());
   ok &= ExpectFailure("NaN singular value", d, "channel 0 ('R'): singular value 1 is NaN");

@@ -30,12 +30,15 @@ class Errors:
 
     def __init__(self, algorithm):
         self.messages = []
-        for obj in (algorithm, algorithm.GetExecutive()):
-            obj.AddObserver("ErrorEvent", self)
 
-    @calldata_type(VTK_STRING)
-    def __call__(self, caller, event, message):
-        self.messages.append(message)
+        @calldata_type(VTK_STRING)
+        def on_error(caller, event, message):
+            self.messages.append(message)
+
+        # The observer needs the decorated function itself, not a method.
+        self.callback = on_error
+        for obj in (algorithm, algorithm.GetExecutive()):
+            obj.AddObserver("ErrorEvent", on_error)
 
     def text(self):
         return "".join(self.messages)

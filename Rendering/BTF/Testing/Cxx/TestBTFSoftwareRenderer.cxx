@@ -1,0 +1,295 @@
+// vtkBTFSoftwareRenderer on a flat quad: texel values against the BTF
+// evaluated at the exact local view and light directions.
+#include "vtkBTFAngularGrid.h"
+#include "vtkBTFConcentricMap.h"
+#include "vtkBTFFactorize.h"
+#include "vtkBTFModel.h"
+#include "vtkBTFSample.h"
+#include "vtkBTFSoftwareRenderer.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+
+namespace
+{
+constexpr int N = 4;       // angular resolution
+constexpr int Texels = 4;  // BTF texels per side
+constexpr double Tiles = 2; // tcoords span [0, 2]
+
+double Affine(const double sq[4], int x, int c)
+{
+  return 0.2 + 0.5 * sq[0] - 0.3 * sq[1] + 0.7 * sq[2] + 0.4 * sq[3] + 0.05 * x + 0.1 * c;
+}
+
+vtkSmartPointer<vtkImageData> AffineSample()
+{
+  vtkNew<vtkBTFAngularGrid> grid;
+  grid->SetUniformResolution(N);
+  auto sample = vtkSmartPointer<vtkImageData>::New();
+  vtkBTFSample::Allocate(sample, Texels, Texels, static_cast<int>(grid->GetNumberOfImages()));
+  grid->StoreIn(sample);
+  float* data = vtkBTFSample::GetBTFArray(sample)->GetPointer(0);
+  for (vtkIdType k = 0; k < grid->GetNumberOfImages(); ++k)
+  {
+    int cell[4];
+    grid->GetImageCell(k, cell);
+    const double sq[4] = { (cell[0] + 0.5) / N, (cell[1] + 0.5) / N, (cell[2] + 0.5) / N,
+      (cell[3] + 0.5) / N };
+    for (int x = 0; x < Texels * Texels; ++x)
+      for (int c = 0; c < 3; ++c)
+        data[3 * (k * Texels * Texels + x) + c] = static_cast<float>(Affine(sq, x, c));
+  }
+  return sample;
+}
+
+// The unit square z = 0 with tcoords over [0, Tiles], normal +z, tangent +x.
+vtkSmartPointer<vtkPolyData> Quad()
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(0, 0, 0);
+  plane->SetPoint1(1, 0, 0);
+  plane->SetPoint2(0, 1, 0);
+  plane->SetResolution(3, 3);
+  plane->Update();
+  auto quad = vtkSmartPointer<vtkPolyData>::New();
+  quad->DeepCopy(plane->GetOutput());
+  vtkDataArray* tcoords = quad->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+  {
+    tcoords->SetTuple2(i, Tiles * tcoords->GetComponent(i, 0), Tiles * tcoords->GetComponent(i, 1));
+  }
+  vtkNew<vtkFloatArray> normals, tangents;
+  normals->SetNumberOfComponents(3);
+  tangents->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+  {
+    normals->InsertNextTuple3(0, 0, 1);
+    tangents->InsertNextTuple3(1, 0, 0);
+  }
+  quad->GetPointData()->SetNormals(normals);
+  quad->GetPointData()->SetTangents(tangents);
+  return quad;
+}
+
+// Texel (i, j) of the texture lies at tcoord ((i + 1/2) / Texels, ...),
+// i.e. at the quad point tcoord / Tiles.
+void TexelPoint(int i, int j, double q[3])
+{
+  q[0] = (i + 0.5) / Texels / Tiles;
+  q[1] = (j + 0.5) / Texels / Tiles;
+  q[2] = 0.0;
+}
+
+bool InsideCentres(const double sq[4])
+{
+  for (int d = 0; d < 4; ++d)
+  {
+    if (sq[d] < 0.5 / N + 1e-9 || sq[d] > 1.0 - 0.5 / N - 1e-9)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+int TestBTFSoftwareRenderer(int, char*[])
+{
+  bool ok = true;
+  auto sample = AffineSample();
+  auto quad = Quad();
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.3, 0.4, 1.5);
+  camera->SetFocalPoint(0.5, 0.5, 0.0);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(0.6, -0.3, 1.0);
+  light->SetFocalPoint(0, 0, 0);
+  light->SetIntensity(0.8);
+  light->SetDiffuseColor(1.0, 0.5, 0.25);
+  vtkNew<vtkLightCollection> lights;
+  lights->AddItem(light);
+
+  vtkNew<vtkBTFSoftwareRenderer> renderer;
+  renderer->SetInputData(quad);
+  renderer->SetBTFData(sample);
+  renderer->SetCamera(camera);
+  renderer->SetLights(lights);
+  renderer->Update();
+  vtkImageData* texture = renderer->GetOutput();
+  int dims[3];
+  texture->GetDimensions(dims);
+  if (dims[0] != Texels * Tiles || dims[1] != Texels * Tiles)
+  {
+    std::cerr << "texture is " << dims[0] << " x " << dims[1] << "\n";
+    return EXIT_FAILURE;
+  }
+
+  // 1. Each texel is the affine BTF at the exact directions (multilinear
+  //    interpolation reproduces an affine function inside the cell centres).
+  // A copy: the output's arrays are replaced when the renderer re-executes.
+  vtkNew<vtkFloatArray> radiance;
+  radiance->DeepCopy(texture->GetPointData()->GetArray("Radiance"));
+  double lightDirection[3] = { 0.6, -0.3, 1.0 };
+  vtkMath::Normalize(lightDirection);
+  int checked = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      double q[3], v[3];
+      TexelPoint(i, j, q);
+      for (int c = 0; c < 3; ++c)
+      {
+        v[c] = camera->GetPosition()[c] - q[c];
+      }
+      double sq[4];
+      vtkBTFConcentricMap::DirectionToSquare(v, sq);
+      vtkBTFConcentricMap::DirectionToSquare(lightDirection, sq + 2);
+      if (!InsideCentres(sq))
+      {
+        continue;
+      }
+      ++checked;
+      const int x = (i % Texels) + Texels * (j % Texels);
+      for (int c = 0; c < 3; ++c)
+      {
+        const double expected = 0.8 * light->GetDiffuseColor()[c] * Affine(sq, x, c);
+        const double got = radiance->GetComponent(i + dims[0] * j, c);
+        if (!(std::abs(got - expected) < 1e-5))
+        {
+          std::cerr << "texel (" << i << ", " << j << ") channel " << c << " is " << got
+                    << ", expected " << expected << "\n";
+          ok = false;
+        }
+      }
+    }
+  }
+  if (checked < dims[0] * dims[1] / 2)
+  {
+    std::cerr << "only " << checked << " texels could be checked\n";
+    ok = false;
+  }
+
+  // 2. A model of full rank renders as the sample does.
+  vtkNew<vtkBTFFactorize> factorize;
+  factorize->SetInputData(sample);
+  factorize->SetMethodToExact();
+  factorize->SetNumberOfTerms(16);
+  factorize->Update();
+  vtkNew<vtkBTFSoftwareRenderer> fromModel;
+  fromModel->SetInputData(quad);
+  fromModel->SetBTFConnection(factorize->GetOutputPort());
+  fromModel->SetCamera(camera);
+  fromModel->SetLights(lights);
+  fromModel->Update();
+  auto* modelRadiance =
+    vtkFloatArray::SafeDownCast(fromModel->GetOutput()->GetPointData()->GetArray("Radiance"));
+  for (vtkIdType t = 0; t < 3 * dims[0] * dims[1]; ++t)
+  {
+    if (std::abs(modelRadiance->GetValue(t) - radiance->GetValue(t)) > 1e-4)
+    {
+      std::cerr << "model and sample renderings differ at value " << t << ": "
+                << modelRadiance->GetValue(t) << " vs " << radiance->GetValue(t) << "\n";
+      ok = false;
+      break;
+    }
+  }
+
+  // 3. Two lights give the sum of the single-light renderings.
+  vtkNew<vtkLight> second;
+  second->SetLightTypeToSceneLight();
+  second->SetPositional(true);
+  second->SetPosition(0.2, 0.9, 0.7);
+  second->SetIntensity(0.5);
+  lights->AddItem(second);
+  renderer->Modified();
+  renderer->Update();
+  vtkNew<vtkFloatArray> both;
+  both->DeepCopy(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
+  light->SetSwitch(false);
+  renderer->Update();
+  auto* secondOnly =
+    vtkFloatArray::SafeDownCast(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
+  for (vtkIdType t = 0; t < 3 * dims[0] * dims[1]; ++t)
+  {
+    if (std::abs(both->GetValue(t) - secondOnly->GetValue(t) - radiance->GetValue(t)) > 1e-5)
+    {
+      std::cerr << "two lights are not the sum of one and the other at " << t << "\n";
+      ok = false;
+      break;
+    }
+  }
+  light->SetSwitch(true);
+  lights->RemoveItem(second);
+
+  // 4. Grazing and below the horizon: finite, and nothing from below.
+  for (double elevation : { 1e-4, 0.0, -0.2 })
+  {
+    light->SetPosition(1.0, 0.2, elevation);
+    renderer->Modified();
+    renderer->Update();
+    auto* values =
+      vtkFloatArray::SafeDownCast(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
+    for (vtkIdType t = 0; t < values->GetNumberOfValues(); ++t)
+    {
+      const float value = values->GetValue(t);
+      if (!std::isfinite(value) || (elevation <= 0.0 && value != 0.0))
+      {
+        std::cerr << "light at elevation " << elevation << ": value " << value << "\n";
+        ok = false;
+        break;
+      }
+    }
+  }
+  light->SetPosition(0.6, -0.3, 1.0);
+  camera->SetPosition(0.5, 0.5, -2.0);
+  renderer->Update();
+  auto* behind =
+    vtkFloatArray::SafeDownCast(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
+  for (vtkIdType t = 0; t < behind->GetNumberOfValues(); ++t)
+  {
+    if (behind->GetValue(t) != 0.0f)
+    {
+      std::cerr << "the surface seen from behind is not black\n";
+      ok = false;
+      break;
+    }
+  }
+
+  // 5. Nearest: every value is a sample value times the light colour.
+  camera->SetPosition(0.3, 0.4, 1.5);
+  light->SetIntensity(1.0);
+  light->SetDiffuseColor(1, 1, 1);
+  renderer->InterpolateOff();
+  renderer->Update();
+  auto* nearest =
+    vtkFloatArray::SafeDownCast(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
+  vtkFloatArray* values = vtkBTFSample::GetBTFArray(sample);
+  for (vtkIdType t = 0; t < nearest->GetNumberOfValues(); t += 7)
+  {
+    bool found = false;
+    for (vtkIdType s = 0; s < values->GetNumberOfValues() && !found; ++s)
+    {
+      found = values->GetValue(s) == nearest->GetValue(t);
+    }
+    if (!found)
+    {
+      std::cerr << "nearest value " << nearest->GetValue(t) << " is not in the sample\n";
+      ok = false;
+      break;
+    }
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

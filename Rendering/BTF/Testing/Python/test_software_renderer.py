@@ -1,0 +1,63 @@
+"""vtkBTFSoftwareRenderer in a Python pipeline: a plane, a grid sample, a
+camera and a light; the unsigned char output is the sRGB of the radiance."""
+
+import numpy as np
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection
+
+import vtkbtf
+
+
+def make_sample(n=2, texels=4, value=0.25):
+    grid = vtkbtf.vtkBTFAngularGrid()
+    grid.SetUniformResolution(n)
+    sample = vtkImageData()
+    assert vtkbtf.vtkBTFSample.Allocate(sample, texels, texels, grid.GetNumberOfImages())
+    grid.StoreIn(sample)
+    numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample))[:] = value
+    return sample
+
+
+def make_plane():
+    plane = vtkPlaneSource()
+    plane.SetResolution(2, 2)
+    plane.Update()
+    surface = plane.GetOutput()
+    n = surface.GetNumberOfPoints()
+    normals = numpy_support.numpy_to_vtk(np.tile([0.0, 0.0, 1.0], (n, 1)), deep=True)
+    tangents = numpy_support.numpy_to_vtk(np.tile([1.0, 0.0, 0.0], (n, 1)), deep=True)
+    surface.GetPointData().SetNormals(normals)
+    surface.GetPointData().SetTangents(tangents)
+    return surface
+
+
+def test_constant_btf_gives_light_colour_times_value():
+    camera = vtkCamera()
+    camera.SetPosition(0.0, 0.0, 3.0)
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPosition(0.2, 0.1, 1.0)
+    light.SetFocalPoint(0.0, 0.0, 0.0)
+    light.SetDiffuseColor(1.0, 0.5, 0.2)
+    lights = vtkLightCollection()
+    lights.AddItem(light)
+    renderer = vtkbtf.vtkBTFSoftwareRenderer()
+    renderer.SetInputData(make_plane())
+    renderer.SetBTFData(make_sample())
+    renderer.SetCamera(camera)
+    renderer.SetLights(lights)
+    renderer.Update()
+    radiance = numpy_support.vtk_to_numpy(renderer.GetOutput().GetPointData().GetArray("Radiance"))
+    assert radiance.shape == (16, 3)
+    assert np.allclose(radiance, 0.25 * np.array([1.0, 0.5, 0.2]), atol=1e-6)
+
+    renderer.SetOutputScalarType(3)  # VTK_UNSIGNED_CHAR
+    renderer.SetExposure(2.0)
+    renderer.Update()
+    rgba = numpy_support.vtk_to_numpy(renderer.GetOutput().GetPointData().GetScalars())
+    linear = np.clip(2.0 * 0.25 * np.array([1.0, 0.5, 0.2]), 0, 1)
+    srgb = np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055)
+    assert np.array_equal(rgba[0, :3], np.round(255 * srgb).astype(np.uint8))
+    assert (rgba[:, 3] == 255).all()

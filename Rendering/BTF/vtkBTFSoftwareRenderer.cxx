@@ -1,0 +1,515 @@
+#include "vtkBTFSoftwareRenderer.h"
+
+#include "vtkBTFAngularGrid.h"
+#include "vtkBTFModel.h"
+#include "vtkBTFSample.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFSoftwareRenderer);
+
+// The surface point and frame under every texel of the intermediate texture.
+struct vtkBTFSoftwareRenderer::SurfaceSamples
+{
+  vtkMTimeType SurfaceTime = 0;
+  int Texels[2] = { 0, 0 }; // BTF texels per tile
+  int Size[2] = { 0, 0 };   // texture size
+  std::vector<char> Covered;
+  std::vector<double> Frames; // per texel: position, T, B, N (12 doubles)
+};
+
+namespace
+{
+struct Light
+{
+  bool Positional;
+  double Vector[3]; // direction toward the light, or its position
+  double Color[3];  // colour times intensity
+};
+
+double Interpolate3(const double* a, const double* b, const double* c, const double w[3], int i)
+{
+  return w[0] * a[i] + w[1] * b[i] + w[2] * c[i];
+}
+
+float LinearToSRGB(double linear)
+{
+  linear = std::min(1.0, std::max(0.0, linear));
+  return static_cast<float>(
+    linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBTFSoftwareRenderer::vtkBTFSoftwareRenderer()
+  : Samples(new SurfaceSamples)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFSoftwareRenderer::~vtkBTFSoftwareRenderer() = default;
+
+//------------------------------------------------------------------------------
+void vtkBTFSoftwareRenderer::SetCamera(vtkCamera* camera)
+{
+  if (this->Camera != camera)
+  {
+    this->Camera = camera;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkCamera* vtkBTFSoftwareRenderer::GetCamera()
+{
+  return this->Camera;
+}
+
+//------------------------------------------------------------------------------
+vtkLightCollection* vtkBTFSoftwareRenderer::GetLights()
+{
+  return this->Lights;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFSoftwareRenderer::SetLights(vtkLightCollection* lights)
+{
+  if (this->Lights != lights)
+  {
+    this->Lights = lights;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkBTFSoftwareRenderer::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    time = std::max(time, this->Camera->GetMTime());
+  }
+  if (this->Lights)
+  {
+    time = std::max(time, this->Lights->GetMTime());
+    vtkCollectionSimpleIterator it;
+    this->Lights->InitTraversal(it);
+    while (vtkLight* light = this->Lights->GetNextLight(it))
+    {
+      time = std::max(time, light->GetMTime());
+    }
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSoftwareRenderer::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSoftwareRenderer::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The texture's size depends on the surface's tcoords, known only once the
+  // data is there; RequestData sets the extent.
+  outputVector->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSoftwareRenderer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0]);
+  vtkDataObject* btf = vtkDataObject::GetData(inputVector[1]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  auto* sample = vtkImageData::SafeDownCast(btf);
+  auto* model = vtkBTFModel::SafeDownCast(btf);
+
+  // The BTF: its texels and its angular grid.
+  int texels[2];
+  vtkNew<vtkBTFAngularGrid> grid;
+  if (sample)
+  {
+    const std::string problem = vtkBTFSample::Validate(sample);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< "invalid BTF sample: " << problem);
+      return 0;
+    }
+    texels[0] = sample->GetDimensions()[0];
+    texels[1] = sample->GetDimensions()[1];
+  }
+  else if (model && model->GetNumberOfChannels() > 0)
+  {
+    texels[0] = model->GetWidth();
+    texels[1] = model->GetHeight();
+  }
+  else
+  {
+    vtkErrorMacro(<< "input 1 must be a BTF sample (vtkImageData) or a non-empty vtkBTFModel");
+    return 0;
+  }
+  if (!grid->ReadFrom(btf))
+  {
+    vtkErrorMacro(<< "the BTF is not on a regular angular grid (no AngularGrid array); "
+                     "resample it with vtkBTFReparameterize");
+    return 0;
+  }
+  if (!this->Camera)
+  {
+    vtkErrorMacro(<< "no camera set");
+    return 0;
+  }
+
+  // The surface samples, when the surface or the texel counts changed.
+  SurfaceSamples& samples = *this->Samples;
+  if (samples.SurfaceTime != surface->GetMTime() || samples.Texels[0] != texels[0] ||
+    samples.Texels[1] != texels[1])
+  {
+    vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
+    vtkDataArray* normals = surface->GetPointData()->GetNormals();
+    vtkDataArray* tangents = surface->GetPointData()->GetTangents();
+    if (!tcoords || !normals || !tangents)
+    {
+      vtkErrorMacro(<< "the surface needs point TCoords, Normals and Tangents "
+                       "(vtkBTFSurfaceFrames computes them)");
+      return 0;
+    }
+    double range[2][2];
+    tcoords->GetRange(range[0], 0);
+    tcoords->GetRange(range[1], 1);
+    if (range[0][0] < -1e-9 || range[1][0] < -1e-9)
+    {
+      vtkErrorMacro(<< "texture coordinates must be non-negative (tiles of the BTF from 0)");
+      return 0;
+    }
+    int size[2];
+    for (int d = 0; d < 2; ++d)
+    {
+      const int tiles = std::max(1, static_cast<int>(std::ceil(range[d][1] - 1e-9)));
+      size[d] = tiles * texels[d];
+    }
+    if (static_cast<double>(size[0]) * size[1] > 1 << 26)
+    {
+      vtkErrorMacro(<< "the texture would have " << size[0] << " x " << size[1] << " texels");
+      return 0;
+    }
+    samples.Covered.assign(static_cast<size_t>(size[0]) * size[1], 0);
+    samples.Frames.assign(12 * samples.Covered.size(), 0.0);
+    auto rasterize = [&](const vtkIdType ids[3])
+    {
+      double uv[3][2], p[3][3], nn[3][3], tt[3][3];
+      for (int v = 0; v < 3; ++v)
+      {
+        double tc[3];
+        tcoords->GetTuple(ids[v], tc);
+        uv[v][0] = tc[0] * texels[0] - 0.5;
+        uv[v][1] = tc[1] * texels[1] - 0.5;
+        surface->GetPoint(ids[v], p[v]);
+        normals->GetTuple(ids[v], nn[v]);
+        tangents->GetTuple(ids[v], tt[v]);
+      }
+      const double det = (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) -
+        (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1]);
+      if (!(std::abs(det) > 1e-12))
+      {
+        return; // degenerate in texture space: covers no texel
+      }
+      const int i0 =
+        std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][0], uv[1][0], uv[2][0] }))));
+      const int i1 = std::min(
+        size[0] - 1, static_cast<int>(std::floor(std::max({ uv[0][0], uv[1][0], uv[2][0] }))));
+      const int j0 =
+        std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][1], uv[1][1], uv[2][1] }))));
+      const int j1 = std::min(
+        size[1] - 1, static_cast<int>(std::floor(std::max({ uv[0][1], uv[1][1], uv[2][1] }))));
+      for (int j = j0; j <= j1; ++j)
+      {
+        for (int i = i0; i <= i1; ++i)
+        {
+          double w[3];
+          w[1] =
+            ((i - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[2][0] - uv[0][0]) * (j - uv[0][1])) / det;
+          w[2] =
+            ((uv[1][0] - uv[0][0]) * (j - uv[0][1]) - (i - uv[0][0]) * (uv[1][1] - uv[0][1])) / det;
+          w[0] = 1.0 - w[1] - w[2];
+          if (w[0] < -1e-9 || w[1] < -1e-9 || w[2] < -1e-9)
+          {
+            continue;
+          }
+          const size_t texel = static_cast<size_t>(j) * size[0] + i;
+          double* frame = &samples.Frames[12 * texel];
+          double normal[3], tangent[3];
+          for (int c = 0; c < 3; ++c)
+          {
+            frame[c] = Interpolate3(p[0], p[1], p[2], w, c);
+            normal[c] = Interpolate3(nn[0], nn[1], nn[2], w, c);
+            tangent[c] = Interpolate3(tt[0], tt[1], tt[2], w, c);
+          }
+          if (vtkMath::Normalize(normal) == 0.0)
+          {
+            continue;
+          }
+          const double along = vtkMath::Dot(tangent, normal);
+          for (int c = 0; c < 3; ++c)
+          {
+            tangent[c] -= along * normal[c];
+          }
+          if (vtkMath::Normalize(tangent) == 0.0)
+          {
+            vtkMath::Perpendiculars(normal, tangent, nullptr, 0.0);
+          }
+          double bitangent[3];
+          vtkMath::Cross(normal, tangent, bitangent);
+          std::copy(tangent, tangent + 3, frame + 3);
+          std::copy(bitangent, bitangent + 3, frame + 6);
+          std::copy(normal, normal + 3, frame + 9);
+          samples.Covered[texel] = 1;
+        }
+      }
+    };
+    // Polygons are fanned into triangles (quads from vtkPlaneSource, say).
+    vtkCellArray* polys = surface->GetPolys();
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
+        rasterize(triangle);
+      }
+    }
+    samples.SurfaceTime = surface->GetMTime();
+    samples.Texels[0] = texels[0];
+    samples.Texels[1] = texels[1];
+    samples.Size[0] = size[0];
+    samples.Size[1] = size[1];
+  }
+
+  // The lights, in world coordinates.
+  std::vector<Light> lights;
+  if (this->Lights)
+  {
+    vtkCollectionSimpleIterator it;
+    this->Lights->InitTraversal(it);
+    while (vtkLight* light = this->Lights->GetNextLight(it))
+    {
+      if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+      {
+        continue;
+      }
+      double position[3], focal[3];
+      if (light->LightTypeIsHeadlight())
+      {
+        this->Camera->GetPosition(position);
+        this->Camera->GetFocalPoint(focal);
+      }
+      else
+      {
+        light->GetTransformedPosition(position);
+        light->GetTransformedFocalPoint(focal);
+      }
+      Light l;
+      l.Positional = light->GetPositional() != 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        l.Vector[c] = l.Positional ? position[c] : position[c] - focal[c];
+        l.Color[c] = light->GetDiffuseColor()[c] * light->GetIntensity();
+      }
+      if (l.Positional || vtkMath::Normalize(l.Vector) > 0.0)
+      {
+        lights.push_back(l);
+      }
+    }
+  }
+  double eye[3];
+  this->Camera->GetPosition(eye);
+  const bool parallel = this->Camera->GetParallelProjection() != 0;
+  double viewDirection[3];
+  this->Camera->GetDirectionOfProjection(viewDirection);
+
+  const int width = samples.Size[0], height = samples.Size[1];
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  vtkNew<vtkFloatArray> radiance;
+  radiance->SetName("Radiance");
+  radiance->SetNumberOfComponents(3);
+  radiance->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  float* out = radiance->GetPointer(0);
+
+  const int terms = model ? std::min(this->NumberOfTerms, model->GetNumberOfTerms()) : 0;
+  const int modelTerms = model ? model->GetNumberOfTerms() : 0;
+  const int channels = model ? model->GetNumberOfChannels() : 3;
+  const float* sampleData = sample ? vtkBTFSample::GetBTFArray(sample)->GetPointer(0) : nullptr;
+  std::vector<const float*> maps, pafs;
+  for (int c = 0; model && c < channels; ++c)
+  {
+    maps.push_back(model->GetGeometryMaps(c)->GetPointer(0));
+    pafs.push_back(model->GetPAFs(c)->GetPointer(0));
+  }
+  const vtkIdType btfTexels = static_cast<vtkIdType>(texels[0]) * texels[1];
+  const bool interpolate = this->Interpolate;
+
+  vtkSMPTools::For(0, height,
+    [&](vtkIdType rowBegin, vtkIdType rowEnd)
+    {
+      std::vector<double> paf(static_cast<size_t>(std::max(terms, 1)));
+      for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+      {
+        for (int i = 0; i < width; ++i)
+        {
+          const size_t texel = static_cast<size_t>(j) * width + i;
+          double rgb[3] = { 0.0, 0.0, 0.0 };
+          if (samples.Covered[texel])
+          {
+            const double* frame = &samples.Frames[12 * texel];
+            const double* q = frame;
+            double toEye[3];
+            for (int c = 0; c < 3; ++c)
+            {
+              toEye[c] = parallel ? -viewDirection[c] : eye[c] - q[c];
+            }
+            const double v[3] = { vtkMath::Dot(toEye, frame + 3), vtkMath::Dot(toEye, frame + 6),
+              vtkMath::Dot(toEye, frame + 9) };
+            const vtkIdType x = (i % texels[0]) + static_cast<vtkIdType>(j % texels[1]) * texels[0];
+            for (const Light& light : lights)
+            {
+              double toLight[3];
+              for (int c = 0; c < 3; ++c)
+              {
+                toLight[c] = light.Positional ? light.Vector[c] - q[c] : light.Vector[c];
+              }
+              const double l[3] = { vtkMath::Dot(toLight, frame + 3),
+                vtkMath::Dot(toLight, frame + 6), vtkMath::Dot(toLight, frame + 9) };
+              if (!(v[2] > 0.0) || !(l[2] > 0.0))
+              {
+                continue;
+              }
+              vtkIdType images[16];
+              double weights[16];
+              const int count = grid->GetInterpolationWeights(v, l, interpolate, images, weights);
+              double value[3] = { 0.0, 0.0, 0.0 };
+              if (sampleData)
+              {
+                for (int w = 0; w < count; ++w)
+                {
+                  const float* f = sampleData + 3 * (images[w] * btfTexels + x);
+                  for (int c = 0; c < 3; ++c)
+                  {
+                    value[c] += weights[w] * f[c];
+                  }
+                }
+              }
+              else
+              {
+                double channelValues[3] = { 0.0, 0.0, 0.0 };
+                for (int c = 0; c < channels; ++c)
+                {
+                  std::fill(paf.begin(), paf.end(), 0.0);
+                  for (int w = 0; w < count; ++w)
+                  {
+                    const float* p = pafs[c] + images[w] * modelTerms;
+                    for (int t = 0; t < terms; ++t)
+                    {
+                      paf[t] += weights[w] * p[t];
+                    }
+                  }
+                  const float* g = maps[c] + x * modelTerms;
+                  for (int t = 0; t < terms; ++t)
+                  {
+                    channelValues[c] += g[t] * paf[t];
+                  }
+                }
+                if (channels == 1)
+                {
+                  value[0] = value[1] = value[2] = channelValues[0];
+                }
+                else
+                {
+                  model->ChannelsToRGB(channelValues, value);
+                }
+              }
+              for (int c = 0; c < 3; ++c)
+              {
+                rgb[c] += light.Color[c] * value[c];
+              }
+            }
+          }
+          for (int c = 0; c < 3; ++c)
+          {
+            out[3 * texel + c] = static_cast<float>(rgb[c]);
+          }
+        }
+      }
+    });
+
+  output->GetPointData()->Initialize();
+  if (this->OutputScalarType == VTK_UNSIGNED_CHAR)
+  {
+    vtkNew<vtkUnsignedCharArray> rgba;
+    rgba->SetName("sRGBA");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+    unsigned char* bytes = rgba->GetPointer(0);
+    for (vtkIdType t = 0; t < static_cast<vtkIdType>(width) * height; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        bytes[4 * t + c] = static_cast<unsigned char>(
+          std::lround(255.0 * LinearToSRGB(this->Exposure * out[3 * t + c])));
+      }
+      bytes[4 * t + 3] = samples.Covered[t] ? 255 : 0;
+    }
+    output->GetPointData()->SetScalars(rgba);
+    output->GetPointData()->AddArray(radiance);
+  }
+  else
+  {
+    output->GetPointData()->SetScalars(radiance);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFSoftwareRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
+  os << indent << "Interpolate: " << this->Interpolate << "\n";
+  os << indent << "OutputScalarType: " << this->OutputScalarType << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "Camera: " << this->Camera.Get() << "\n";
+  os << indent << "Lights: " << this->Lights.Get() << "\n";
+}

@@ -1,0 +1,125 @@
+/**
+ * @class   vtkBTFSoftwareRenderer
+ * @brief   The intermediate texture of paper section 4.1: the BTF evaluated
+ *          for the current camera and lights, texel by texel of a surface.
+ *
+ * Input 0 is a triangle surface with `TCoords`, `Normals` and `Tangents`
+ * (vtkBTFSurfaceFrames makes them); its texture coordinates, in units of
+ * BTF tiles (they span [0, tiling]), are injective over the surface. Input 1
+ * is the BTF: a sample on a regular Omega grid (vtkImageData with
+ * `AngularGrid`) or a vtkBTFModel on such a grid.
+ *
+ * The output is a texture of (X * tilesU) x (Y * tilesV) texels, X x Y the
+ * BTF's texels and tiles the extent of the tcoords (rounded up). Texel
+ * (i, j) covers tcoord ((i + 1/2) / X, (j + 1/2) / Y); the surface point q
+ * there, and its frame {T, B = N x T, N}, are found by rasterizing the
+ * surface's triangles in tcoord space (computed once per surface). Each
+ * frame, its value is sum over the lights of intensity * colour *
+ * f(x mod (X, Y), v_q, l_q) with v_q, l_q the directions to the camera and
+ * the light in q's frame, f interpolated quadrilinearly over the angular
+ * grid (or nearest) and, for a model, summed over NumberOfTerms terms.
+ * Directional and positional lights are both used (a positional light's
+ * direction is taken from q, without attenuation or cone).
+ *
+ * Below the horizon (v_q or l_q with z <= 0), a light contributes nothing:
+ * the texel is black when seen from behind, and a light behind the surface
+ * does not light it. Texels not covered by the surface are black with
+ * alpha 0.
+ *
+ * The output's point data `Radiance` holds linear RGB (float); with
+ * OutputScalarType VTK_UNSIGNED_CHAR the scalars are instead
+ * sRGB(Exposure * radiance) as 8-bit RGBA, ready for vtkTexture.
+ */
+
+#ifndef vtkBTFSoftwareRenderer_h
+#define vtkBTFSoftwareRenderer_h
+
+#include "vtkBTFRenderingModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // For members
+
+#include <memory> // For the surface samples
+
+class vtkCamera;
+class vtkLightCollection;
+
+class VTKBTFRENDERING_EXPORT vtkBTFSoftwareRenderer : public vtkImageAlgorithm
+{
+public:
+  static vtkBTFSoftwareRenderer* New();
+  vtkTypeMacro(vtkBTFSoftwareRenderer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The BTF (input 1): a sample on a grid or a model.
+   */
+  void SetBTFConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetBTFData(vtkDataObject* btf) { this->SetInputDataObject(1, btf); }
+  ///@}
+
+  ///@{
+  /**
+   * The camera and the lights of the scene (a renderer's active camera and
+   * light collection). Changing them re-executes.
+   */
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera();
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights();
+  ///@}
+
+  ///@{
+  /**
+   * Terms of a model to sum (clamped to what the model has). Default 40.
+   */
+  vtkSetClampMacro(NumberOfTerms, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfTerms, int);
+  ///@}
+
+  ///@{
+  /**
+   * Quadrilinear interpolation over the angular grid (default) or nearest.
+   */
+  vtkSetMacro(Interpolate, bool);
+  vtkGetMacro(Interpolate, bool);
+  vtkBooleanMacro(Interpolate, bool);
+  ///@}
+
+  ///@{
+  /**
+   * VTK_FLOAT (default: linear radiance) or VTK_UNSIGNED_CHAR (sRGB of
+   * Exposure * radiance, RGBA).
+   */
+  vtkSetMacro(OutputScalarType, int);
+  vtkGetMacro(OutputScalarType, int);
+  vtkSetMacro(Exposure, double);
+  vtkGetMacro(Exposure, double);
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkBTFSoftwareRenderer();
+  ~vtkBTFSoftwareRenderer() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkSmartPointer<vtkCamera> Camera;
+  vtkSmartPointer<vtkLightCollection> Lights;
+  int NumberOfTerms = 40;
+  bool Interpolate = true;
+  int OutputScalarType = VTK_FLOAT;
+  double Exposure = 1.0;
+
+private:
+  vtkBTFSoftwareRenderer(const vtkBTFSoftwareRenderer&) = delete;
+  void operator=(const vtkBTFSoftwareRenderer&) = delete;
+
+  struct SurfaceSamples;
+  std::unique_ptr<SurfaceSamples> Samples;
+};
+
+#endif
