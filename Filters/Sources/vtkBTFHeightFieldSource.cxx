@@ -65,6 +65,24 @@ struct Patterns
 {
   int Pattern;
   double PX, PY;
+  // Orientation (cos, sin) of bean (p, q) of the 4 x 4 grid.
+  double BeanAxes[16][2];
+
+  void Initialize(int pattern, double px, double py)
+  {
+    this->Pattern = pattern;
+    this->PX = px;
+    this->PY = py;
+    for (int q = 0; q < 4; ++q)
+    {
+      for (int p = 0; p < 4; ++p)
+      {
+        const double angle = Pi / 180.0 * ((p * 47 + q * 113 + 20) % 180);
+        this->BeanAxes[4 * q + p][0] = std::cos(angle);
+        this->BeanAxes[4 * q + p][1] = std::sin(angle);
+      }
+    }
+  }
 
   double Evaluate(double x, double y, double* rgb) const
   {
@@ -147,11 +165,11 @@ struct Patterns
       for (int p = p0 - 1; p <= p0 + 1; ++p)
       {
         const int pm = ((p % 4) + 4) % 4;
-        const double angle = Pi / 180.0 * ((pm * 47 + qm * 113 + 20) % 180);
+        const double ca = this->BeanAxes[4 * qm + pm][0], sa = this->BeanAxes[4 * qm + pm][1];
         const double dx = x - (p + 0.5 + shift) * cx;
         const double dy = y - (q + 0.5) * cy;
-        const double u = dx * std::cos(angle) + dy * std::sin(angle);
-        const double w = -dx * std::sin(angle) + dy * std::cos(angle);
+        const double u = dx * ca + dy * sa;
+        const double w = -dx * sa + dy * ca;
         const double s = 1.0 - (u / a) * (u / a) - (w / b) * (w / b);
         if (s > 0.0)
         {
@@ -238,16 +256,17 @@ struct NodeGrid
 
   void Locate(double x, double y, Cell& c) const
   {
-    x = Wrap(x, this->PX);
-    y = Wrap(y, this->PY);
-    const double u = x / this->DX - 0.5;
-    const double v = y / this->DY - 0.5;
+    // Node coordinates, wrapped into [0, N) by whole periods.
+    double u = x * (this->NX / this->PX) - 0.5;
+    double v = y * (this->NY / this->PY) - 0.5;
+    u -= this->NX * std::floor(u * (1.0 / this->NX));
+    v -= this->NY * std::floor(v * (1.0 / this->NY));
     const double fu = std::floor(u), fv = std::floor(v);
     c.FX = u - fu;
     c.FY = v - fv;
     int i0 = static_cast<int>(fu), j0 = static_cast<int>(fv);
-    i0 = i0 < 0 ? this->NX - 1 : (i0 >= this->NX ? i0 - this->NX : i0);
-    j0 = j0 < 0 ? this->NY - 1 : (j0 >= this->NY ? j0 - this->NY : j0);
+    i0 = i0 < 0 ? i0 + this->NX : (i0 >= this->NX ? i0 - this->NX : i0);
+    j0 = j0 < 0 ? j0 + this->NY : (j0 >= this->NY ? j0 - this->NY : j0);
     const int i1 = i0 + 1 < this->NX ? i0 + 1 : 0;
     const int j1 = j0 + 1 < this->NY ? j0 + 1 : 0;
     c.I00 = j0 * this->NX + i0;
@@ -380,7 +399,8 @@ void TracePrimary(const HeightField& f, double x0, double y0, const double v[3],
     }
     else
     {
-      for (int k = 0; k < 24; ++k)
+      // 16 halvings of a step of half a node spacing: ~1e-5 texel.
+      for (int k = 0; k < 16; ++k)
       {
         const double tm = 0.5 * (tLo + tHi);
         g = top - tm * v[2] - f.Height(x0 - tm * v[0], y0 - tm * v[1]);
@@ -572,9 +592,7 @@ public:
     if (self->Pattern != User)
     {
       f.User = false;
-      f.Analytic.Pattern = self->Pattern;
-      f.Analytic.PX = X;
-      f.Analytic.PY = Y;
+      f.Analytic.Initialize(self->Pattern, X, Y);
       f.Grid.NX = X * self->Oversampling;
       f.Grid.NY = Y * self->Oversampling;
       f.Grid.DX = f.Grid.PX / f.Grid.NX;
@@ -1021,6 +1039,8 @@ int vtkBTFHeightFieldSource::RequestData(
     std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
   const double ks = this->SpecularAlbedo, e = this->SpecularExponent;
   const double specularNorm = ks * (e + 8.0) / (8.0 * Pi);
+  // Below this n.h the lobe is under 1e-9 of its peak: skip the pow.
+  const double lobeCutoff = e > 0.0 ? std::pow(1e-9, 1.0 / e) : 0.0;
   const vtkIdType texels = static_cast<vtkIdType>(X) * Y;
 
   // Progress in units of work: a node per light map, a texel-ray per pair.
@@ -1120,7 +1140,7 @@ int vtkBTFHeightFieldSource::RequestData(
                   }
                   const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
                   const double specular =
-                    (specularNorm > 0.0 && nh > 0.0) ? specularNorm * std::pow(nh, e) : 0.0;
+                    (specularNorm > 0.0 && nh > lobeCutoff) ? specularNorm * std::pow(nh, e) : 0.0;
                   const double w = visible * nl;
                   for (int c = 0; c < 3; ++c)
                   {

@@ -44,7 +44,7 @@
  *
  * **Ray marching.** Primary rays march in steps of half a node spacing
  * (horizontally) from the reference plane down to the lowest height, and the
- * first crossing is refined by 24 bisections. The hit depends on (texel,
+ * first crossing is refined by 16 bisections. The hit depends on (texel,
  * view, ray) only, so it is traced once per view and reused for every light.
  *
  * **Shadows (the approximation).** For each light the visibility of every

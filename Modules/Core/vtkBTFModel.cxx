@@ -1,6 +1,9 @@
 #include "vtkBTFModel.h"
 
+#include "vtkBTFSample.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -54,6 +57,7 @@ void vtkBTFModel::Initialize()
   this->NumberOfImages = 0;
   this->NumberOfTerms = 0;
   this->ColorModel = RGB;
+  this->LightCosineFactor = false;
   std::copy(Identity, Identity + 9, this->ColorTransform);
   std::copy(Identity, Identity + 9, this->InverseColorTransform);
   this->Tiling[0] = this->Tiling[1] = 1.0;
@@ -181,12 +185,21 @@ void vtkBTFModel::GetInverseColorTransform(double t[9]) const
 void vtkBTFModel::ChannelsToRGB(const double channels[3], double rgb[3]) const
 {
   double linear[3] = { channels[0], channels[1], channels[2] };
+  constexpr double epsilon = 1e-5;
   if (this->ColorModel == LogYUV)
   {
-    const double y = std::exp(channels[0]) - 1e-5;
-    linear[0] = y;
-    linear[1] = channels[1] * y;
-    linear[2] = channels[2] * y;
+    const double scale = std::exp(channels[0]);
+    linear[0] = scale - epsilon;
+    linear[1] = channels[1] * scale;
+    linear[2] = channels[2] * scale;
+  }
+  else if (this->ColorModel == LogRGB)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      rgb[i] = std::exp(channels[i]) - epsilon;
+    }
+    return;
   }
   if (this->ColorModel == RGB)
   {
@@ -221,9 +234,20 @@ void vtkBTFModel::Evaluate(int x, int y, vtkIdType k, int terms, double rgb[3])
   if (count == 1)
   {
     rgb[0] = rgb[1] = rgb[2] = channels[0];
-    return;
   }
-  this->ChannelsToRGB(channels, rgb);
+  else
+  {
+    this->ChannelsToRGB(channels, rgb);
+  }
+  if (this->LightCosineFactor)
+  {
+    vtkDataArray* lights = this->GetFieldData()->GetArray(vtkBTFSample::LIGHT_DIRECTIONS());
+    const double cosine = lights ? lights->GetComponent(k, 2) : 1.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      rgb[i] *= cosine;
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -234,6 +258,7 @@ void vtkBTFModel::CopyStructure(vtkBTFModel* src)
   this->NumberOfImages = src->NumberOfImages;
   this->NumberOfTerms = src->NumberOfTerms;
   this->ColorModel = src->ColorModel;
+  this->LightCosineFactor = src->LightCosineFactor;
   std::copy(src->ColorTransform, src->ColorTransform + 9, this->ColorTransform);
   std::copy(
     src->InverseColorTransform, src->InverseColorTransform + 9, this->InverseColorTransform);
@@ -337,6 +362,7 @@ void vtkBTFModel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
   os << indent << "NumberOfChannels: " << this->GetNumberOfChannels() << "\n";
   os << indent << "ColorModel: " << this->ColorModel << "\n";
+  os << indent << "LightCosineFactor: " << this->LightCosineFactor << "\n";
   os << indent << "Quantization: " << this->Quantization << "\n";
   os << indent << "Tiling: " << this->Tiling[0] << ", " << this->Tiling[1] << "\n";
 }

@@ -16,9 +16,13 @@
  * `LightDirections` and, on a regular grid, `AngularGrid` (vtkBTFSample).
  *
  * The channels are RGB, or linear combinations of RGB given by the colour
- * transform (channels = T * rgb), or Bonn's log-YUV model (UBO2014 colour
- * model 11: Y = exp(c0) - 1e-5, U = c1 * Y, V = c2 * Y, then rgb = T^-1 *
- * (Y, U, V)). Evaluate() undoes either.
+ * transform (channels = T * rgb), or one of the two logarithmic models of
+ * Bonn's UBO2014 files: log-YUV (DFMF colour model 11, as btflib's
+ * undecorrelate.m: Y = exp(c0) - 1e-5, U = c1 exp(c0), V = c2 exp(c0), then
+ * rgb = T^-1 * (Y, U, V)) and log-RGB (FMF dynamic range reduction:
+ * rgb = exp(c) - 1e-5). Evaluate() undoes each. When LightCosineFactor is
+ * on, the decoded value is further multiplied by cos theta_l (the z of the
+ * light direction), as for a file that stores values without it.
  */
 
 #ifndef vtkBTFModel_h
@@ -46,7 +50,8 @@ public:
   {
     RGB = 0,
     LinearTransform = 1,
-    LogYUV = 2
+    LogYUV = 2,
+    LogRGB = 3
   };
 
   /**
@@ -78,7 +83,7 @@ public:
   /**
    * How channels relate to linear RGB (see the class description).
    */
-  vtkSetClampMacro(ColorModel, int, RGB, LogYUV);
+  vtkSetClampMacro(ColorModel, int, RGB, LogRGB);
   vtkGetMacro(ColorModel, int);
   ///@}
 
@@ -122,9 +127,18 @@ public:
   vtkGetVector2Macro(Tiling, double);
   ///@}
 
+  ///@{
+  /**
+   * Whether decoded values are multiplied by cos theta_l. Default off.
+   */
+  vtkSetMacro(LightCosineFactor, bool);
+  vtkGetMacro(LightCosineFactor, bool);
+  ///@}
+
   /**
    * The model's linear RGB at texel (x, y) for image k, summing the first
-   * `terms` terms (clamped to N).
+   * `terms` terms (clamped to N); with LightCosineFactor, times the z of
+   * image k's light direction.
    */
   void Evaluate(int x, int y, vtkIdType k, int terms, double rgb[3]);
 
@@ -157,6 +171,7 @@ protected:
   vtkIdType NumberOfImages = 0;
   int NumberOfTerms = 0;
   int ColorModel = RGB;
+  bool LightCosineFactor = false;
   double ColorTransform[9];
   double InverseColorTransform[9];
   double Tiling[2] = { 1.0, 1.0 };

@@ -4,6 +4,7 @@ set(classes
   vtkBTFImageFolderReader
   vtkBTFSampleReader
   vtkBTFSampleWriter
+  vtkBTFUBO2014ModelReader
   vtkBTFUBO2014Reader)
 
 vtk_module_add_module(vtkbtf::IO

@@ -460,6 +460,14 @@ int vtkBTFSoftwareRenderer::RequestData(
                 {
                   model->ChannelsToRGB(channelValues, value);
                 }
+                if (model->GetLightCosineFactor())
+                {
+                  const double cosine = l[2] / vtkMath::Norm(l);
+                  for (double& component : value)
+                  {
+                    component *= cosine;
+                  }
+                }
               }
               for (int c = 0; c < 3; ++c)
               {

@@ -18,7 +18,8 @@
  * f(x mod (X, Y), v_q, l_q) with v_q, l_q the directions to the camera and
  * the light in q's frame, f interpolated quadrilinearly over the angular
  * grid (or nearest) and, for a model, summed over NumberOfTerms terms.
- * Directional and positional lights are both used (a positional light's
+ * For a model with LightCosineFactor, the value is also multiplied by the
+ * cosine of l_q. Directional and positional lights are both used (a positional light's
  * direction is taken from q, without attenuation or cone).
  *
  * Below the horizon (v_q or l_q with z <= 0), a light contributes nothing:

@@ -88,14 +88,23 @@ int TestBTFModel(int, char*[])
   model->ChannelsToRGB(channels, rgb);
   ok &= Near(rgb, colour, 1e-12, "linear transform round trip");
 
-  // Log-YUV: c0 = log(Y + 1e-5), c1 = U / Y, c2 = V / Y.
+  // Log-YUV: c0 = log(Y + 1e-5), c1 = U / (Y + 1e-5), c2 = V / (Y + 1e-5).
   model->SetColorModel(vtkBTFModel::LogYUV);
   const double yuv[3] = { t[0] * colour[0] + t[1] * colour[1] + t[2] * colour[2],
     t[3] * colour[0] + t[4] * colour[1] + t[5] * colour[2],
     t[6] * colour[0] + t[7] * colour[1] + t[8] * colour[2] };
-  const double logYUV[3] = { std::log(yuv[0] + 1e-5), yuv[1] / yuv[0], yuv[2] / yuv[0] };
+  const double logYUV[3] = { std::log(yuv[0] + 1e-5), yuv[1] / (yuv[0] + 1e-5),
+    yuv[2] / (yuv[0] + 1e-5) };
   model->ChannelsToRGB(logYUV, rgb);
   ok &= Near(rgb, colour, 1e-12, "log-YUV round trip");
+
+  // Log-RGB: c = log(rgb + 1e-5).
+  model->SetColorModel(vtkBTFModel::LogRGB);
+  const double logRGB[3] = { std::log(colour[0] + 1e-5), std::log(colour[1] + 1e-5),
+    std::log(colour[2] + 1e-5) };
+  model->ChannelsToRGB(logRGB, rgb);
+  ok &= Near(rgb, colour, 1e-12, "log-RGB round trip");
+  model->SetColorModel(vtkBTFModel::LogYUV);
 
   // Deep copies are independent, shallow copies share.
   model->GetSpectrum(0)->InsertNextValue(5.0);
