@@ -1,5 +1,6 @@
 set(classes
   vtkBTFFactorize
+  vtkBTFModelError
   vtkBTFQuantize
   vtkBTFReparameterize)
 

@@ -130,13 +130,13 @@ struct Patterns
     const double dy = std::fmod(y, cy) - 0.5 * cy;
     const double d = std::hypot(dx, dy);
     const double r = 0.32 * std::min(cx, cy);
-    const double thickness = 0.08 * std::min(this->PX, this->PY);
+    const double thickness = 0.06 * std::min(this->PX, this->PY);
     const double bevel = 1.0;
     if (rgb)
     {
       if (d < r - 0.5 * bevel)
       {
-        SetRGB(rgb, 0.10, 0.08, 0.07);
+        SetRGB(rgb, 0.26, 0.20, 0.16);
       }
       else
       {
@@ -336,10 +336,10 @@ struct HeightField
       for (int i = 0; i < nx; ++i)
       {
         const int im = (i + nx - 1) % nx, ip = (i + 1) % nx;
-        this->GX[j * nx + i] = static_cast<float>(
-          (this->H[j * nx + ip] - this->H[j * nx + im]) / (2.0 * this->Grid.DX));
-        this->GY[j * nx + i] = static_cast<float>(
-          (this->H[jp * nx + i] - this->H[jm * nx + i]) / (2.0 * this->Grid.DY));
+        this->GX[j * nx + i] =
+          static_cast<float>((this->H[j * nx + ip] - this->H[j * nx + im]) / (2.0 * this->Grid.DX));
+        this->GY[j * nx + i] =
+          static_cast<float>((this->H[jp * nx + i] - this->H[jm * nx + i]) / (2.0 * this->Grid.DY));
       }
     }
     const auto range = std::minmax_element(this->H.begin(), this->H.end());
@@ -551,8 +551,8 @@ vtkDataArray* ImageValues(vtkImageData* image, const char* what, std::string& er
 }
 
 // The unique directions of a list and, per entry, the index of its direction.
-void Unique(vtkDataArray* array, std::vector<std::array<double, 3>>& unique,
-  std::vector<int>& index)
+void Unique(
+  vtkDataArray* array, std::vector<std::array<double, 3>>& unique, std::vector<int>& index)
 {
   std::map<std::array<double, 3>, int> seen;
   index.resize(array->GetNumberOfTuples());
@@ -598,16 +598,18 @@ public:
       f.Grid.DX = f.Grid.PX / f.Grid.NX;
       f.Grid.DY = f.Grid.PY / f.Grid.NY;
       f.H.resize(static_cast<size_t>(f.Grid.NX) * f.Grid.NY);
-      vtkSMPTools::For(0, f.Grid.NY, [&](int j0, int j1) {
-        for (int j = j0; j < j1; ++j)
+      vtkSMPTools::For(0, f.Grid.NY,
+        [&](int j0, int j1)
         {
-          for (int i = 0; i < f.Grid.NX; ++i)
+          for (int j = j0; j < j1; ++j)
           {
-            f.H[static_cast<size_t>(j) * f.Grid.NX + i] = static_cast<float>(self->HeightScale *
-              f.Analytic.Evaluate((i + 0.5) * f.Grid.DX, (j + 0.5) * f.Grid.DY, nullptr));
+            for (int i = 0; i < f.Grid.NX; ++i)
+            {
+              f.H[static_cast<size_t>(j) * f.Grid.NX + i] = static_cast<float>(self->HeightScale *
+                f.Analytic.Evaluate((i + 0.5) * f.Grid.DX, (j + 0.5) * f.Grid.DY, nullptr));
+            }
           }
-        }
-      });
+        });
       f.Finish();
       return true;
     }
@@ -793,9 +795,9 @@ vtkImageData* vtkBTFHeightFieldSource::GetAlbedoImage()
 vtkMTimeType vtkBTFHeightFieldSource::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  for (vtkObject* o : { static_cast<vtkObject*>(this->ViewDirections),
-         static_cast<vtkObject*>(this->LightDirections),
-         static_cast<vtkObject*>(this->HeightImage), static_cast<vtkObject*>(this->AlbedoImage) })
+  for (vtkObject* o :
+    { static_cast<vtkObject*>(this->ViewDirections), static_cast<vtkObject*>(this->LightDirections),
+      static_cast<vtkObject*>(this->HeightImage), static_cast<vtkObject*>(this->AlbedoImage) })
   {
     if (o)
     {
@@ -1044,7 +1046,8 @@ int vtkBTFHeightFieldSource::RequestData(
   const vtkIdType texels = static_cast<vtkIdType>(X) * Y;
 
   // Progress in units of work: a node per light map, a texel-ray per pair.
-  const double total = static_cast<double>(lights.size()) * nodes + static_cast<double>(m) * texels * R;
+  const double total =
+    static_cast<double>(lights.size()) * nodes + static_cast<double>(m) * texels * R;
   double done = 0.0;
   this->UpdateProgress(0.0);
 
@@ -1066,7 +1069,8 @@ int vtkBTFHeightFieldSource::RequestData(
     {
       float* vis = maps.data() + (li - l0) * nodes;
       const double* l = lights[li].data();
-      vtkSMPTools::For(0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
+      vtkSMPTools::For(
+        0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
       done += nodes;
       this->UpdateProgress(done / total);
       if (this->GetAbortExecute())
@@ -1094,67 +1098,70 @@ int vtkBTFHeightFieldSource::RequestData(
       const double* v = views[vi].data();
       if (v[2] > 0.0)
       {
-        vtkSMPTools::For(0, Y, [&](int j0, int j1) {
-          std::vector<Hit> hits(static_cast<size_t>(X) * R);
-          for (int j = j0; j < j1; ++j)
+        vtkSMPTools::For(0, Y,
+          [&](int j0, int j1)
           {
-            for (int i = 0; i < X; ++i)
+            std::vector<Hit> hits(static_cast<size_t>(X) * R);
+            for (int j = j0; j < j1; ++j)
             {
-              const vtkIdType t = static_cast<vtkIdType>(j) * X + i;
-              for (int r = 0; r < R; ++r)
-              {
-                const double* p = &jitter[2 * (t * R + r)];
-                TracePrimary(field, i + p[0], j + p[1], v, hits[static_cast<size_t>(i) * R + r]);
-              }
-            }
-            for (const auto& pair : todo)
-            {
-              const double* l = lights[pair.second].data();
-              if (!(l[2] > 0.0))
-              {
-                continue;
-              }
-              const float* vis = maps.data() + (pair.second - l0) * nodes;
-              double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
-              const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-              for (double& c : h)
-              {
-                c /= hn;
-              }
-              float* out = btf + 3 * (pair.first * texels + static_cast<vtkIdType>(j) * X);
               for (int i = 0; i < X; ++i)
               {
-                double sum[3] = { 0.0, 0.0, 0.0 };
+                const vtkIdType t = static_cast<vtkIdType>(j) * X + i;
                 for (int r = 0; r < R; ++r)
                 {
-                  const Hit& hit = hits[static_cast<size_t>(i) * R + r];
-                  const double nl = hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2];
-                  if (nl <= 0.0)
+                  const double* p = &jitter[2 * (t * R + r)];
+                  TracePrimary(field, i + p[0], j + p[1], v, hits[static_cast<size_t>(i) * R + r]);
+                }
+              }
+              for (const auto& pair : todo)
+              {
+                const double* l = lights[pair.second].data();
+                if (!(l[2] > 0.0))
+                {
+                  continue;
+                }
+                const float* vis = maps.data() + (pair.second - l0) * nodes;
+                double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
+                const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+                for (double& c : h)
+                {
+                  c /= hn;
+                }
+                float* out = btf + 3 * (pair.first * texels + static_cast<vtkIdType>(j) * X);
+                for (int i = 0; i < X; ++i)
+                {
+                  double sum[3] = { 0.0, 0.0, 0.0 };
+                  for (int r = 0; r < R; ++r)
                   {
-                    continue;
+                    const Hit& hit = hits[static_cast<size_t>(i) * R + r];
+                    const double nl = hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2];
+                    if (nl <= 0.0)
+                    {
+                      continue;
+                    }
+                    const double visible = NodeGrid::Interpolate(vis, hit.Where);
+                    if (visible <= 0.0)
+                    {
+                      continue;
+                    }
+                    const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
+                    const double specular = (specularNorm > 0.0 && nh > lobeCutoff)
+                      ? specularNorm * std::pow(nh, e)
+                      : 0.0;
+                    const double w = visible * nl;
+                    for (int c = 0; c < 3; ++c)
+                    {
+                      sum[c] += w * (hit.A[c] + specular);
+                    }
                   }
-                  const double visible = NodeGrid::Interpolate(vis, hit.Where);
-                  if (visible <= 0.0)
-                  {
-                    continue;
-                  }
-                  const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
-                  const double specular =
-                    (specularNorm > 0.0 && nh > lobeCutoff) ? specularNorm * std::pow(nh, e) : 0.0;
-                  const double w = visible * nl;
                   for (int c = 0; c < 3; ++c)
                   {
-                    sum[c] += w * (hit.A[c] + specular);
+                    out[3 * i + c] = static_cast<float>(sum[c] / R);
                   }
-                }
-                for (int c = 0; c < 3; ++c)
-                {
-                  out[3 * i + c] = static_cast<float>(sum[c] / R);
                 }
               }
             }
-          }
-        });
+          });
       }
       done += static_cast<double>(todo.size()) * texels * R;
       this->UpdateProgress(done / total);

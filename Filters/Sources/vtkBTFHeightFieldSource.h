@@ -11,7 +11,7 @@
  * its own RGB albedo so that sheets of the sample are readable:
  * - Tube: four parallel half-cylinders along y (radius 0.1 X) on a blue-grey
  *   floor.
- * - Hole: a plate of thickness 0.08 min(X, Y) with a 4 x 4 grid of round
+ * - Hole: a plate of thickness 0.06 min(X, Y) with a 4 x 4 grid of round
  *   holes (radius 0.32 of the cell, a bevel one texel wide) over a dark floor.
  * - Bean: 4 x 4 staggered half-ellipsoids (semi-axes 0.42, 0.26 and 0.22 of
  *   the cell) at fixed orientations, in four colours, on a dark floor.

@@ -121,7 +121,8 @@ int vtkBTFSurfaceFrames::RequestData(
     triangulate->PassLinesOff();
     triangulate->Update();
     surface = triangulate->GetOutput();
-    if (surface->GetNumberOfPolys() < 1 || surface->GetNumberOfPoints() != input->GetNumberOfPoints())
+    if (surface->GetNumberOfPolys() < 1 ||
+      surface->GetNumberOfPoints() != input->GetNumberOfPoints())
     {
       vtkErrorMacro("the input could not be triangulated");
       return 0;
@@ -139,7 +140,8 @@ int vtkBTFSurfaceFrames::RequestData(
   normals->SetNumberOfTuples(np);
   std::vector<bool> badNormal(np, true);
   vtkDataArray* inNormals = surface->GetPointData()->GetNormals();
-  if (inNormals && (inNormals->GetNumberOfComponents() != 3 || inNormals->GetNumberOfTuples() != np))
+  if (inNormals &&
+    (inNormals->GetNumberOfComponents() != 3 || inNormals->GetNumberOfTuples() != np))
   {
     inNormals = nullptr;
   }
@@ -253,7 +255,8 @@ int vtkBTFSurfaceFrames::RequestData(
       const double du2 = uv[0][0] - uv[1][0], dv2 = uv[0][1] - uv[1][1];
       const double det = du1 * dv2 - du2 * dv1;
       const bool zeroArea = !(std::sqrt(Dot(c, c)) > 1e-12 * (Dot(a, a) + Dot(b, b)));
-      const bool zeroUV = !(std::abs(det) > 1e-12 * (du1 * du1 + dv1 * dv1 + du2 * du2 + dv2 * dv2));
+      const bool zeroUV =
+        !(std::abs(det) > 1e-12 * (du1 * du1 + dv1 * dv1 + du2 * du2 + dv2 * dv2));
       if (zeroArea || zeroUV || !IsFinite(c) || !std::isfinite(det))
       {
         ++this->NumberOfDegenerateTriangles;

@@ -68,3 +68,40 @@ def test_quantize_modes_order_their_errors():
             assert np.allclose(levels, np.round(levels), atol=1e-3)
             assert np.abs(levels).max() <= 127.0 + 1e-3
     assert errors[0] == 0.0 < errors[1] < errors[2]
+
+
+@pytest.mark.parametrize("mode", ["PerChannel", "Decorrelated"])
+def test_model_error_matches_numpy(mode):
+    rng = np.random.default_rng(2)
+    values = (rng.random((16, 4, 8, 3)) * np.array([1.0, 0.6, 0.3])).astype(np.float32)
+    sample = make_sample(values, (2, 2, 2, 2))
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    getattr(factorize, "SetColorModeTo" + mode)()
+    factorize.SetNumberOfTerms(6)
+    factorize.Update()
+    model = factorize.GetOutput()
+    error = vtkbtf.vtkBTFModelError()
+    for terms in (1, 3, 6):
+        assert error.Compute(sample, model, terms)
+        rgb = [0.0] * 3
+        reconstruction = np.zeros_like(values, dtype=np.float64)
+        for k in range(16):
+            for y in range(4):
+                for x in range(8):
+                    model.Evaluate(x, y, k, terms, rgb)
+                    reconstruction[k, y, x] = rgb
+        difference = reconstruction - values
+        rmse = np.sqrt(np.mean(difference ** 2))
+        assert error.GetRMSE() == pytest.approx(rmse, rel=1e-5)
+        assert error.GetRelativeError() == pytest.approx(
+            np.linalg.norm(difference) / np.linalg.norm(values), rel=1e-5)
+    # With an exact SVD, the squared error is the tail of the spectra.
+    factorize.SetMethodToExact()
+    factorize.SetNumberOfTerms(3)
+    factorize.Update()
+    model = factorize.GetOutput()
+    assert error.Compute(sample, model, 3)
+    tail = sum(float(np.sum(numpy_support.vtk_to_numpy(model.GetSpectrum(c))[3:] ** 2))
+               for c in range(3))
+    assert error.GetRMSE() ** 2 * values.size == pytest.approx(tail, rel=1e-4)

@@ -7,6 +7,7 @@ vtk_add_test_cxx(vtkBTFSourcesCxxTests tests
   TestBTFHeightFieldSourceDirections.cxx
   TestBTFHeightFieldSourceBadInput.cxx
   TestBTFHeightFieldSourcePatterns.cxx
+  TestBTFHeightFieldSourceProgress.cxx
   TestBTFParametricQuadricPatch.cxx
   TestBTFSurfaceFrames.cxx)
 vtk_test_cxx_executable(vtkBTFSourcesCxxTests tests)

@@ -39,8 +39,7 @@ bool ExpectFailure(const char* what, const char* fragment,
   }
   if (catcher->Message.find(fragment) == std::string::npos)
   {
-    std::cerr << what << ": the messages '" << catcher->Message << "' lack '" << fragment
-              << "'\n";
+    std::cerr << what << ": the messages '" << catcher->Message << "' lack '" << fragment << "'\n";
     ok = false;
   }
   return ok;
@@ -62,8 +61,8 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   bool ok = true;
-  ok &= ExpectFailure("texture size 0", "texture size",
-    [](vtkBTFHeightFieldSource* s) { s->SetTextureSize(0, 8); });
+  ok &= ExpectFailure(
+    "texture size 0", "texture size", [](vtkBTFHeightFieldSource* s) { s->SetTextureSize(0, 8); });
   ok &= ExpectFailure("negative texture size", "texture size",
     [](vtkBTFHeightFieldSource* s) { s->SetTextureSize(8, -3); });
   ok &= ExpectFailure(
@@ -74,64 +73,84 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
     [](vtkBTFHeightFieldSource* s) { s->SetAngularResolution(2, 0, 2, 2); });
   ok &= ExpectFailure("views without lights", "both",
     [](vtkBTFHeightFieldSource* s) { s->SetViewDirections(Pole(3)); });
-  ok &= ExpectFailure("lists of different lengths", "LightDirections has 2", [](vtkBTFHeightFieldSource* s) {
-    s->SetViewDirections(Pole(3));
-    s->SetLightDirections(Pole(2));
-  });
-  ok &= ExpectFailure("a non-unit light", "not a unit vector", [](vtkBTFHeightFieldSource* s) {
-    s->SetViewDirections(Pole(2));
-    auto lights = Pole(2);
-    lights->SetTuple3(1, 0.0, 0.0, 2.0);
-    s->SetLightDirections(lights);
-  });
-  ok &= ExpectFailure("a view below the horizon", "below the horizon", [](vtkBTFHeightFieldSource* s) {
-    auto views = Pole(2);
-    views->SetTuple3(0, 0.6, 0.0, -0.8);
-    s->SetViewDirections(views);
-    s->SetLightDirections(Pole(2));
-  });
-  ok &= ExpectFailure("a NaN view", "not a unit vector", [&](vtkBTFHeightFieldSource* s) {
-    auto views = Pole(2);
-    views->SetTuple3(1, nan, 0.0, 1.0);
-    s->SetViewDirections(views);
-    s->SetLightDirections(Pole(2));
-  });
-  ok &= ExpectFailure("two-component directions", "components", [](vtkBTFHeightFieldSource* s) {
-    vtkNew<vtkDoubleArray> flat;
-    flat->SetNumberOfComponents(2);
-    flat->InsertNextTuple2(0.0, 1.0);
-    s->SetViewDirections(flat);
-    s->SetLightDirections(flat);
-  });
+  ok &= ExpectFailure("lists of different lengths", "LightDirections has 2",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetViewDirections(Pole(3));
+      s->SetLightDirections(Pole(2));
+    });
+  ok &= ExpectFailure("a non-unit light", "not a unit vector",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetViewDirections(Pole(2));
+      auto lights = Pole(2);
+      lights->SetTuple3(1, 0.0, 0.0, 2.0);
+      s->SetLightDirections(lights);
+    });
+  ok &= ExpectFailure("a view below the horizon", "below the horizon",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      auto views = Pole(2);
+      views->SetTuple3(0, 0.6, 0.0, -0.8);
+      s->SetViewDirections(views);
+      s->SetLightDirections(Pole(2));
+    });
+  ok &= ExpectFailure("a NaN view", "not a unit vector",
+    [&](vtkBTFHeightFieldSource* s)
+    {
+      auto views = Pole(2);
+      views->SetTuple3(1, nan, 0.0, 1.0);
+      s->SetViewDirections(views);
+      s->SetLightDirections(Pole(2));
+    });
+  ok &= ExpectFailure("two-component directions", "components",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      vtkNew<vtkDoubleArray> flat;
+      flat->SetNumberOfComponents(2);
+      flat->InsertNextTuple2(0.0, 1.0);
+      s->SetViewDirections(flat);
+      s->SetLightDirections(flat);
+    });
   ok &= ExpectFailure("User without a height image", "height image",
     [](vtkBTFHeightFieldSource* s) { s->SetPatternToUser(); });
-  ok &= ExpectFailure("a height image with NaN", "non-finite", [&](vtkBTFHeightFieldSource* s) {
-    s->SetPatternToUser();
-    s->SetHeightImage(
-      btftest::MakeImage(4, 4, 1, [&](int x, int y, int) { return x == 2 && y == 1 ? nan : 1.0; }));
-  });
-  ok &= ExpectFailure("a height image with infinity", "non-finite", [](vtkBTFHeightFieldSource* s) {
-    s->SetPatternToUser();
-    s->SetHeightImage(btftest::MakeImage(4, 4, 1, [](int x, int, int) {
-      return x == 3 ? std::numeric_limits<double>::infinity() : 1.0;
-    }));
-  });
-  ok &= ExpectFailure("a 3D height image", "2D image", [](vtkBTFHeightFieldSource* s) {
-    s->SetPatternToUser();
-    auto image = btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; });
-    image->SetDimensions(2, 2, 4);
-    s->SetHeightImage(image);
-  });
-  ok &= ExpectFailure("an albedo image with NaN", "non-finite", [&](vtkBTFHeightFieldSource* s) {
-    s->SetPatternToUser();
-    s->SetHeightImage(btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; }));
-    s->SetAlbedoImage(btftest::MakeImage(2, 2, 3, [&](int x, int, int c) { return x == 1 && c == 2 ? nan : 0.5; }));
-  });
-  ok &= ExpectFailure("a two-channel albedo image", "components", [](vtkBTFHeightFieldSource* s) {
-    s->SetPatternToUser();
-    s->SetHeightImage(btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; }));
-    s->SetAlbedoImage(btftest::MakeImage(2, 2, 2, [](int, int, int) { return 0.5; }));
-  });
+  ok &= ExpectFailure("a height image with NaN", "non-finite",
+    [&](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightImage(btftest::MakeImage(
+        4, 4, 1, [&](int x, int y, int) { return x == 2 && y == 1 ? nan : 1.0; }));
+    });
+  ok &= ExpectFailure("a height image with infinity", "non-finite",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightImage(btftest::MakeImage(4, 4, 1,
+        [](int x, int, int) { return x == 3 ? std::numeric_limits<double>::infinity() : 1.0; }));
+    });
+  ok &= ExpectFailure("a 3D height image", "2D image",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      auto image = btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; });
+      image->SetDimensions(2, 2, 4);
+      s->SetHeightImage(image);
+    });
+  ok &= ExpectFailure("an albedo image with NaN", "non-finite",
+    [&](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightImage(btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; }));
+      s->SetAlbedoImage(btftest::MakeImage(
+        2, 2, 3, [&](int x, int, int c) { return x == 1 && c == 2 ? nan : 0.5; }));
+    });
+  ok &= ExpectFailure("a two-channel albedo image", "components",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightImage(btftest::MakeImage(4, 4, 1, [](int, int, int) { return 1.0; }));
+      s->SetAlbedoImage(btftest::MakeImage(2, 2, 2, [](int, int, int) { return 0.5; }));
+    });
 
   // Fixed, it runs.
   auto source = Small();

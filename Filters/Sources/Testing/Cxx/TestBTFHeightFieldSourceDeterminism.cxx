@@ -24,8 +24,7 @@ std::vector<float> Generate(int pattern, unsigned int seed, bool jitter, int thr
   bool ok = false;
   if (threads > 0)
   {
-    vtkSMPTools::LocalScope(
-      vtkSMPTools::Config{ threads }, [&]() { ok = btftest::Run(source); });
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads }, [&]() { ok = btftest::Run(source); });
   }
   else
   {

@@ -100,8 +100,8 @@ int TestBTFHeightFieldSourceDirections(int, char*[])
           const double b = btftest::Value(gridSample, picked[n], i, j, c);
           if (a != b)
           {
-            std::cerr << "list image " << n << " differs from grid image " << picked[n]
-                      << " at (" << i << ", " << j << "): " << a << " vs " << b << "\n";
+            std::cerr << "list image " << n << " differs from grid image " << picked[n] << " at ("
+                      << i << ", " << j << "): " << a << " vs " << b << "\n";
             return EXIT_FAILURE;
           }
         }

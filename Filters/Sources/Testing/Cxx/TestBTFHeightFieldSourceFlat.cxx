@@ -19,8 +19,7 @@ bool CheckFlat(double ks, double e, const double albedo[3])
   vtkNew<vtkBTFHeightFieldSource> source;
   source->SetPatternToUser();
   source->SetHeightImage(btftest::MakeImage(16, 16, 1, [](int, int, int) { return 2.5; }));
-  source->SetAlbedoImage(
-    btftest::MakeImage(8, 8, 3, [&](int, int, int c) { return albedo[c]; }));
+  source->SetAlbedoImage(btftest::MakeImage(8, 8, 3, [&](int, int, int c) { return albedo[c]; }));
   source->SetTextureSize(16, 16);
   source->SetAngularResolution(4, 4, 4, 4);
   source->SetRaysPerTexel(3);
@@ -62,8 +61,8 @@ bool CheckFlat(double ks, double e, const double albedo[3])
           worst = std::max(worst, error);
           if (error > 1e-6)
           {
-            std::cerr << "image " << k << " texel (" << i << ", " << j << ") channel " << c
-                      << ": " << value << ", expected " << expected << "\n";
+            std::cerr << "image " << k << " texel (" << i << ", " << j << ") channel " << c << ": "
+                      << value << ", expected " << expected << "\n";
             return false;
           }
         }

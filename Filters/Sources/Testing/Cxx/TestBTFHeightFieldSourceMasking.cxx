@@ -35,11 +35,13 @@ int TestBTFHeightFieldSourceMasking(int, char*[])
   // 16 albedo pixels per texel, so that the colour edges sit at the walls'
   // feet: red for pixel centres in [-0.25, 16.25).
   const int n = 16 * X;
-  source->SetAlbedoImage(btftest::MakeImage(n, 1, 3, [&](int x, int, int c) {
-    const double centre = (x + 0.5) * X / n;
-    const bool red = centre < 16.25 || centre >= 31.75;
-    return c == 0 ? (red ? 0.8 : 0.0) : (c == 1 ? (red ? 0.0 : 0.8) : 0.0);
-  }));
+  source->SetAlbedoImage(btftest::MakeImage(n, 1, 3,
+    [&](int x, int, int c)
+    {
+      const double centre = (x + 0.5) * X / n;
+      const bool red = centre < 16.25 || centre >= 31.75;
+      return c == 0 ? (red ? 0.8 : 0.0) : (c == 1 ? (red ? 0.0 : 0.8) : 0.0);
+    }));
   source->SetTextureSize(X, Y);
   source->SetRaysPerTexel(1);
   source->JitterOff();

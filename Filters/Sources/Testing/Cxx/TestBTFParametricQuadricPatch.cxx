@@ -47,8 +47,8 @@ int TestBTFParametricQuadricPatch(int, char*[])
         {
           if (std::abs((pb[k] - pa[k]) / (2 * h) - d[3 * axis + k]) > 1e-7)
           {
-            std::cerr << "derivative " << axis << " component " << k << " wrong at (" << u
-                      << ", " << v << ")\n";
+            std::cerr << "derivative " << axis << " component " << k << " wrong at (" << u << ", "
+                      << v << ")\n";
             ok = false;
           }
         }

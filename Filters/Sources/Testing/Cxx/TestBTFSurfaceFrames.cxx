@@ -49,9 +49,8 @@ bool CheckFrames(vtkPolyData* mesh, const char* what)
     if (!finite || std::abs(Dot(n, n) - 1.0) > 1e-5 || std::abs(Dot(t, t) - 1.0) > 1e-5 ||
       std::abs(Dot(n, t)) > 1e-5 || std::abs(std::abs(Dot(b, c)) - 1.0) > 1e-5)
     {
-      std::cerr << what << ": point " << i << " has no unit orthonormal frame: n (" << n[0]
-                << ", " << n[1] << ", " << n[2] << ") t (" << t[0] << ", " << t[1] << ", "
-                << t[2] << ")\n";
+      std::cerr << what << ": point " << i << " has no unit orthonormal frame: n (" << n[0] << ", "
+                << n[1] << ", " << n[2] << ") t (" << t[0] << ", " << t[1] << ", " << t[2] << ")\n";
       return false;
     }
   }
@@ -144,10 +143,9 @@ bool Closed(vtkParametricFunction* function, const char* what)
     std::cerr << what << ": failed\n";
     return false;
   }
-  std::cout << what << ": " << frames->GetNumberOfDegenerateTriangles()
-            << " degenerate triangles, " << frames->GetNumberOfRepairedTangents()
-            << " repaired and " << frames->GetNumberOfFallbackTangents()
-            << " fallback tangents\n";
+  std::cout << what << ": " << frames->GetNumberOfDegenerateTriangles() << " degenerate triangles, "
+            << frames->GetNumberOfRepairedTangents() << " repaired and "
+            << frames->GetNumberOfFallbackTangents() << " fallback tangents\n";
   return CheckFrames(frames->GetOutput(), what);
 }
 
@@ -195,8 +193,8 @@ bool Broken()
   bool ok = CheckFrames(out, "broken mesh");
   std::cout << "broken mesh: " << frames->GetNumberOfDegenerateTriangles()
             << " degenerate triangles, " << frames->GetNumberOfRepairedTangents()
-            << " repaired and " << frames->GetNumberOfFallbackTangents()
-            << " fallback tangents, " << out->GetNumberOfPolys() << " triangles\n";
+            << " repaired and " << frames->GetNumberOfFallbackTangents() << " fallback tangents, "
+            << out->GetNumberOfPolys() << " triangles\n";
   if (frames->GetNumberOfDegenerateTriangles() != 2 || frames->GetNumberOfFallbackTangents() < 1 ||
     out->GetNumberOfPolys() != 5)
   {
@@ -227,7 +225,8 @@ bool BadInput()
   frames->SetInputConnection(source->GetOutputPort());
   vtkNew<btftest::ErrorCatcher> catcher;
   // Texture coordinates are off by default.
-  if (btftest::Run(frames, catcher) || catcher->Message.find("texture coordinates") == std::string::npos)
+  if (btftest::Run(frames, catcher) ||
+    catcher->Message.find("texture coordinates") == std::string::npos)
   {
     std::cerr << "a mesh without texture coordinates was accepted\n";
     ok = false;
