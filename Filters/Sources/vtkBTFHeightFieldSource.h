@@ -25,8 +25,10 @@
  *   pixel (p, q) of a W x H image is the node at ((p + 1/2) X / W,
  *   (q + 1/2) Y / H) in texel units.
  * Built-ins are sampled on a periodic node grid of Oversampling nodes per
- * texel; their albedo is evaluated analytically at the hit point. All
- * heights are multiplied by HeightScale.
+ * texel; their albedo is evaluated analytically at the hit point (the
+ * albedo image is for User only). All heights are multiplied by
+ * HeightScale. The specular lobe (SpecularAlbedo 0.1, SpecularExponent 32
+ * by default) is the same for every pattern.
  *
  * **Geometry.** Texel (i, j) covers [i, i+1] x [j, j+1] in texel units, with
  * height in texel units along +z. The surface is the bilinear interpolant of
@@ -77,8 +79,12 @@
  * lengths, non-unit or below the horizon, a User pattern without a height
  * image, non-finite heights or albedos) make RequestData fail with an error.
  *
- * The work runs on vtkSMPTools over the rows of texels of each view, with
- * progress reported and AbortExecute checked between views.
+ * The work runs on vtkSMPTools over the node rows of each light's
+ * visibility map, then over the texel rows of each view; progress is
+ * reported, and AbortExecute checked, from the calling thread between
+ * lights and between views. An aborted run leaves an empty output. The
+ * default sample (128^2 texels x 4,096 images x 4 rays, 268 M evaluations)
+ * takes about 4 to 7 s on two cores (Testing/Benchmarks).
  */
 
 #ifndef vtkBTFHeightFieldSource_h

@@ -199,6 +199,8 @@ int vtkBTFSoftwareRenderer::RequestData(
     vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
     vtkDataArray* normals = surface->GetPointData()->GetNormals();
     vtkDataArray* tangents = surface->GetPointData()->GetTangents();
+    // Optional: its handedness decides whether B is N x T or T x N.
+    vtkDataArray* bitangents = surface->GetPointData()->GetArray("Bitangents");
     if (!tcoords || !normals || !tangents)
     {
       vtkErrorMacro(<< "the surface needs point TCoords, Normals and Tangents "
@@ -228,7 +230,7 @@ int vtkBTFSoftwareRenderer::RequestData(
     samples.Frames.assign(12 * samples.Covered.size(), 0.0);
     auto rasterize = [&](const vtkIdType ids[3])
     {
-      double uv[3][2], p[3][3], nn[3][3], tt[3][3];
+      double uv[3][2], p[3][3], nn[3][3], tt[3][3], bb[3][3] = {};
       for (int v = 0; v < 3; ++v)
       {
         double tc[3];
@@ -238,6 +240,10 @@ int vtkBTFSoftwareRenderer::RequestData(
         surface->GetPoint(ids[v], p[v]);
         normals->GetTuple(ids[v], nn[v]);
         tangents->GetTuple(ids[v], tt[v]);
+        if (bitangents)
+        {
+          bitangents->GetTuple(ids[v], bb[v]);
+        }
       }
       const double det = (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) -
         (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1]);
@@ -291,6 +297,15 @@ int vtkBTFSoftwareRenderer::RequestData(
           }
           double bitangent[3];
           vtkMath::Cross(normal, tangent, bitangent);
+          const double handedness[3] = { Interpolate3(bb[0], bb[1], bb[2], w, 0),
+            Interpolate3(bb[0], bb[1], bb[2], w, 1), Interpolate3(bb[0], bb[1], bb[2], w, 2) };
+          if (bitangents && vtkMath::Dot(handedness, bitangent) < 0.0)
+          {
+            for (double& component : bitangent)
+            {
+              component = -component;
+            }
+          }
           std::copy(tangent, tangent + 3, frame + 3);
           std::copy(bitangent, bitangent + 3, frame + 6);
           std::copy(normal, normal + 3, frame + 9);

@@ -12,8 +12,12 @@
  * The output is a texture of (X * tilesU) x (Y * tilesV) texels, X x Y the
  * BTF's texels and tiles the extent of the tcoords (rounded up). Texel
  * (i, j) covers tcoord ((i + 1/2) / X, (j + 1/2) / Y); the surface point q
- * there, and its frame {T, B = N x T, N}, are found by rasterizing the
- * surface's triangles in tcoord space (computed once per surface). Each
+ * there, and its frame {T, B, N}, are found by rasterizing the
+ * surface's triangles in tcoord space (computed once per surface); T is
+ * the tangent orthonormalized against N, and B = N x T, or T x N where the
+ * surface's optional `Bitangents` array (vtkBTFSurfaceFrames) points the
+ * other way (texture coordinates that run against the surface's
+ * orientation). Each
  * frame, its value is sum over the lights of intensity * colour *
  * f(x mod (X, Y), v_q, l_q) with v_q, l_q the directions to the camera and
  * the light in q's frame, f interpolated quadrilinearly over the angular

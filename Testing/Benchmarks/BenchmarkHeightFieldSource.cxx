@@ -149,8 +149,7 @@ int main(int argc, char* argv[])
   }
   const std::string loadBefore = LoadAverage();
   DefaultThreads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  std::cout << "SMP backend " << vtkSMPTools::GetBackend() << ", "
-            << DefaultThreads << " threads, "
+  std::cout << "SMP backend " << vtkSMPTools::GetBackend() << ", " << DefaultThreads << " threads, "
             << std::thread::hardware_concurrency() << " hardware threads, load average "
             << loadBefore << std::endl;
 
