@@ -1,6 +1,7 @@
 #include "vtkBTFSampleReader.h"
 
 #include "vtkBTFSample.h"
+#include "vtkBTFOpenEXRHelpers.h"
 #include "vtkBTFSampleFileFormat.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -20,13 +21,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <system_error>
-#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkBTFSampleReader);
@@ -34,6 +31,9 @@ vtkStandardNewMacro(vtkBTFSampleReader);
 namespace
 {
 namespace Format = vtkBTFSampleFileFormat;
+namespace Exr = vtkBTFOpenEXRHelpers;
+using Exr::Int32At;
+using Exr::RawAttribute;
 
 // What the reader needs from a header, every size checked against the file.
 struct SampleHeader
@@ -45,168 +45,28 @@ struct SampleHeader
   std::vector<double> Views, Lights;
 };
 
-struct RawAttribute
-{
-  std::string Type;
-  std::string Bytes;
-};
-
-int32_t Int32At(const std::string& bytes, size_t offset)
-{
-  uint32_t bits = 0;
-  for (int b = 0; b < 4; ++b)
-  {
-    bits |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[offset + b])) << (8 * b);
-  }
-  return static_cast<int32_t>(bits);
-}
-
-// Walk the OpenEXR header (magic, version, attribute list) and keep the
-// attributes this reader uses. Returns an empty string or the problem.
-std::string ScanHeader(const std::string& name, std::map<std::string, RawAttribute>& attributes,
-  uint64_t& headerEnd, uint64_t& fileSize)
-{
-  std::error_code ec;
-  if (std::filesystem::is_directory(name, ec))
-  {
-    return "it is a directory, not a file";
-  }
-  std::ifstream file(name, std::ios::binary);
-  if (!file)
-  {
-    return "the file does not exist or cannot be opened";
-  }
-  file.seekg(0, std::ios::end);
-  const std::streamoff end = file.tellg();
-  file.seekg(0, std::ios::beg);
-  if (end < 0 || !file)
-  {
-    return "the file cannot be read";
-  }
-  fileSize = static_cast<uint64_t>(end);
-  const std::string truncated = "the file is truncated inside its OpenEXR header";
-
-  char start[8];
-  if (!file.read(start, 8))
-  {
-    return fileSize < 4 ? "the file is too short to be an OpenEXR file" : truncated;
-  }
-  const std::string bytes(start, 8);
-  if (Int32At(bytes, 0) != 20000630)
-  {
-    return "not an OpenEXR file (wrong magic number)";
-  }
-  const int32_t version = Int32At(bytes, 4);
-  if ((version & 0xff) != 2)
-  {
-    std::ostringstream msg;
-    msg << "OpenEXR file format version " << (version & 0xff) << " is not supported";
-    return msg.str();
-  }
-  if (version & (0x200 | 0x800 | 0x1000))
-  {
-    return "a tiled, deep or multi-part OpenEXR file is not a vtkbtf sample file";
-  }
-  if (version & ~0x4ff)
-  {
-    return "the OpenEXR version field has unknown flags";
-  }
-  const size_t maxName = (version & 0x400) ? 255 : 31;
-
-  auto readString = [&](std::string& out) -> bool
-  {
-    out.clear();
-    char c;
-    while (file.get(c))
-    {
-      if (c == '\0')
-      {
-        return true;
-      }
-      if (out.size() == maxName)
-      {
-        return false;
-      }
-      out.push_back(c);
-    }
-    return false;
-  };
-  for (;;)
-  {
-    std::string attributeName, type;
-    if (!readString(attributeName))
-    {
-      return file.eof() ? truncated : "an attribute name in the header is too long";
-    }
-    if (attributeName.empty())
-    {
-      break; // the end of the header
-    }
-    if (!readString(type) || type.empty())
-    {
-      return file.eof() ? truncated : "attribute '" + attributeName + "' has a bad type name";
-    }
-    char sizeBytes[4];
-    if (!file.read(sizeBytes, 4))
-    {
-      return truncated;
-    }
-    const int32_t size = Int32At(std::string(sizeBytes, 4), 0);
-    const uint64_t position = static_cast<uint64_t>(file.tellg());
-    if (size < 0 || position + static_cast<uint64_t>(size) > fileSize)
-    {
-      std::ostringstream msg;
-      msg << "attribute '" << attributeName << "' claims " << size << " bytes, but the file "
-          << (size < 0 ? "cannot hold a negative size" : "ends before them (truncated?)");
-      return msg.str();
-    }
-    if (attributeName == "dataWindow" || attributeName == "compression" ||
-      attributeName == "channels" || attributeName.compare(0, 6, "vtkbtf") == 0)
-    {
-      RawAttribute& attribute = attributes[attributeName];
-      attribute.Type = type;
-      attribute.Bytes.assign(static_cast<size_t>(size), '\0');
-      if (size > 0 && !file.read(&attribute.Bytes[0], size))
-      {
-        return truncated;
-      }
-    }
-    else
-    {
-      file.seekg(size, std::ios::cur);
-    }
-  }
-  headerEnd = static_cast<uint64_t>(file.tellg());
-  return std::string();
-}
-
 // Check the header against the format (vtkBTFSampleFileFormat.h) and the
 // file's length.
 std::string ParseHeader(const std::string& name, SampleHeader& header)
 {
-  std::map<std::string, RawAttribute> attributes;
-  uint64_t headerEnd = 0, fileSize = 0;
-  std::string problem = ScanHeader(name, attributes, headerEnd, fileSize);
+  Exr::ScannedHeader scanned;
+  std::string problem = Exr::ScanHeader(
+    name, false, "a vtkbtf sample file",
+    [](const std::string& attributeName)
+    {
+      return attributeName == "dataWindow" || attributeName == "compression" ||
+        attributeName == "channels" || attributeName.compare(0, 6, "vtkbtf") == 0;
+    },
+    scanned);
   if (!problem.empty())
   {
     return problem;
   }
-  auto find = [&](const char* attributeName, const char* type, RawAttribute*& out)
-  {
-    auto it = attributes.find(attributeName);
-    if (it == attributes.end())
-    {
-      return "the header has no " + std::string(attributeName) + " attribute";
-    }
-    if (it->second.Type != type)
-    {
-      return "the header's " + std::string(attributeName) + " attribute is of type '" +
-        it->second.Type + "', expected '" + type + "'";
-    }
-    out = &it->second;
-    return std::string();
-  };
-  RawAttribute* attribute = nullptr;
+  const Exr::AttributeMap& attributes = scanned.Parts[0];
+  const uint64_t headerEnd = scanned.HeaderEnd, fileSize = scanned.FileSize;
+  auto find = [&](const char* attributeName, const char* type, const RawAttribute*& out)
+  { return Exr::FindAttribute(attributes, attributeName, type, out); };
+  const RawAttribute* attribute = nullptr;
   std::ostringstream msg;
 
   if (attributes.find(Format::FormatAttribute) == attributes.end())
@@ -262,12 +122,11 @@ std::string ParseHeader(const std::string& name, SampleHeader& header)
   {
     return problem;
   }
-  if (attribute->Bytes.size() != 16)
+  int32_t window[4];
+  if (!(problem = Exr::DataWindow(*attribute, window)).empty())
   {
-    return "the dataWindow attribute is not 4 ints";
+    return problem;
   }
-  const int32_t window[4] = { Int32At(attribute->Bytes, 0), Int32At(attribute->Bytes, 4),
-    Int32At(attribute->Bytes, 8), Int32At(attribute->Bytes, 12) };
   if (window[0] != 0 || window[1] != 0 || window[2] != header.X - 1 || window[3] != height - 1)
   {
     msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
@@ -280,67 +139,23 @@ std::string ParseHeader(const std::string& name, SampleHeader& header)
   {
     return problem;
   }
-  if (attribute->Bytes.size() != 1)
-  {
-    return "the compression attribute is not one byte";
-  }
   // Lossless compressions only, each with its scanlines per block and a
   // bound on how much larger the pixels can be than the file's bytes.
   int linesPerBlock = 1;
   double maxRatio = 1.0;
-  switch (static_cast<unsigned char>(attribute->Bytes[0]))
+  if (!(problem = Exr::LosslessCompression(*attribute, linesPerBlock, maxRatio)).empty())
   {
-    case 0: // none
-      break;
-    case 1: // RLE: at most 128 bytes from 2
-      maxRatio = 64.0;
-      break;
-    case 2: // ZIPS
-    case 3: // ZIP; deflate expands at most 1032 times
-      linesPerBlock = static_cast<unsigned char>(attribute->Bytes[0]) == 3 ? 16 : 1;
-      maxRatio = 1100.0;
-      break;
-    default:
-      msg << "OpenEXR compression " << static_cast<int>(attribute->Bytes[0])
-          << " is not one of the lossless ones this reader accepts (none, RLE, ZIPS, ZIP)";
-      return msg.str();
+    return problem;
   }
 
   if (!(problem = find("channels", "chlist", attribute)).empty())
   {
     return problem;
   }
-  // chlist: per channel a name, then pixel type, pLinear + 3 reserved bytes,
-  // x and y sampling; an empty name ends it.
   std::map<std::string, int> channelTypes;
+  if (!(problem = Exr::ChannelTypes(*attribute, channelTypes)).empty())
   {
-    const std::string& bytes = attribute->Bytes;
-    size_t pos = 0;
-    for (;;)
-    {
-      const size_t nul = bytes.find('\0', pos);
-      if (nul == std::string::npos)
-      {
-        return "the channel list is malformed";
-      }
-      const std::string channel = bytes.substr(pos, nul - pos);
-      pos = nul + 1;
-      if (channel.empty())
-      {
-        break;
-      }
-      if (pos + 16 > bytes.size())
-      {
-        return "the channel list is malformed";
-      }
-      const int32_t type = Int32At(bytes, pos);
-      if (Int32At(bytes, pos + 8) != 1 || Int32At(bytes, pos + 12) != 1)
-      {
-        return "channel " + channel + " is subsampled";
-      }
-      channelTypes[channel] = type;
-      pos += 16;
-    }
+    return problem;
   }
   for (const char* channel : { "R", "G", "B" })
   {

@@ -2,6 +2,7 @@
 
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFOpenEXRHelpers.h"
 #include "vtkBTFSampleFileFormat.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -16,117 +17,25 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfIO.h>
 #include <ImfIntAttribute.h>
-#include <ImfOpaqueAttribute.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfVecAttribute.h>
 #include <half.h>
 
-#include <cerrno>
 #include <climits>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#ifdef _WIN32
-#include <process.h>
-#define vtkBTFGetPid _getpid
-#else
-#include <unistd.h>
-#define vtkBTFGetPid getpid
-#endif
 
 vtkStandardNewMacro(vtkBTFSampleWriter);
 
 namespace
 {
 namespace Format = vtkBTFSampleFileFormat;
-
-// An output stream that remembers a failure: OutputFile's destructor writes
-// the offset table and swallows any exception, so a failed final write
-// (disk full) would otherwise go unnoticed.
-class CheckedOStream : public Imf::OStream
-{
-public:
-  explicit CheckedOStream(const std::string& name)
-    : Imf::OStream(name.c_str())
-    , File(name, std::ios::binary | std::ios::out | std::ios::trunc)
-  {
-  }
-  bool IsOpen() const { return this->File.is_open(); }
-  void write(const char c[], int n) override
-  {
-    this->File.write(c, n);
-    this->Check();
-  }
-  uint64_t tellp() override { return static_cast<uint64_t>(this->File.tellp()); }
-  void seekp(uint64_t pos) override
-  {
-    this->File.seekp(static_cast<std::streamoff>(pos));
-    this->Check();
-  }
-  bool Close()
-  {
-    this->File.close();
-    return !this->Failed && !this->File.fail();
-  }
-
-private:
-  void Check()
-  {
-    if (!this->File)
-    {
-      this->Failed = true;
-      throw std::runtime_error(
-        "writing the file failed (" + std::string(std::strerror(errno)) + ")");
-    }
-  }
-  std::ofstream File;
-  bool Failed = false;
-};
-
-// OpaqueAttribute can only be filled through readValueFrom, so its bytes
-// come from this stream.
-class MemoryIStream : public Imf::IStream
-{
-public:
-  explicit MemoryIStream(const std::string& bytes)
-    : Imf::IStream("memory")
-    , Bytes(bytes)
-  {
-  }
-  bool read(char c[], int n) override
-  {
-    if (n < 0 || this->Position + static_cast<uint64_t>(n) > this->Bytes.size())
-    {
-      throw std::runtime_error("attribute buffer overrun");
-    }
-    std::memcpy(c, this->Bytes.data() + this->Position, static_cast<size_t>(n));
-    this->Position += static_cast<uint64_t>(n);
-    return this->Position < this->Bytes.size();
-  }
-  uint64_t tellg() override { return this->Position; }
-  void seekg(uint64_t pos) override { this->Position = pos; }
-
-private:
-  const std::string& Bytes;
-  uint64_t Position = 0;
-};
-
-Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes)
-{
-  Imf::OpaqueAttribute attribute(type);
-  MemoryIStream stream(bytes);
-  attribute.readValueFrom(stream, static_cast<int>(bytes.size()), 2);
-  return attribute;
-}
+using vtkBTFOpenEXRHelpers::MakeOpaque;
 
 std::vector<double> Directions(vtkImageData* input, const char* name, int m)
 {
@@ -296,18 +205,10 @@ int vtkBTFSampleWriter::RequestData(
       MakeOpaque(Format::Int32ArrayType, Format::EncodeInt32s({ n[0], n[1], n[2], n[3] })));
   }
 
-  std::ostringstream tmpName;
-  tmpName << name << ".tmp-" << vtkBTFGetPid();
-  const std::string tmp = tmpName.str();
-  std::string error;
-  {
-    CheckedOStream stream(tmp);
-    if (!stream.IsOpen())
+  const std::string error = vtkBTFOpenEXRHelpers::WriteAtomically(name,
+    [&](Imf::OStream& stream)
     {
-      return fail("cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
-    }
-    try
-    {
+      // The offset table is written when the OutputFile goes out of scope.
       Imf::OutputFile file(stream, header);
       const float* btf = vtkBTFSample::GetBTFArray(input)->GetPointer(0);
       if (type == Imf::HALF)
@@ -318,34 +219,9 @@ int vtkBTFSampleWriter::RequestData(
       {
         WriteImages<float>(file, type, btf, x, y, m, this);
       }
-    }
-    catch (const std::exception& e)
-    {
-      error = e.what();
-    }
-    catch (...)
-    {
-      error = "unknown OpenEXR error";
-    }
-    // The offset table is written when the OutputFile goes out of scope.
-    if (!stream.Close() && error.empty())
-    {
-      error = "writing the file failed";
-    }
-  }
-  if (error.empty())
-  {
-#ifdef _WIN32
-    std::remove(name.c_str()); // rename does not replace on Windows
-#endif
-    if (std::rename(tmp.c_str(), name.c_str()) != 0)
-    {
-      error = "cannot rename '" + tmp + "' to it (" + std::strerror(errno) + ")";
-    }
-  }
+    });
   if (!error.empty())
   {
-    std::remove(tmp.c_str());
     return fail(error);
   }
   this->Succeeded = true;

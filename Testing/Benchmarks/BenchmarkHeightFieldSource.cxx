@@ -1,7 +1,9 @@
 // Benchmark of vtkBTFHeightFieldSource: the default sample (128 x 128
 // texels, 8 x 8 x 8 x 8 = 4,096 images, 4 rays per texel) for each built-in
 // pattern, against baselines measured in the same process: the same sample
-// at 1 ray per texel, and a reduced sample on one thread versus all threads.
+// at 1 ray per texel, and a reduced sample on one thread versus all threads
+// (best of three each). The machine's load average is recorded: other work
+// on it lengthens the wall times, not the CPU times.
 //
 // Usage: vtkBTFBenchmarkHeightFieldSource [output folder] [pattern ...]
 // Writes <output folder>/heightfield_source.json (default: build/benchmarks).
@@ -174,8 +176,22 @@ int main(int argc, char* argv[])
   single.Pattern = parallel.Pattern = patterns.front();
   single.Size = parallel.Size = 64;
   single.Threads = 1;
-  Generate(single);
-  Generate(parallel);
+  // Other work on the machine slows either run: keep the best of three,
+  // alternating.
+  for (int repeat = 0; repeat < 3; ++repeat)
+  {
+    Run s = single, p = parallel;
+    Generate(s);
+    Generate(p);
+    if (repeat == 0 || s.Seconds < single.Seconds)
+    {
+      single = s;
+    }
+    if (repeat == 0 || p.Seconds < parallel.Seconds)
+    {
+      parallel = p;
+    }
+  }
   const std::string loadAfter = LoadAverage();
 
   bool valid = oneRay.Valid && single.Valid && parallel.Valid;
@@ -197,7 +213,7 @@ int main(int argc, char* argv[])
     "maps are shared)"));
   figures.push_back(Figure("parallel_speedup_" + single.Pattern, single.Seconds / parallel.Seconds,
     "x", "one thread", 1.0,
-    "one-thread time over all-threads time, 64^2 x 8^4 x 4 rays, " +
+    "one-thread time over all-threads time, best of 3 each, 64^2 x 8^4 x 4 rays, " +
       std::to_string(parallel.Threads) + " threads"));
   figures.push_back(Figure("cpu_utilization_default_" + first.Pattern,
     first.CpuSeconds / first.Seconds, "cores", "threads", static_cast<double>(first.Threads),

@@ -16,6 +16,8 @@ configure_file(
 
 set(vtkbtf_python_files
   __main__.py
+  evaluation.py
+  plots.py
   sheets.py)
 foreach (file IN LISTS vtkbtf_python_files)
   configure_file(

@@ -1,0 +1,105 @@
+/**
+ * The vtkbtf model file, shared by vtkBTFModelWriter and vtkBTFModelReader
+ * (private header, not installed, not wrapped).
+ *
+ * Version 1 is a two-part scanline OpenEXR file, both parts ZIP compressed
+ * (lossless). Of a model of W x H texels, M images, N terms and C channels
+ * (1 or 3), with q its quantization:
+ *
+ * - Part "geometry": a W x H image whose channel `c<c>.t<ii>` (colour
+ *   channel c, term i written with at least two digits: c0.t00, c2.t11) is
+ *   geometry map term i of channel c. File scanline r holds texel row
+ *   y = H - 1 - r, so that the maps are upright in an EXR viewer (VTK's y
+ *   runs up, scanlines run down).
+ * - Part "pafs": the PAFs in their volume layout, channels named the same
+ *   way. On an AngularGrid (n_sv, n_tv, n_sl, n_tl) it is the PAF volume
+ *   texture of the paper (section 4.3) flattened: an image of
+ *   (n_sv * n_tv) x (n_sl * n_tl) pixels whose pixel (u, r) is image
+ *   k = r * n_sv * n_tv + u, i.e. column u = i_tv * n_sv + i_sv and
+ *   scanline r = i_tl * n_sl + i_sl (the slices S_i(s_v, t_v, s_l) of the
+ *   paper stacked down the image). Without a grid (irregular directions, as
+ *   a UBO2014 model's) it is the M x N table as an image 1 pixel wide and
+ *   M scanlines high, scanline k holding image k.
+ *
+ * Pixel types: FLOAT for q = Float32; HALF for q = Float16 (the model's
+ * values are exactly halves); HALF for q = Int8 too, holding the integer
+ * levels in [-127, 127] (halves hold every integer up to 2048 and the sign
+ * of zero), the value being static_cast<float>(level * scale) with the
+ * term's double scale, exactly as vtkBTFQuantize computes it.
+ *
+ * The header of part "geometry" (all required unless said otherwise):
+ * - `vtkbtfFormat` (string) "vtkbtf.model", `vtkbtfVersion` (int) 1
+ * - `vtkbtfWidth`, `vtkbtfHeight`, `vtkbtfImages`, `vtkbtfTerms`,
+ *   `vtkbtfChannels` (int): W, H, M, N, C
+ * - `vtkbtfColorModel` (int, vtkBTFModel::ColorModels),
+ *   `vtkbtfLightCosineFactor` (int 0 or 1), `vtkbtfQuantization` (int,
+ *   vtkBTFModel::Quantizations)
+ * - `vtkbtfColorTransform` (9 doubles, row-major), `vtkbtfTiling` (2)
+ * - `vtkbtfSpectrum<c>` (any number of doubles, possibly none) for each
+ *   channel
+ * - `vtkbtfGeometryScales<c>`, `vtkbtfPAFScales<c>` (N doubles each) for
+ *   each channel
+ * - `vtkbtfTotalEnergy` (C doubles, optional): the field data array
+ *   TotalEnergy (vtkBTFFactorize)
+ * - `vtkbtfAngularGrid` (4 int32, optional)
+ * - `vtkbtfViewDirections`, `vtkbtfLightDirections` (3 M doubles)
+ * Doubles and int32s are opaque attributes of the sample file's types
+ * `vtkbtfDoubleArray` and `vtkbtfInt32Array` (little-endian IEEE-754 and
+ * two's complement, see vtkBTFSampleFileFormat.h), so every value is exact.
+ */
+
+#ifndef vtkBTFModelFileFormat_h
+#define vtkBTFModelFileFormat_h
+
+#include "vtkBTFSampleFileFormat.h" // For the array attribute types
+
+#include <cstdio>
+#include <string>
+
+namespace vtkBTFModelFileFormat
+{
+constexpr const char* FormatAttribute = vtkBTFSampleFileFormat::FormatAttribute;
+constexpr const char* FormatTag = "vtkbtf.model";
+constexpr const char* VersionAttribute = vtkBTFSampleFileFormat::VersionAttribute;
+constexpr int Version = 1;
+constexpr const char* GeometryPart = "geometry";
+constexpr const char* PAFPart = "pafs";
+
+constexpr const char* WidthAttribute = "vtkbtfWidth";
+constexpr const char* HeightAttribute = "vtkbtfHeight";
+constexpr const char* ImagesAttribute = "vtkbtfImages";
+constexpr const char* TermsAttribute = "vtkbtfTerms";
+constexpr const char* ChannelsAttribute = "vtkbtfChannels";
+constexpr const char* ColorModelAttribute = "vtkbtfColorModel";
+constexpr const char* LightCosineFactorAttribute = "vtkbtfLightCosineFactor";
+constexpr const char* QuantizationAttribute = "vtkbtfQuantization";
+constexpr const char* ColorTransformAttribute = "vtkbtfColorTransform";
+constexpr const char* TilingAttribute = "vtkbtfTiling";
+constexpr const char* SpectrumAttribute = "vtkbtfSpectrum"; // + channel
+constexpr const char* GeometryScalesAttribute = "vtkbtfGeometryScales"; // + channel
+constexpr const char* PAFScalesAttribute = "vtkbtfPAFScales";           // + channel
+constexpr const char* TotalEnergyAttribute = "vtkbtfTotalEnergy";
+constexpr const char* TotalEnergyArray = "TotalEnergy";
+constexpr const char* AngularGridAttribute = vtkBTFSampleFileFormat::AngularGridAttribute;
+constexpr const char* ViewDirectionsAttribute = vtkBTFSampleFileFormat::ViewDirectionsAttribute;
+constexpr const char* LightDirectionsAttribute = vtkBTFSampleFileFormat::LightDirectionsAttribute;
+constexpr const char* DoubleArrayType = vtkBTFSampleFileFormat::DoubleArrayType;
+constexpr const char* Int32ArrayType = vtkBTFSampleFileFormat::Int32ArrayType;
+
+// The largest integer level of an Int8 value.
+constexpr int Int8Levels = 127;
+
+inline std::string ChannelName(int channel, int term)
+{
+  char name[32];
+  std::snprintf(name, sizeof(name), "c%d.t%02d", channel, term);
+  return name;
+}
+
+inline std::string PerChannel(const char* attribute, int channel)
+{
+  return attribute + std::to_string(channel);
+}
+}
+
+#endif

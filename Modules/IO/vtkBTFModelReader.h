@@ -1,0 +1,72 @@
+/**
+ * @class   vtkBTFModelReader
+ * @brief   Read a BTF model written by vtkBTFModelWriter.
+ *
+ * The output is the vtkBTFModel exactly as written: every geometry map and
+ * PAF value bit-identical (for Int8, each value is rebuilt as
+ * static_cast<float>(level * scale), as vtkBTFQuantize makes it), the
+ * spectra, scales, colour model and transform, light-cosine flag,
+ * quantization and tiling, and in the field data `ViewDirections`,
+ * `LightDirections` (doubles), `AngularGrid` and `TotalEnergy` when the
+ * file has them. RequestInformation reads only the file's header.
+ *
+ * Every inconsistency is an error that names the file and the problem, and
+ * the output is left empty: a file that is not OpenEXR, not multi-part, or
+ * without the vtkbtf model tag or of another version; a missing part,
+ * channel or attribute; attributes of the wrong type or size (for the
+ * model's sizes); a data window, pixel type or chunk count that does not
+ * match; counts that claim more data than the file holds; a truncated
+ * file; NaN or infinite values (named by part, channel, term and texel or
+ * image); Int8 levels that are not integers in [-127, 127]; and directions
+ * that are not those of a BTF sample (vtkBTFSample::Validate).
+ *
+ * Before OpenEXR sees the file, the reader walks all its headers itself and
+ * checks every size in them against the file's length.
+ *
+ * @sa vtkBTFModelWriter
+ */
+
+#ifndef vtkBTFModelReader_h
+#define vtkBTFModelReader_h
+
+#include "vtkBTFIOModule.h" // For export macro
+#include "vtkBTFModelAlgorithm.h"
+
+class VTKBTFIO_EXPORT vtkBTFModelReader : public vtkBTFModelAlgorithm
+{
+public:
+  static vtkBTFModelReader* New();
+  vtkTypeMacro(vtkBTFModelReader, vtkBTFModelAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Name of the file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * 1 if name's header is that of a readable vtkbtf model file, else 0 (no
+   * error message).
+   */
+  int CanReadFile(const char* name);
+
+protected:
+  vtkBTFModelReader();
+  ~vtkBTFModelReader() override;
+
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkBTFModelReader(const vtkBTFModelReader&) = delete;
+  void operator=(const vtkBTFModelReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,90 @@
+/**
+ * @class   vtkBTFModelWriter
+ * @brief   Write a BTF model to a lossless multi-part OpenEXR file.
+ *
+ * The input is a vtkBTFModel (vtkBTFFactorize, vtkBTFQuantize,
+ * vtkBTFUBO2014ModelReader). The file has two parts: "geometry", the
+ * geometry maps as a Width x Height image with one channel per colour
+ * channel and term (`c0.t00`, `c0.t01`, ..., `c2.t04`), and "pafs", the
+ * PAFs in their volume layout (on an AngularGrid the paper's PAF volume
+ * texture as a (n_sv n_tv) x (n_sl n_tl) image; for irregular directions a
+ * 1 x M image, one scanline per image). The header holds everything else:
+ * format tag and version, sizes, colour model and transform, light-cosine
+ * flag, quantization, tiling, the full spectrum of every channel, the
+ * per-term scales, the field data's TotalEnergy when present, the
+ * AngularGrid when present and the view and light directions as doubles.
+ * vtkBTFModelFileFormat.h describes the layout; vtkBTFModelReader reads it
+ * back.
+ *
+ * The pixel type follows the model's quantization, and the round trip is
+ * bit-exact in each: FLOAT for Float32; HALF for Float16; for Int8, HALF
+ * holding the integer levels, with the double scales in the header. A
+ * Float16 model must hold only half values, and an Int8 model only values
+ * that are an integer in [-127, 127] times their term's scale (what
+ * vtkBTFQuantize produces); anything else is an error, as are NaN or
+ * infinite values and arrays whose sizes disagree with the model's.
+ *
+ * The file is first written to `<FileName>.tmp-<pid>` and renamed onto
+ * FileName only when complete, so a failed write leaves no file (and an
+ * older file of that name untouched). Other field data arrays of the model
+ * are not stored. The bytes written depend only on the model.
+ *
+ * @sa vtkBTFModelReader vtkBTFModel
+ */
+
+#ifndef vtkBTFModelWriter_h
+#define vtkBTFModelWriter_h
+
+#include "vtkBTFIOModule.h" // For export macro
+#include "vtkBTFModelAlgorithm.h"
+
+class VTKBTFIO_EXPORT vtkBTFModelWriter : public vtkBTFModelAlgorithm
+{
+public:
+  static vtkBTFModelWriter* New();
+  vtkTypeMacro(vtkBTFModelWriter, vtkBTFModelAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Name of the file to write.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * Write the input to FileName. Returns 1 on success, 0 on failure (with an
+   * error message, and no file left behind).
+   */
+  virtual int Write();
+
+  /**
+   * Size on disk in bytes of the file the last successful Write() produced;
+   * 0 before and after a failure.
+   */
+  vtkGetMacro(FileSize, vtkTypeInt64);
+
+  /**
+   * Bytes a BTF sample of the model's size takes uncompressed in float32 RGB
+   * (Width * Height * M * 3 * 4), to compare the file size with.
+   */
+  static vtkTypeInt64 GetRawSampleSize(vtkBTFModel* model);
+
+protected:
+  vtkBTFModelWriter();
+  ~vtkBTFModelWriter() override;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+  vtkTypeInt64 FileSize = 0;
+  bool Succeeded = false;
+
+private:
+  vtkBTFModelWriter(const vtkBTFModelWriter&) = delete;
+  void operator=(const vtkBTFModelWriter&) = delete;
+};
+
+#endif

@@ -1,0 +1,90 @@
+"""PNG plots with VTK's charts (offscreen; the display comes from xvfb-run):
+the spectrum of the samples (paper Fig. 8) and error against model size."""
+
+import math
+
+from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartXY
+from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
+from vtkmodules.vtkViewsContext2D import vtkContextView
+import vtkmodules.vtkRenderingContextOpenGL2  # noqa: F401
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+COLOURS = ((31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
+           (140, 86, 75))
+
+
+def line_chart(series, path, title, x_title, y_title, log_x=False, log_y=False,
+               size=(720, 480)):
+    """series: list of (name, xs, ys). Writes a PNG."""
+    view = vtkContextView()
+    view.GetRenderWindow().SetOffScreenRendering(1)
+    view.GetRenderWindow().SetSize(*size)
+    view.GetRenderer().SetBackground(1.0, 1.0, 1.0)
+    chart = vtkChartXY()
+    view.GetScene().AddItem(chart)
+    chart.SetTitle(title)
+    chart.SetShowLegend(True)
+    tables = []
+    for index, (name, xs, ys) in enumerate(series):
+        points = [(x, y) for x, y in zip(xs, ys)
+                  if math.isfinite(x) and math.isfinite(y) and (not log_y or y > 0)
+                  and (not log_x or x > 0)]
+        if not points:
+            continue
+        table = vtkTable()
+        for column in ("x", name):
+            array = vtkFloatArray()
+            array.SetName(column)
+            table.AddColumn(array)
+        table.SetNumberOfRows(len(points))
+        for row, (x, y) in enumerate(points):
+            table.SetValue(row, 0, x)
+            table.SetValue(row, 1, y)
+        plot = chart.AddPlot(vtkChart.LINE)
+        plot.SetInputData(table, 0, 1)
+        plot.SetColor(*COLOURS[index % len(COLOURS)], 255)
+        plot.SetWidth(2.0)
+        tables.append(table)
+    bottom, left = chart.GetAxis(vtkAxis.BOTTOM), chart.GetAxis(vtkAxis.LEFT)
+    bottom.SetTitle(x_title)
+    left.SetTitle(y_title)
+    bottom.SetLogScale(log_x)
+    left.SetLogScale(log_y)
+    view.GetRenderWindow().Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    view.GetRenderWindow().Finalize()
+
+
+def spectrum_plot(report, path):
+    """Normalized singular values of channel 0 (per-channel factorization)
+    of each sample against their index, log scale, like the paper's Fig. 8."""
+    series = []
+    for sample, spectra in report["spectra"].items():
+        sigma = spectra["per_channel"][0]
+        series.append((sample, [i + 1 for i in range(len(sigma))],
+                       [s / sigma[0] for s in sigma]))
+    line_chart(series, path, "Power spectrum (red channel)", "term i", "lambda_i / lambda_1",
+               log_y=True)
+
+
+def error_size_plot(report, path):
+    """RMSE against model bytes for each sample and quantization
+    (per-channel colour)."""
+    series = []
+    for sample in report["spectra"]:
+        for quantization in ("float32", "float16", "int8"):
+            rows = [r for r in report["trade_off"] if r["sample"] == sample and
+                    r["quantization"] == quantization and r["colour"] == "per_channel"
+                    and r["allocation"] == "uniform"]
+            series.append((f"{sample} {quantization}", [r["model_bytes"] for r in rows],
+                           [r["rmse"] for r in rows]))
+    line_chart(series, path, "Error against size", "model bytes", "RMSE", log_x=True, log_y=True)
