@@ -115,3 +115,75 @@ def figure1_sheet(sample, grid):
         "exposure": scale,
     }
     return rgb, description
+
+
+def signed_to_grey(values):
+    """Map values of either sign to [0, 1] by their own range (Fig. 1:
+    "adjusting their range ... to [0, 255]")."""
+    low, high = float(values.min()), float(values.max())
+    return (values - low) / (high - low) if high > low else np.zeros_like(values)
+
+
+def paf_mosaic(paf, grid_resolution):
+    """A 4D PAF (M values in image order) as a 2D array of subimages: one
+    subimage per light (rows of subimages: t_l, columns: s_l), each
+    subimage over the views (rows: t_v, columns: s_v); row 0 at the bottom."""
+    n_sv, n_tv, n_sl, n_tl = grid_resolution
+    volume = paf.reshape(n_tl, n_sl, n_tv, n_sv)
+    # rows: (t_l, t_v), columns: (s_l, s_v)
+    return volume.transpose(0, 2, 1, 3).reshape(n_tl * n_tv, n_sl * n_sv)
+
+
+def grey_to_rgb(grey, scale):
+    """Nearest-neighbour upscaling of a [0, 1] grey image to uint8 RGB."""
+    big = np.kron(grey, np.ones((scale, scale)))
+    return np.repeat(np.round(big * 255.0).astype(np.uint8)[:, :, None], 3, axis=2)
+
+
+def factors_sheet(model, channel, count=5, gap=4):
+    """Fig. 1 of the paper: the `count` most significant PAFs (top row) and
+    geometry maps (bottom row) of one channel, each scaled to its range."""
+    grid = [int(v) for v in numpy_support.vtk_to_numpy(model.GetFieldData().GetArray("AngularGrid"))]
+    width, height, n = model.GetWidth(), model.GetHeight(), model.GetNumberOfTerms()
+    maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(channel)).reshape(height, width, n)
+    pafs = numpy_support.vtk_to_numpy(model.GetPAFs(channel)).reshape(-1, n)
+    count = min(count, n)
+    map_tiles = [grey_to_rgb(signed_to_grey(maps[:, :, i]), 1) for i in range(count)]
+    mosaic_side = paf_mosaic(pafs[:, 0], grid).shape
+    scale = max(1, width // max(mosaic_side))
+    paf_tiles = [grey_to_rgb(signed_to_grey(paf_mosaic(pafs[:, i], grid)), scale)
+                 for i in range(count)]
+    tile_h = max(max(t.shape[0] for t in map_tiles), max(t.shape[0] for t in paf_tiles))
+    tile_w = max(max(t.shape[1] for t in map_tiles), max(t.shape[1] for t in paf_tiles))
+    sheet = np.full((2 * tile_h + 3 * gap, count * tile_w + (count + 1) * gap, 3), 40, np.uint8)
+    for i in range(count):
+        left = gap + i * (tile_w + gap)
+        # Bottom row (array rows from 0): geometry maps; top row: PAFs.
+        for row, tile in ((0, map_tiles[i]), (1, paf_tiles[i])):
+            bottom = gap + row * (tile_h + gap)
+            sheet[bottom:bottom + tile.shape[0], left:left + tile.shape[1]] = tile
+    return sheet
+
+
+def strip(images, gap=4, background=40):
+    """Place uint8 RGB images (same height) side by side."""
+    height = max(image.shape[0] for image in images)
+    width = sum(image.shape[1] for image in images) + gap * (len(images) + 1)
+    out = np.full((height + 2 * gap, width, 3), background, np.uint8)
+    left = gap
+    for image in images:
+        out[gap:gap + image.shape[0], left:left + image.shape[1]] = image
+        left += image.shape[1] + gap
+    return out
+
+
+def stack(rows, gap=4, background=40):
+    """Stack uint8 RGB images vertically, the first at the top."""
+    width = max(row.shape[1] for row in rows)
+    height = sum(row.shape[0] for row in rows) + gap * (len(rows) - 1)
+    out = np.full((height, width, 3), background, np.uint8)
+    top = height
+    for row in rows:
+        out[top - row.shape[0]:top, :row.shape[1]] = row
+        top -= row.shape[0] + gap
+    return out
