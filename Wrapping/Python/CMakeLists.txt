@@ -30,3 +30,8 @@ endforeach ()
 install(
   FILES "${vtkbtf_python_build_dir}/vtkbtf/__init__.py" ${vtkbtf_python_installed}
   DESTINATION "${vtkbtf_python_destination}/vtkbtf")
+
+if (BUILD_TESTING)
+  set(_vtk_build_test "vtkbtf")
+  vtkbtf_add_python_tests(Testing/test_command_line.py)
+endif ()

@@ -1,0 +1,44 @@
+"""The main job's command line on a tiny sample: the files it writes and
+what its report says."""
+
+import json
+import os
+import subprocess
+import sys
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+
+def png_size(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput().GetDimensions()[:2]
+
+
+def test_main_job_on_a_tiny_sample(tmp_path):
+    result = subprocess.run(
+        [sys.executable, "-m", "vtkbtf", "main", "--output", str(tmp_path), "--size", "16",
+         "--grid", "4", "--rays", "1", "--patterns", "hole", "tube"],
+        capture_output=True, text=True, env=os.environ, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert "Table 1 (R channel)" in result.stdout
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert [s["pattern"] for s in report["samples"]] == ["hole", "tube"]
+    for entry in report["samples"]:
+        # 4 x 4 views in the columns, 6 lights in the rows, 16 x 16 texels.
+        views = len(entry["columns_view_theta_phi_deg"])
+        lights = len(entry["rows_light_theta_phi_deg"])
+        width, height = png_size(tmp_path / entry["sheet"])
+        assert (width, height) == (views * 16 + (views + 1) * 2, lights * 16 + (lights + 1) * 2)
+        assert entry["max"] > entry["mean"] > 0.0
+    table = report["factorization"]["table1"]["G"]
+    e = [row["e_percent"] for row in table]
+    assert all(a >= b for a, b in zip(e, e[1:])) and 0.0 <= e[-1] < e[0] < 100.0
+    lambdas = [row["lambda"] for row in table]
+    assert lambdas == sorted(lambdas, reverse=True)
+    psnr = report["factorization"]["renderings_psnr"]
+    # More terms, closer to the full sample.
+    assert psnr["overhead_N40_psnr_db"] > psnr["overhead_N5_psnr_db"] > psnr["overhead_N1_psnr_db"]
+    for name in ("hole_factors.png", "hole_renderings.png"):
+        assert (tmp_path / name).stat().st_size > 1000
