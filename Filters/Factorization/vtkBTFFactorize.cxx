@@ -34,23 +34,9 @@ extern "C"
 }
 
 vtkStandardNewMacro(vtkBTFFactorize);
-vtkInformationKeyMacro(vtkBTFFactorize, DATA_TERMS, Integer);
 
 namespace
 {
-// A request key whose value, after execution, is stored under DATA_TERMS in
-// the output's information, so that the pipeline re-executes only when a
-// consumer asks for a different number of terms.
-class vtkBTFTermsRequestKey : public vtkInformationIntegerRequestKey
-{
-public:
-  vtkBTFTermsRequestKey(const char* name, const char* location)
-    : vtkInformationIntegerRequestKey(name, location)
-  {
-    this->DataKey = vtkBTFFactorize::DATA_TERMS();
-  }
-};
-
 using Matrix = Eigen::MatrixXd;
 using Vector = Eigen::VectorXd;
 
@@ -315,14 +301,6 @@ double Residual(const Vector& sigma, int terms, double energy)
   }
   return std::max(0.0, energy - kept) / energy;
 }
-}
-
-//------------------------------------------------------------------------------
-vtkInformationIntegerRequestKey* vtkBTFFactorize::REQUESTED_TERMS()
-{
-  static vtkInformationIntegerRequestKey* key =
-    new vtkBTFTermsRequestKey("REQUESTED_TERMS", "vtkBTFFactorize");
-  return key;
 }
 
 //------------------------------------------------------------------------------

@@ -24,8 +24,9 @@
  * Terms: NumberOfTerms, or, when ResidualBudget > 0, the smallest N (at most
  * MaximumNumberOfTerms) whose relative residual e = sum_{i>N} lambda_i^2 /
  * sum lambda_i^2 (paper Table 1) is at most the budget in every channel. A
- * downstream consumer may ask for fewer terms through REQUESTED_TERMS() in
- * its update request; then only those are computed. N above the rank
+ * downstream consumer may ask for fewer terms through
+ * vtkBTFModelAlgorithm::REQUESTED_TERMS() in its update request; then only
+ * those are computed. N above the rank
  * min(texels, images) is clamped with a warning; terms whose singular value
  * is numerically zero (below 1e-13 lambda_1, or for Gram below
  * sqrt(M * 1e-16) lambda_1) are stored as exact zeros.
@@ -45,8 +46,6 @@
 #include "vtkBTFFactorizationModule.h" // For export macro
 #include "vtkBTFModelAlgorithm.h"
 
-class vtkInformationIntegerKey;
-class vtkInformationIntegerRequestKey;
 
 class VTKBTFFACTORIZATION_EXPORT vtkBTFFactorize : public vtkBTFModelAlgorithm
 {
@@ -131,17 +130,6 @@ public:
    */
   vtkGetMacro(ComputedTerms, int);
   vtkGetMacro(RelativeResidual, double);
-
-  /**
-   * Key a downstream algorithm sets in its request for this filter's output
-   * to ask for only that many terms.
-   */
-  static vtkInformationIntegerRequestKey* REQUESTED_TERMS();
-
-  /**
-   * Key in the output model's information recording the terms it holds.
-   */
-  static vtkInformationIntegerKey* DATA_TERMS();
 
 protected:
   vtkBTFFactorize();

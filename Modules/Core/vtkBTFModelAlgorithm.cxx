@@ -4,10 +4,38 @@
 #include "vtkDataObjectTypes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <cstring>
+
+vtkInformationKeyMacro(vtkBTFModelAlgorithm, DATA_TERMS, Integer);
+
+namespace
+{
+// A request key whose value, after execution, is stored under DATA_TERMS in
+// the output's information, so that the pipeline re-executes only when a
+// consumer asks for a different number of terms.
+class vtkBTFTermsRequestKey : public vtkInformationIntegerRequestKey
+{
+public:
+  vtkBTFTermsRequestKey(const char* name, const char* location)
+    : vtkInformationIntegerRequestKey(name, location)
+  {
+    this->DataKey = vtkBTFModelAlgorithm::DATA_TERMS();
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+vtkInformationIntegerRequestKey* vtkBTFModelAlgorithm::REQUESTED_TERMS()
+{
+  static vtkInformationIntegerRequestKey* key =
+    new vtkBTFTermsRequestKey("REQUESTED_TERMS", "vtkBTFModelAlgorithm");
+  return key;
+}
 
 //------------------------------------------------------------------------------
 vtkBTFModelAlgorithm::vtkBTFModelAlgorithm()

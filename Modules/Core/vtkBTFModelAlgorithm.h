@@ -7,6 +7,13 @@
  * passes to RequestInformation, RequestUpdateExtent and RequestData. By
  * default it has one input port accepting a vtkBTFModel and one output
  * port; subclasses change the ports and their information.
+ *
+ * The pipeline is demand-driven in the number of terms: a consumer of a
+ * model (a renderer that sums N terms, say) sets REQUESTED_TERMS() in its
+ * request for its input, and a producer that can compute fewer terms
+ * (vtkBTFFactorize) computes only those; the value it produced is recorded
+ * under DATA_TERMS() in the output's information, so that the pipeline
+ * re-executes only when a different number is asked for.
  */
 
 #ifndef vtkBTFModelAlgorithm_h
@@ -16,6 +23,8 @@
 #include "vtkBTFCoreModule.h" // For export macro
 
 class vtkBTFModel;
+class vtkInformationIntegerKey;
+class vtkInformationIntegerRequestKey;
 
 class VTKBTFCORE_EXPORT vtkBTFModelAlgorithm : public vtkAlgorithm
 {
@@ -30,6 +39,17 @@ public:
   vtkBTFModel* GetOutput();
   vtkBTFModel* GetOutput(int port);
   ///@}
+
+  /**
+   * Key a consumer sets in its request for a model to ask for only that many
+   * terms.
+   */
+  static vtkInformationIntegerRequestKey* REQUESTED_TERMS();
+
+  /**
+   * Key in a produced model's information recording the request it answered.
+   */
+  static vtkInformationIntegerKey* DATA_TERMS();
 
   /**
    * Set the input of port 0 without a pipeline connection.

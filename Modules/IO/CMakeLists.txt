@@ -2,6 +2,8 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/vtkbtfIODependencies.cmake")
 
 set(classes
   vtkBTFImageFolderReader
+  vtkBTFModelReader
+  vtkBTFModelWriter
   vtkBTFSampleReader
   vtkBTFSampleWriter
   vtkBTFUBO2014ModelReader
@@ -9,7 +11,11 @@ set(classes
 
 vtk_module_add_module(vtkbtf::IO
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkBTFSampleFileFormat.h)
+  SOURCES vtkBTFOpenEXRHelpers.cxx
+  PRIVATE_HEADERS
+    vtkBTFModelFileFormat.h
+    vtkBTFOpenEXRHelpers.h
+    vtkBTFSampleFileFormat.h)
 
 # Private: no public header of this module includes OpenEXR or OpenImageIO.
 vtk_module_link(vtkbtf::IO

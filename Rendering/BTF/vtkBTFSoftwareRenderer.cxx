@@ -2,6 +2,7 @@
 
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSample.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -9,6 +10,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -142,6 +144,22 @@ int vtkBTFSoftwareRenderer::RequestInformation(
   // The texture's size depends on the surface's tcoords, known only once the
   // data is there; RequestData sets the extent.
   outputVector->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSoftwareRenderer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  if (vtkInformation* btfInfo = inputVector[1]->GetInformationObject(0))
+  {
+    btfInfo->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), this->NumberOfTerms);
+    if (btfInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      btfInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        btfInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
   return 1;
 }
 

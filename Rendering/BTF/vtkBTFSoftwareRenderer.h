@@ -77,6 +77,9 @@ public:
   ///@{
   /**
    * Terms of a model to sum (clamped to what the model has). Default 40.
+   * The renderer asks its model producer for just these terms
+   * (vtkBTFModelAlgorithm::REQUESTED_TERMS), so a factorization upstream
+   * computes no more.
    */
   vtkSetClampMacro(NumberOfTerms, int, 1, VTK_INT_MAX);
   vtkGetMacro(NumberOfTerms, int);
@@ -110,6 +113,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkSmartPointer<vtkCamera> Camera;

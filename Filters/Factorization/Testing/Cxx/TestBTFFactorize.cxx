@@ -155,7 +155,7 @@ protected:
   {
     if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
     {
-      in[0]->GetInformationObject(0)->Set(vtkBTFFactorize::REQUESTED_TERMS(), this->Terms);
+      in[0]->GetInformationObject(0)->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), this->Terms);
       return 1;
     }
     if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))

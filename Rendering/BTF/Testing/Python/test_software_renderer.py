@@ -61,3 +61,30 @@ def test_constant_btf_gives_light_colour_times_value():
     srgb = np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055)
     assert np.array_equal(rgba[0, :3], np.round(255 * srgb).astype(np.uint8))
     assert (rgba[:, 3] == 255).all()
+
+
+def test_renderer_asks_the_factorization_for_its_terms():
+    camera = vtkCamera()
+    camera.SetPosition(0.0, 0.0, 3.0)
+    lights = vtkLightCollection()
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPosition(0.0, 0.3, 1.0)
+    lights.AddItem(light)
+    rng = np.random.default_rng(0)
+    sample = make_sample(n=2, texels=4)
+    numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample))[:] = rng.random((256, 3))
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    factorize.SetNumberOfTerms(16)
+    renderer = vtkbtf.vtkBTFSoftwareRenderer()
+    renderer.SetInputData(make_plane())
+    renderer.SetBTFConnection(factorize.GetOutputPort())
+    renderer.SetCamera(camera)
+    renderer.SetLights(lights)
+    renderer.SetNumberOfTerms(3)
+    renderer.Update()
+    assert factorize.GetOutput().GetNumberOfTerms() == 3
+    renderer.SetNumberOfTerms(5)
+    renderer.Update()
+    assert factorize.GetOutput().GetNumberOfTerms() == 5
