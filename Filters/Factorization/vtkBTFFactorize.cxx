@@ -40,40 +40,62 @@ namespace
 using Matrix = Eigen::MatrixXd;
 using Vector = Eigen::VectorXd;
 
-// One channel of the sample as the texels x images matrix A: entry (x, k) is
-// sum_j weight[j] * BTF[k][x][j].
-struct ChannelMatrix
+// The channels of the sample as texels x images matrices A_c: entry (x, k)
+// of A_c is sum_j Weight[c][j] * BTF[k][x][j]. Blocks of images are read for
+// several channels at once, so that a pass over all channels reads the
+// interleaved RGB data once.
+struct SampleMatrices
 {
   const float* Data;
   vtkIdType Texels;
   vtkIdType Images;
-  double Weight[3];
+  double Weight[3][3];
 
-  void Block(vtkIdType k0, vtkIdType count, Matrix& block) const
+  // blocks[i] = columns k0 .. k0 + count - 1 of A_{first + i}.
+  void Blocks(vtkIdType k0, vtkIdType count, int first, std::vector<Matrix>& blocks) const
   {
-    block.resize(this->Texels, count);
+    const int channels = static_cast<int>(blocks.size());
+    for (Matrix& block : blocks)
+    {
+      block.resize(this->Texels, count);
+    }
     for (vtkIdType j = 0; j < count; ++j)
     {
       const float* image = this->Data + 3 * (k0 + j) * this->Texels;
-      double* column = block.col(j).data();
-      for (vtkIdType x = 0; x < this->Texels; ++x)
+      for (int i = 0; i < channels; ++i)
       {
-        const float* rgb = image + 3 * x;
-        column[x] = this->Weight[0] * rgb[0] + this->Weight[1] * rgb[1] + this->Weight[2] * rgb[2];
+        const double* w = this->Weight[first + i];
+        double* column = blocks[i].col(j).data();
+        for (vtkIdType x = 0; x < this->Texels; ++x)
+        {
+          const float* rgb = image + 3 * x;
+          column[x] = w[0] * rgb[0] + w[1] * rgb[1] + w[2] * rgb[2];
+        }
       }
     }
   }
 
-  double Energy() const
+  Matrix Dense(int c) const
   {
-    double sum = 0.0;
-    Matrix block;
-    for (vtkIdType k = 0; k < this->Images; k += 256)
+    std::vector<Matrix> blocks(1);
+    this->Blocks(0, this->Images, c, blocks);
+    return std::move(blocks[0]);
+  }
+
+  // ||A_c||_F^2 of every channel.
+  std::vector<double> Energies() const
+  {
+    std::vector<double> sums(3, 0.0);
+    std::vector<Matrix> blocks(3);
+    for (vtkIdType k = 0; k < this->Images; k += 64)
     {
-      this->Block(k, std::min<vtkIdType>(256, this->Images - k), block);
-      sum += block.squaredNorm();
+      this->Blocks(k, std::min<vtkIdType>(64, this->Images - k), 0, blocks);
+      for (int c = 0; c < 3; ++c)
+      {
+        sums[c] += blocks[c].squaredNorm();
+      }
     }
-    return sum;
+    return sums;
   }
 };
 
@@ -95,10 +117,9 @@ int ToInt(vtkIdType value, const char* what)
   return static_cast<int>(value);
 }
 
-Factors ExactSVD(const ChannelMatrix& a, int terms)
+Factors ExactSVD(const SampleMatrices& a, int c, int terms)
 {
-  Matrix dense;
-  a.Block(0, a.Images, dense);
+  Matrix dense = a.Dense(c);
   const int m = ToInt(a.Texels, "the number of texels");
   const int n = ToInt(a.Images, "the number of images");
   const int k = std::min(m, n);
@@ -124,10 +145,9 @@ Factors ExactSVD(const ChannelMatrix& a, int terms)
   return f;
 }
 
-Factors GramSVD(const ChannelMatrix& a, int terms)
+Factors GramSVD(const SampleMatrices& a, int c, int terms)
 {
-  Matrix dense;
-  a.Block(0, a.Images, dense);
+  Matrix dense = a.Dense(c);
   const int n = ToInt(a.Images, "the number of images");
   Matrix gram = Matrix::Zero(n, n);
   gram.selfadjointView<Eigen::Lower>().rankUpdate(dense.transpose());
@@ -175,58 +195,80 @@ Matrix Orthonormalize(const Matrix& y)
   return qr.householderQ() * Matrix::Identity(y.rows(), y.cols());
 }
 
-Factors RandomizedSVD(const ChannelMatrix& a, int terms, int oversampling, int iterations,
-  vtkIdType blockSize, unsigned int seed)
+// The three channels at once: each pass over A reads every block of images
+// once for all channels.
+std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int oversampling,
+  int iterations, vtkIdType blockSize, unsigned int seed)
 {
   const vtkIdType k =
     std::min<vtkIdType>(terms + oversampling, std::min<vtkIdType>(a.Texels, a.Images));
-  std::mt19937_64 generator(seed);
-  std::normal_distribution<double> normal;
-  Matrix omega(a.Images, k);
-  for (vtkIdType j = 0; j < k; ++j)
+  std::vector<Matrix> omega(3, Matrix(a.Images, k));
+  for (int c = 0; c < 3; ++c)
   {
-    for (vtkIdType i = 0; i < a.Images; ++i)
+    std::mt19937_64 generator(seed + 7919u * c);
+    std::normal_distribution<double> normal;
+    for (vtkIdType j = 0; j < k; ++j)
     {
-      omega(i, j) = normal(generator);
+      for (vtkIdType i = 0; i < a.Images; ++i)
+      {
+        omega[c](i, j) = normal(generator);
+      }
     }
   }
-  Matrix block;
-  // Y = A Z and Z = A^T Q, each A read once, block by block.
-  auto multiply = [&](const Matrix& z)
+  std::vector<Matrix> blocks(3);
+  // Y_c = A_c Z_c and Z_c = A_c^T Q_c, each block of A read once.
+  auto multiply = [&](const std::vector<Matrix>& z)
   {
-    Matrix y = Matrix::Zero(a.Texels, z.cols());
+    std::vector<Matrix> y(3, Matrix::Zero(a.Texels, k));
     for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
     {
       const vtkIdType count = std::min(blockSize, a.Images - k0);
-      a.Block(k0, count, block);
-      y.noalias() += block * z.middleRows(k0, count);
+      a.Blocks(k0, count, 0, blocks);
+      for (int c = 0; c < 3; ++c)
+      {
+        y[c].noalias() += blocks[c] * z[c].middleRows(k0, count);
+      }
     }
     return y;
   };
-  auto multiplyTransposed = [&](const Matrix& q)
+  auto multiplyTransposed = [&](const std::vector<Matrix>& q)
   {
-    Matrix z(a.Images, q.cols());
+    std::vector<Matrix> z(3, Matrix(a.Images, k));
     for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
     {
       const vtkIdType count = std::min(blockSize, a.Images - k0);
-      a.Block(k0, count, block);
-      z.middleRows(k0, count).noalias() = block.transpose() * q;
+      a.Blocks(k0, count, 0, blocks);
+      for (int c = 0; c < 3; ++c)
+      {
+        z[c].middleRows(k0, count).noalias() = blocks[c].transpose() * q[c];
+      }
     }
     return z;
   };
-  Matrix q = Orthonormalize(multiply(omega));
+  auto orthonormalize = [](std::vector<Matrix> m)
+  {
+    for (Matrix& block : m)
+    {
+      block = Orthonormalize(block);
+    }
+    return m;
+  };
+  std::vector<Matrix> q = orthonormalize(multiply(omega));
   for (int it = 0; it < iterations; ++it)
   {
-    q = Orthonormalize(multiply(Orthonormalize(multiplyTransposed(q))));
+    q = orthonormalize(multiply(orthonormalize(multiplyTransposed(q))));
   }
-  // B = Q^T A (k x images), stored transposed; its SVD gives the factors.
-  Matrix bt = multiplyTransposed(q);
-  Eigen::BDCSVD<Matrix> svd(bt, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  Factors f;
-  f.Sigma = svd.singularValues();
-  f.V = svd.matrixU().leftCols(terms);
-  f.U = q * svd.matrixV().leftCols(terms);
-  return f;
+  // B_c = Q_c^T A_c (k x images), stored transposed; its SVD gives the factors.
+  std::vector<Matrix> bt = multiplyTransposed(q);
+  std::vector<Factors> factors(3);
+  for (int c = 0; c < 3; ++c)
+  {
+    Eigen::BDCSVD<Matrix> svd(bt[c], Eigen::ComputeThinU | Eigen::ComputeThinV);
+    factors[c].Sigma = svd.singularValues();
+    factors[c].V = svd.matrixU().leftCols(terms);
+    factors[c].U = q[c] * svd.matrixV().leftCols(terms);
+  }
+  return factors;
 }
 
 // Principal axes of the sample's colours (uncentred second moments, as the
@@ -382,32 +424,35 @@ int vtkBTFFactorize::RequestData(
   }
 
   std::vector<Factors> factors(3);
-  std::vector<double> energies(3);
+  std::vector<double> energies;
   try
   {
+    SampleMatrices a{ data, texels, images, {} };
     for (int c = 0; c < 3; ++c)
     {
-      ChannelMatrix a{ data, texels, images,
-        { transform[3 * c], transform[3 * c + 1], transform[3 * c + 2] } };
-      energies[c] = a.Energy();
-      switch (this->Method)
+      for (int j = 0; j < 3; ++j)
       {
-        case Exact:
-          factors[c] = ExactSVD(a, wanted);
-          break;
-        case Gram:
-          factors[c] = GramSVD(a, wanted);
-          break;
-        default:
-          factors[c] = RandomizedSVD(a, wanted, this->Oversampling, this->PowerIterations,
-            this->BlockSize, this->Seed + 7919u * c);
+        a.Weight[c][j] = transform[3 * c + j];
       }
-      FixSigns(factors[c]);
+    }
+    energies = a.Energies();
+    if (this->Method == Randomized)
+    {
+      factors = RandomizedSVD(
+        a, wanted, this->Oversampling, this->PowerIterations, this->BlockSize, this->Seed);
+    }
+    for (int c = 0; c < 3 && this->Method != Randomized; ++c)
+    {
+      factors[c] = this->Method == Exact ? ExactSVD(a, c, wanted) : GramSVD(a, c, wanted);
       this->UpdateProgress((c + 1) / 3.0);
       if (this->AbortExecute)
       {
         return 0;
       }
+    }
+    for (Factors& f : factors)
+    {
+      FixSigns(f);
     }
   }
   catch (const std::exception& e)

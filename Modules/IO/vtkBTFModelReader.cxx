@@ -23,6 +23,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <set>
@@ -85,6 +86,7 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
 
   // The parts, by name.
   const char* partNames[2] = { Format::GeometryPart, Format::PAFPart };
+  std::vector<std::string> partNamesSeen;
   for (size_t p = 0; p < scanned.Parts.size(); ++p)
   {
     msg.str("");
@@ -94,26 +96,33 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     {
       return problem;
     }
-    int known = -1;
-    for (int q = 0; q < 2; ++q)
-    {
-      known = attribute->Bytes == partNames[q] ? q : known;
-    }
-    if (known < 0)
-    {
-      return "the file has a part '" + attribute->Bytes + "', which a vtkbtf model file has not";
-    }
-    if (header.PartIndex[known] >= 0)
-    {
-      return "the file has two parts '" + attribute->Bytes + "'";
-    }
-    header.PartIndex[known] = static_cast<int>(p);
+    partNamesSeen.push_back(attribute->Bytes);
   }
+  // A missing part first: it says more than the unknown one that took its
+  // place.
   for (int q = 0; q < 2; ++q)
   {
+    for (size_t p = 0; p < partNamesSeen.size(); ++p)
+    {
+      if (partNamesSeen[p] == partNames[q])
+      {
+        if (header.PartIndex[q] >= 0)
+        {
+          return "the file has two parts '" + partNamesSeen[p] + "'";
+        }
+        header.PartIndex[q] = static_cast<int>(p);
+      }
+    }
     if (header.PartIndex[q] < 0)
     {
       return "the file has no part '" + std::string(partNames[q]) + "'";
+    }
+  }
+  for (const std::string& partName : partNamesSeen)
+  {
+    if (partName != partNames[0] && partName != partNames[1])
+    {
+      return "the file has a part '" + partName + "', which a vtkbtf model file has not";
     }
   }
   const Exr::AttributeMap& attributes = scanned.Parts[header.PartIndex[0]];
@@ -711,7 +720,14 @@ int vtkBTFModelReader::RequestData(
   }
 
   model->SetColorModel(header.ColorModel);
-  model->SetColorTransform(header.Transform);
+  // The identity is the default; setting it would recompute an inverse
+  // that may differ from the default's in the sign of its zeros.
+  double current[9];
+  model->GetColorTransform(current);
+  if (std::memcmp(current, header.Transform, sizeof(current)) != 0)
+  {
+    model->SetColorTransform(header.Transform);
+  }
   model->SetLightCosineFactor(header.LightCosineFactor != 0);
   model->SetQuantization(header.Quantization);
   model->SetTiling(header.Tiling);

@@ -329,8 +329,8 @@ std::string FindAttribute(const AttributeMap& attributes, const char* name, cons
   }
   if (it->second.Type != type)
   {
-    return where + "'s " + std::string(name) + " attribute is of type '" + it->second.Type +
-      "', expected '" + type + "'";
+    return "the " + std::string(name) + " attribute in " + where + " is of type '" +
+      it->second.Type + "', expected '" + type + "'";
   }
   out = &it->second;
   return std::string();

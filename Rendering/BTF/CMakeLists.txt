@@ -1,4 +1,5 @@
 set(classes
+  vtkBTFPolyDataMapper
   vtkBTFSoftwareRenderer)
 
 vtk_module_add_module(vtkbtf::RenderingBTF

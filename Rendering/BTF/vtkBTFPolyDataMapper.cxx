@@ -1,0 +1,1135 @@
+#include "vtkBTFPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkBTFAngularGrid.h"
+#include "vtkBTFConcentricMap.h"
+#include "vtkBTFModel.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFPolyDataMapper);
+
+namespace
+{
+constexpr int MaximumLights = 16;
+
+// Source weights of an area-averaging resampling from n to m < n samples.
+std::vector<std::vector<std::pair<int, float>>> AreaWeights(int n, int m)
+{
+  std::vector<std::vector<std::pair<int, float>>> weights(m);
+  const double ratio = static_cast<double>(n) / m;
+  for (int i = 0; i < m; ++i)
+  {
+    const double begin = i * ratio, end = (i + 1) * ratio;
+    for (int k = static_cast<int>(std::floor(begin)); k < n && k < end; ++k)
+    {
+      const double overlap = std::min<double>(end, k + 1) - std::max<double>(begin, k);
+      if (overlap > 1e-12)
+      {
+        weights[i].emplace_back(k, static_cast<float>(overlap / ratio));
+      }
+    }
+  }
+  return weights;
+}
+
+// One mip level down: layers x h x w RGBA floats to layers x h2 x w2.
+std::vector<float> Downsample(const std::vector<float>& source, int layers, int w, int h, int w2,
+  int h2)
+{
+  const auto wx = AreaWeights(w, w2), wy = AreaWeights(h, h2);
+  std::vector<float> rows(static_cast<size_t>(layers) * h * w2 * 4, 0.0f);
+  for (int g = 0; g < layers; ++g)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w2; ++x)
+      {
+        float* out = &rows[((static_cast<size_t>(g) * h + y) * w2 + x) * 4];
+        for (const auto& [k, weight] : wx[x])
+        {
+          const float* in = &source[((static_cast<size_t>(g) * h + y) * w + k) * 4];
+          for (int j = 0; j < 4; ++j)
+          {
+            out[j] += weight * in[j];
+          }
+        }
+      }
+  std::vector<float> result(static_cast<size_t>(layers) * h2 * w2 * 4, 0.0f);
+  for (int g = 0; g < layers; ++g)
+    for (int y = 0; y < h2; ++y)
+      for (const auto& [k, weight] : wy[y])
+        for (int x = 0; x < w2; ++x)
+        {
+          float* out = &result[((static_cast<size_t>(g) * h2 + y) * w2 + x) * 4];
+          const float* in = &rows[((static_cast<size_t>(g) * h + k) * w2 + x) * 4];
+          for (int j = 0; j < 4; ++j)
+          {
+            out[j] += weight * in[j];
+          }
+        }
+  return result;
+}
+
+// Clears the OpenGL error flags; true if any was set.
+bool ClearGLErrors()
+{
+  bool any = false;
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
+  {
+    any = true;
+  }
+  return any;
+}
+
+std::vector<signed char> ToBytes(const std::vector<float>& values)
+{
+  std::vector<signed char> bytes(values.size());
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    bytes[i] =
+      static_cast<signed char>(std::max(-127L, std::min(127L, std::lround(values[i]))));
+  }
+  return bytes;
+}
+
+// The BTF evaluation of the fragment shader. The G fetches sit outside any
+// branch (their mipmap level needs derivatives); per light, only the PAF
+// fetches are conditional.
+const char* FragmentDeclarations = R"glsl(
+uniform sampler2DArray btfGeometryMaps;
+uniform sampler3D btfPAFs;
+#if BTF_OMEGA != 0
+uniform sampler2D btfOmegaLookup;
+uniform float btfOmegaLookupSize;
+#endif
+uniform int btfNumberOfTerms;
+uniform vec4 btfGrid;
+uniform ivec2 btfPAFBlocks;
+uniform vec4 btfTermScale[BTF_LAYERS];
+uniform int btfNumberOfLights;
+uniform vec3 btfLightVector[BTF_LIGHTS];
+uniform vec3 btfLightColor[BTF_LIGHTS];
+uniform int btfLightPositional[BTF_LIGHTS];
+uniform vec2 btfTiling;
+uniform float btfExposure;
+uniform int btfEncodeSRGB;
+uniform int btfColorModel;
+uniform vec3 btfInverseColor[3];
+uniform int btfLightCosine;
+
+const float btfQuarterPi = 0.78539816339744830962;
+
+// vtkBTFConcentricMap::DiskToSquare
+vec2 btfDiskToSquare(vec2 d)
+{
+  float rho = length(d);
+  if (!(rho > 0.0))
+  {
+    return vec2(0.5);
+  }
+  rho = min(rho, 1.0);
+  float phi = atan(d.y, d.x);
+  if (phi < -btfQuarterPi)
+  {
+    phi += 8.0 * btfQuarterPi;
+  }
+  vec2 ab;
+  if (phi < btfQuarterPi)
+  {
+    ab = vec2(rho, phi * rho / btfQuarterPi);
+  }
+  else if (phi < 3.0 * btfQuarterPi)
+  {
+    ab = vec2(-(phi - 2.0 * btfQuarterPi) * rho / btfQuarterPi, rho);
+  }
+  else if (phi < 5.0 * btfQuarterPi)
+  {
+    ab = vec2(-rho, -(phi - 4.0 * btfQuarterPi) * rho / btfQuarterPi);
+  }
+  else
+  {
+    ab = vec2((phi - 6.0 * btfQuarterPi) * rho / btfQuarterPi, -rho);
+  }
+  return clamp(0.5 * (ab + 1.0), 0.0, 1.0);
+}
+
+#if BTF_OMEGA != 0
+vec2 btfLookup(vec2 p)
+{
+  // texel centres i / (L - 1) span [-1, 1] exactly
+  vec2 u = (0.5 + 0.5 * (p + 1.0) * (btfOmegaLookupSize - 1.0)) / btfOmegaLookupSize;
+  return texture(btfOmegaLookup, u).xy;
+}
+#endif
+
+// Omega^-1 of a direction with z > 0, of any length
+// (vtkBTFConcentricMap::DirectionToSquare).
+vec2 btfDirectionToSquare(vec3 d)
+{
+  d = d / max(length(d), 1e-30);
+#if BTF_OMEGA == 1
+  return btfLookup(d.xy);
+#else
+  float r2 = min(dot(d.xy, d.xy) / (1.0 + max(d.z, 0.0)), 1.0);
+  vec2 disk = d.xy * inversesqrt(2.0 - r2);
+#if BTF_OMEGA == 2
+  return btfLookup(disk);
+#else
+  return btfDiskToSquare(disk);
+#endif
+#endif
+}
+
+// vtkBTFModel::ChannelsToRGB
+vec3 btfChannelsToRGB(vec3 c)
+{
+#if BTF_CHANNELS == 1
+  return vec3(c.x);
+#else
+  vec3 linear = c;
+  if (btfColorModel == 3)
+  {
+    return exp(c) - 1e-5;
+  }
+  if (btfColorModel == 2)
+  {
+    float scale = exp(c.x);
+    linear = vec3(scale - 1e-5, c.y * scale, c.z * scale);
+  }
+  if (btfColorModel == 0)
+  {
+    return linear;
+  }
+  return vec3(dot(btfInverseColor[0], linear), dot(btfInverseColor[1], linear),
+    dot(btfInverseColor[2], linear));
+#endif
+}
+
+vec3 btfLinearToSRGB(vec3 c)
+{
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+)glsl";
+
+const char* FragmentImplementation = R"glsl(
+  // the local view direction
+  vec3 btfToEye = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : -vertexVC.xyz;
+  vec3 btfV = vec3(dot(btfToEye, btfT), dot(btfToEye, btfB), dot(btfToEye, btfN));
+  vec2 btfViewSquare = btfDirectionToSquare(btfV);
+  vec4 btfN4 = btfGrid;
+  vec2 btfBlockScale = 1.0 / (btfN4.xy * vec2(btfPAFBlocks));
+  float btfDepth = btfN4.z * btfN4.w;
+
+  // per light: the PAF coordinates inside a block (xy), the two t_l slabs
+  // (z1, z2) and their weight
+  vec4 btfLightCoord[BTF_LIGHTS];
+  float btfLightWeight[BTF_LIGHTS];
+  float btfLightCos[BTF_LIGHTS];
+  bool btfLightOn[BTF_LIGHTS];
+  vec3 btfSum[BTF_LIGHTS];
+  for (int i = 0; i < btfNumberOfLights; ++i)
+  {
+    vec3 toLight = btfLightPositional[i] != 0 ? btfLightVector[i] - vertexVC.xyz : btfLightVector[i];
+    vec3 l = vec3(dot(toLight, btfT), dot(toLight, btfB), dot(toLight, btfN));
+    btfLightOn[i] = btfV.z > 0.0 && l.z > 0.0;
+    btfSum[i] = vec3(0.0);
+    btfLightCos[i] = l.z / max(length(l), 1e-30);
+    vec4 sq = vec4(btfViewSquare, btfDirectionToSquare(l));
+#if BTF_NEAREST
+    vec4 u = min(floor(sq * btfN4), btfN4 - 1.0) + 0.5;
+#else
+    vec4 u = clamp(sq * btfN4, vec4(0.5), btfN4 - 0.5);
+#endif
+    float tl = u.w - 0.5;
+    float i0 = floor(tl);
+    float i1 = min(i0 + 1.0, btfN4.w - 1.0);
+    btfLightWeight[i] = tl - i0;
+    btfLightCoord[i] = vec4(u.xy * btfBlockScale, (i0 * btfN4.z + u.z) / btfDepth,
+      (i1 * btfN4.z + u.z) / btfDepth);
+  }
+
+  vec2 btfTC = btfTCoordVS * btfTiling;
+  int btfLayersUsed = (btfNumberOfTerms + 3) / 4;
+  for (int c = 0; c < BTF_CHANNELS; ++c)
+  {
+    for (int q = 0; q < btfLayersUsed; ++q)
+    {
+      int g = c * BTF_LAYERS_PER_CHANNEL + q;
+      vec4 mask = clamp(vec4(float(btfNumberOfTerms - 4 * q)) - vec4(0.0, 1.0, 2.0, 3.0), 0.0, 1.0);
+      vec4 geometry = texture(btfGeometryMaps, vec3(btfTC, float(g))) * btfTermScale[g] * mask;
+      vec2 block = vec2(float(g % btfPAFBlocks.x), float(g / btfPAFBlocks.x)) / vec2(btfPAFBlocks);
+      for (int i = 0; i < btfNumberOfLights; ++i)
+      {
+        if (btfLightOn[i])
+        {
+          vec2 xy = block + btfLightCoord[i].xy;
+          vec4 paf = texture(btfPAFs, vec3(xy, btfLightCoord[i].z));
+          if (btfLightWeight[i] > 0.0)
+          {
+            paf = mix(paf, texture(btfPAFs, vec3(xy, btfLightCoord[i].w)), btfLightWeight[i]);
+          }
+          btfSum[i][c] += dot(geometry, paf);
+        }
+      }
+    }
+  }
+
+  vec3 btfRadiance = vec3(0.0);
+  for (int i = 0; i < btfNumberOfLights; ++i)
+  {
+    if (btfLightOn[i])
+    {
+      vec3 rgb = btfChannelsToRGB(btfSum[i]);
+      if (btfLightCosine != 0)
+      {
+        rgb *= btfLightCos[i];
+      }
+      btfRadiance += btfLightColor[i] * rgb;
+    }
+  }
+  vec3 btfColor = btfExposure * btfRadiance;
+  if (btfEncodeSRGB != 0)
+  {
+    btfColor = btfLinearToSRGB(btfColor);
+  }
+  gl_FragData[0] = vec4(btfColor, opacity);
+)glsl";
+}
+
+//------------------------------------------------------------------------------
+struct vtkBTFPolyDataMapper::Internals
+{
+  vtkOpenGLRenderWindow* Context = nullptr;
+  unsigned int GeometryHandle = 0;
+  vtkNew<vtkTextureObject> GeometryMaps; // wraps GeometryHandle (2D array)
+  vtkNew<vtkTextureObject> PAFs;
+  vtkNew<vtkTextureObject> OmegaLookup;
+
+  // What the textures hold.
+  bool Ready = false;
+  vtkBTFModel* Model = nullptr;
+  vtkMTimeType ModelTime = 0;
+  int MaximumTerms = 0;
+  int Terms = 0;
+  int Channels = 0;
+  int LayersPerChannel = 0;
+  int Blocks[2] = { 1, 1 };
+  int Grid[4] = { 1, 1, 1, 1 };
+  int Levels = 1;
+  std::vector<float> TermScales;
+  int ColorModel = 0;
+  float InverseColor[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  bool LightCosine = false;
+  int LookupMode = 0;
+  int LookupSize = 0;
+  int AppliedFilter = -1;
+  bool Active = false;
+
+  // The lights of this frame, in view coordinates.
+  int NumberOfLights = 0;
+  float LightVector[MaximumLights][3];
+  float LightColor[MaximumLights][3];
+  int LightPositional[MaximumLights];
+
+  // What the compiled shader was built for.
+  std::string ShaderKey;
+  vtkTimeStamp ShaderKeyTime;
+  int ShaderLights = 1;
+
+  void ReleaseTextures(vtkWindow* window)
+  {
+    if (this->GeometryHandle && this->Context)
+    {
+      this->Context->MakeCurrent();
+      GLuint handle = this->GeometryHandle;
+      glDeleteTextures(1, &handle);
+    }
+    this->GeometryHandle = 0;
+    if (window)
+    {
+      this->GeometryMaps->ReleaseGraphicsResources(window);
+      this->PAFs->ReleaseGraphicsResources(window);
+      this->OmegaLookup->ReleaseGraphicsResources(window);
+    }
+    this->Ready = false;
+    this->Model = nullptr;
+    this->LookupSize = 0;
+    this->AppliedFilter = -1;
+    this->Active = false;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkBTFPolyDataMapper::vtkBTFPolyDataMapper()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFPolyDataMapper::~vtkBTFPolyDataMapper() = default;
+
+//------------------------------------------------------------------------------
+int vtkBTFPolyDataMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkBTFModel");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::SetModelConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::SetModelData(vtkBTFModel* model)
+{
+  this->SetInputDataObject(1, model);
+}
+
+//------------------------------------------------------------------------------
+vtkBTFModel* vtkBTFPolyDataMapper::GetModel()
+{
+  if (this->GetNumberOfInputConnections(1) < 1)
+  {
+    return nullptr;
+  }
+  return vtkBTFModel::SafeDownCast(this->GetInputDataObject(1, 0));
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFPolyDataMapper::GetNumberOfUploadedTerms() const
+{
+  return this->Internal->Ready ? this->Internal->Terms : 0;
+}
+
+//------------------------------------------------------------------------------
+// Render-time parameters: no Modified(), which would make the superclass
+// rebuild its buffer objects and shaders.
+void vtkBTFPolyDataMapper::SetNumberOfTerms(int terms)
+{
+  this->NumberOfTerms = std::max(1, terms);
+}
+
+void vtkBTFPolyDataMapper::SetTilingFactor(double u, double v)
+{
+  this->TilingFactor[0] = u;
+  this->TilingFactor[1] = v;
+}
+
+void vtkBTFPolyDataMapper::SetGeometryMapFilter(int filter)
+{
+  this->GeometryMapFilter = std::max(static_cast<int>(Nearest), std::min(filter, 2));
+}
+
+void vtkBTFPolyDataMapper::SetExposure(double exposure)
+{
+  this->Exposure = exposure;
+}
+
+void vtkBTFPolyDataMapper::SetEncodeSRGB(bool encode)
+{
+  this->EncodeSRGB = encode;
+}
+
+// Compiled-in parameters: the shader key notices them.
+void vtkBTFPolyDataMapper::SetInverseOmega(int mode)
+{
+  this->InverseOmega = std::max(static_cast<int>(Analytic), std::min(mode, 2));
+}
+
+void vtkBTFPolyDataMapper::SetInterpolate(bool interpolate)
+{
+  this->Interpolate = interpolate;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReportError(const std::string& message)
+{
+  if (message != this->LastError)
+  {
+    vtkErrorMacro(<< message);
+  }
+  this->LastError = message;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::CheckInputs(vtkBTFModel* model)
+{
+  if (!model || model->GetNumberOfChannels() < 1 || model->GetNumberOfTerms() < 1)
+  {
+    this->ReportError("no BTF model (input 1) or an empty one");
+    return false;
+  }
+  if (model->GetNumberOfChannels() != 1 && model->GetNumberOfChannels() != 3)
+  {
+    this->ReportError("the model must have 1 or 3 channels");
+    return false;
+  }
+  vtkNew<vtkBTFAngularGrid> grid;
+  if (!grid->ReadFrom(model) || grid->GetNumberOfImages() != model->GetNumberOfImages())
+  {
+    this->ReportError("the model is not on a regular angular grid (AngularGrid); resample the "
+                      "sample with vtkBTFReparameterize before factorizing it");
+    return false;
+  }
+  vtkPolyData* input = this->GetInput();
+  vtkPointData* pd = input ? input->GetPointData() : nullptr;
+  if (!pd || !pd->GetTCoords() || pd->GetTCoords()->GetNumberOfComponents() < 2 ||
+    !pd->GetNormals() || pd->GetNormals()->GetNumberOfComponents() != 3 || !pd->GetTangents() ||
+    pd->GetTangents()->GetNumberOfComponents() != 3)
+  {
+    this->ReportError("the surface needs point TCoords (2 components), Normals and Tangents "
+                      "(vtkBTFSurfaceFrames computes them)");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
+{
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    if (vtkAlgorithm* producer = this->GetInputAlgorithm(1, 0))
+    {
+      producer->Update();
+    }
+  }
+  if (!this->Static && this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  if (!this->CheckInputs(this->GetModel()))
+  {
+    return;
+  }
+  if (actor->GetProperty()->GetInterpolation() == VTK_FLAT)
+  {
+    this->ReportError("flat interpolation drops the point normals the BTF frame needs");
+    return;
+  }
+  this->Superclass::RenderPiece(ren, actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* actor)
+{
+  // The superclass sends tangents only when they are floats; send any type.
+  vtkDataArray* tangents = this->CurrentInput->GetPointData()->GetTangents();
+  if (tangents && !vtkFloatArray::SafeDownCast(tangents))
+  {
+    vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+    this->VBOs->CacheDataArray("tangentMC", tangents, renWin->GetVBOCache(), VTK_FLOAT);
+  }
+  this->Superclass::BuildBufferObjects(ren, actor);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
+{
+  Internals& in = *this->Internal;
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  const int maximumTerms = std::min(model->GetNumberOfTerms(), this->MaximumNumberOfTerms);
+  const bool current = in.Ready && in.Model == model && in.ModelTime == model->GetMTime() &&
+    in.MaximumTerms == maximumTerms && in.Context == renWin;
+  if (!current)
+  {
+    if (in.Context)
+    {
+      in.ReleaseTextures(in.Context);
+    }
+    in.Context = renWin;
+
+    vtkNew<vtkBTFAngularGrid> grid;
+    grid->ReadFrom(model);
+    int n[4];
+    grid->GetResolution(n);
+    const int channels = model->GetNumberOfChannels();
+    const int terms = maximumTerms;
+    const int modelTerms = model->GetNumberOfTerms();
+    const int perChannel = (terms + 3) / 4;
+    const int layers = channels * perChannel;
+    const int width = model->GetWidth(), height = model->GetHeight();
+
+    GLint maxLayers = 0, max2D = 0;
+    renWin->GetState()->vtkglGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+    renWin->GetState()->vtkglGetIntegerv(GL_MAX_TEXTURE_SIZE, &max2D);
+    const int max3D = vtkTextureObject::GetMaximumTextureSize3D(renWin);
+    std::ostringstream problem;
+    if (layers > GetMaximumNumberOfLayers() || layers > maxLayers)
+    {
+      problem << channels << " channels x " << terms << " terms need " << layers
+              << " texture layers; at most " << std::min(GetMaximumNumberOfLayers(), maxLayers)
+              << " fit in one pass (lower MaximumNumberOfTerms)";
+    }
+    else if (width > max2D || height > max2D)
+    {
+      problem << "geometry maps of " << width << " x " << height
+              << " texels exceed GL_MAX_TEXTURE_SIZE " << max2D;
+    }
+    const int blocksX = std::max(1, std::min(layers, max3D / std::max(1, n[0])));
+    const int blocksY = (layers + blocksX - 1) / blocksX;
+    if (problem.str().empty() &&
+      (max3D < n[0] || blocksY * n[1] > max3D || n[2] * n[3] > max3D))
+    {
+      problem << "the PAF volume (" << n[0] << " x " << n[1] << " x " << n[2] * n[3]
+              << " per block, " << layers << " blocks) exceeds GL_MAX_3D_TEXTURE_SIZE " << max3D;
+    }
+    if (!problem.str().empty())
+    {
+      this->ReportError(problem.str());
+      return false;
+    }
+
+    // Int8 models are uploaded as signed normalized bytes when every term
+    // has its scales; their product (times 127^2) goes to the shader.
+    bool bytes = model->GetQuantization() == vtkBTFModel::Int8;
+    for (int c = 0; bytes && c < channels; ++c)
+    {
+      vtkDoubleArray* gs = model->GetGeometryScales(c);
+      vtkDoubleArray* ps = model->GetPAFScales(c);
+      bytes = gs && ps && gs->GetNumberOfValues() >= modelTerms &&
+        ps->GetNumberOfValues() >= modelTerms;
+    }
+    const bool half = model->GetQuantization() == vtkBTFModel::Float16;
+    const GLenum internalFormat = bytes ? GL_RGBA8_SNORM : (half ? GL_RGBA16F : GL_RGBA32F);
+    const GLenum type = bytes ? GL_BYTE : GL_FLOAT;
+
+    in.TermScales.assign(static_cast<size_t>(4) * layers, 0.0f);
+    for (int g = 0; g < layers; ++g)
+    {
+      const int c = g / perChannel, q = g % perChannel;
+      for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
+      {
+        const int t = 4 * q + j;
+        in.TermScales[4 * g + j] = bytes
+          ? static_cast<float>(model->GetGeometryScales(c)->GetValue(t) *
+              model->GetPAFScales(c)->GetValue(t) * 127.0 * 127.0)
+          : 1.0f;
+      }
+    }
+    auto stored = [&](double value, double scale)
+    {
+      if (!bytes)
+      {
+        return static_cast<float>(value);
+      }
+      return scale > 0.0 ? static_cast<float>(value / scale) : 0.0f;
+    };
+
+    // Geometry maps: level 0, then the mipmaps, as one 2D array texture.
+    std::vector<float> level(static_cast<size_t>(layers) * width * height * 4, 0.0f);
+    for (int g = 0; g < layers; ++g)
+    {
+      const int c = g / perChannel, q = g % perChannel;
+      const float* maps = model->GetGeometryMaps(c)->GetPointer(0);
+      for (vtkIdType x = 0; x < static_cast<vtkIdType>(width) * height; ++x)
+      {
+        for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
+        {
+          const int t = 4 * q + j;
+          level[(static_cast<size_t>(g) * width * height + x) * 4 + j] =
+            stored(maps[x * modelTerms + t], bytes ? model->GetGeometryScales(c)->GetValue(t) : 1);
+        }
+      }
+    }
+    ClearGLErrors();
+    GLuint handle = 0;
+    glGenTextures(1, &handle);
+    in.GeometryHandle = handle;
+    in.GeometryMaps->SetContext(renWin);
+    in.GeometryMaps->AssignToExistingTexture(handle, GL_TEXTURE_2D_ARRAY);
+    in.GeometryMaps->SetAutoParameters(0);
+    in.GeometryMaps->Activate();
+    renWin->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    int w = width, h = height, levels = 0;
+    for (;;)
+    {
+      if (bytes)
+      {
+        const std::vector<signed char> data = ToBytes(level);
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type,
+          data.data());
+      }
+      else
+      {
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type,
+          level.data());
+      }
+      ++levels;
+      if (w == 1 && h == 1)
+      {
+        break;
+      }
+      const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+      level = Downsample(level, layers, w, h, w2, h2);
+      w = w2;
+      h = h2;
+    }
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, levels - 1);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    in.GeometryMaps->Deactivate();
+    in.AppliedFilter = -1;
+    in.Levels = levels;
+
+    // PAFs: one n_sv x n_tv block per layer, t_l slabs stacked in z.
+    const int sizeX = n[0] * blocksX, sizeY = n[1] * blocksY, sizeZ = n[2] * n[3];
+    std::vector<float> volume(static_cast<size_t>(sizeX) * sizeY * sizeZ * 4, 0.0f);
+    for (int g = 0; g < layers; ++g)
+    {
+      const int c = g / perChannel, q = g % perChannel;
+      const int x0 = (g % blocksX) * n[0], y0 = (g / blocksX) * n[1];
+      const float* pafs = model->GetPAFs(c)->GetPointer(0);
+      for (int z = 0; z < sizeZ; ++z)
+        for (int itv = 0; itv < n[1]; ++itv)
+          for (int isv = 0; isv < n[0]; ++isv)
+          {
+            const vtkIdType k = (static_cast<vtkIdType>(z) * n[1] + itv) * n[0] + isv;
+            float* out =
+              &volume[((static_cast<size_t>(z) * sizeY + y0 + itv) * sizeX + x0 + isv) * 4];
+            for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
+            {
+              const int t = 4 * q + j;
+              out[j] = stored(pafs[k * modelTerms + t], bytes ? model->GetPAFScales(c)->GetValue(t) : 1);
+            }
+          }
+    }
+    in.PAFs->SetContext(renWin);
+    in.PAFs->SetInternalFormat(internalFormat);
+    in.PAFs->SetFormat(GL_RGBA);
+    in.PAFs->SetDataType(type);
+    in.PAFs->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.PAFs->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.PAFs->SetWrapR(vtkTextureObject::ClampToEdge);
+    in.PAFs->SetMinificationFilter(vtkTextureObject::Linear);
+    in.PAFs->SetMagnificationFilter(vtkTextureObject::Linear);
+    bool created;
+    if (bytes)
+    {
+      std::vector<signed char> data = ToBytes(volume);
+      created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_SIGNED_CHAR, data.data());
+    }
+    else
+    {
+      created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_FLOAT, volume.data());
+    }
+    if (!created || ClearGLErrors())
+    {
+      in.ReleaseTextures(renWin);
+      this->ReportError("the BTF textures could not be created");
+      return false;
+    }
+
+    in.Terms = terms;
+    in.Channels = channels;
+    in.LayersPerChannel = perChannel;
+    in.Blocks[0] = blocksX;
+    in.Blocks[1] = blocksY;
+    std::copy(n, n + 4, in.Grid);
+    in.ColorModel = model->GetColorModel();
+    double inverse[9];
+    model->GetInverseColorTransform(inverse);
+    std::copy(inverse, inverse + 9, in.InverseColor);
+    in.LightCosine = model->GetLightCosineFactor();
+    in.Model = model;
+    in.ModelTime = model->GetMTime();
+    in.MaximumTerms = maximumTerms;
+    in.Ready = true;
+  }
+
+  // The Omega^-1 lookup table, when used.
+  if (this->InverseOmega != Analytic &&
+    (in.LookupSize != this->LookupTableSize || in.LookupMode != this->InverseOmega))
+  {
+    const int size = this->LookupTableSize;
+    std::vector<float> table(static_cast<size_t>(size) * size * 2);
+    for (int j = 0; j < size; ++j)
+    {
+      for (int i = 0; i < size; ++i)
+      {
+        const double p[2] = { -1.0 + 2.0 * i / (size - 1), -1.0 + 2.0 * j / (size - 1) };
+        double st[2];
+        if (this->InverseOmega == LookupXY)
+        {
+          vtkBTFConcentricMap::XYToSquare(p[0], p[1], st);
+        }
+        else
+        {
+          vtkBTFConcentricMap::DiskToSquare(p[0], p[1], st);
+        }
+        table[2 * (static_cast<size_t>(j) * size + i)] = static_cast<float>(st[0]);
+        table[2 * (static_cast<size_t>(j) * size + i) + 1] = static_cast<float>(st[1]);
+      }
+    }
+    in.OmegaLookup->ReleaseGraphicsResources(renWin);
+    in.OmegaLookup->SetContext(renWin);
+    in.OmegaLookup->SetInternalFormat(GL_RG32F);
+    in.OmegaLookup->SetFormat(GL_RG);
+    in.OmegaLookup->SetDataType(GL_FLOAT);
+    in.OmegaLookup->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.OmegaLookup->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.OmegaLookup->SetMinificationFilter(vtkTextureObject::Linear);
+    in.OmegaLookup->SetMagnificationFilter(vtkTextureObject::Linear);
+    if (!in.OmegaLookup->Create2DFromRaw(size, size, 2, VTK_FLOAT, table.data()))
+    {
+      this->ReportError("the Omega^-1 lookup texture could not be created");
+      return false;
+    }
+    in.LookupSize = size;
+    in.LookupMode = this->InverseOmega;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::UpdateLights(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
+  in.NumberOfLights = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  bool warned = false;
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+    {
+      continue;
+    }
+    if (in.NumberOfLights == MaximumLights)
+    {
+      if (!warned)
+      {
+        vtkWarningMacro(<< "only the first " << MaximumLights << " lights are used");
+        warned = true;
+      }
+      break;
+    }
+    // As vtkBTFSoftwareRenderer: world coordinates, then to view coordinates.
+    double position[4], focal[3];
+    if (light->LightTypeIsHeadlight())
+    {
+      camera->GetPosition(position);
+      camera->GetFocalPoint(focal);
+    }
+    else
+    {
+      light->GetTransformedPosition(position);
+      light->GetTransformedFocalPoint(focal);
+    }
+    const int i = in.NumberOfLights;
+    const bool positional = light->GetPositional() != 0;
+    double vc[4];
+    if (positional)
+    {
+      position[3] = 1.0;
+      view->MultiplyPoint(position, vc);
+    }
+    else
+    {
+      double direction[4] = { position[0] - focal[0], position[1] - focal[1],
+        position[2] - focal[2], 0.0 };
+      view->MultiplyPoint(direction, vc);
+      if (vtkMath::Normalize(vc) == 0.0)
+      {
+        continue;
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      in.LightVector[i][c] = static_cast<float>(vc[c]);
+      in.LightColor[i][c] =
+        static_cast<float>(light->GetDiffuseColor()[c] * light->GetIntensity());
+    }
+    in.LightPositional[i] = positional ? 1 : 0;
+    ++in.NumberOfLights;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
+{
+  Internals& in = *this->Internal;
+  in.Active = false;
+  vtkBTFModel* model = this->GetModel();
+  if (!this->UploadTextures(ren, model))
+  {
+    this->Superclass::RenderPieceStart(ren, actor);
+    return;
+  }
+  this->UpdateLights(ren);
+
+  // What the shader compiles in; a change rebuilds it.
+  in.ShaderLights = std::max(1, in.NumberOfLights);
+  std::ostringstream key;
+  key << in.Channels << " " << in.LayersPerChannel << " " << in.ShaderLights << " "
+      << this->InverseOmega << " " << this->Interpolate;
+  if (key.str() != in.ShaderKey)
+  {
+    in.ShaderKey = key.str();
+    in.ShaderKeyTime.Modified();
+  }
+
+  this->Superclass::RenderPieceStart(ren, actor);
+
+  in.GeometryMaps->Activate();
+  if (in.AppliedFilter != this->GeometryMapFilter)
+  {
+    const GLint minFilter = this->GeometryMapFilter == Nearest
+      ? GL_NEAREST
+      : (this->GeometryMapFilter == Linear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, minFilter);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER,
+      this->GeometryMapFilter == Nearest ? GL_NEAREST : GL_LINEAR);
+    in.AppliedFilter = this->GeometryMapFilter;
+  }
+  in.PAFs->Activate();
+  if (this->InverseOmega != Analytic)
+  {
+    in.OmegaLookup->Activate();
+  }
+  in.Active = true;
+  this->LastError.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
+{
+  Internals& in = *this->Internal;
+  this->Superclass::RenderPieceFinish(ren, actor);
+  if (in.Active)
+  {
+    in.GeometryMaps->Deactivate();
+    in.PAFs->Deactivate();
+    if (this->InverseOmega != Analytic)
+    {
+      in.OmegaLookup->Deactivate();
+    }
+    in.Active = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  const bool superclass = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+  return superclass || cellBO.ShaderSourceTime < this->Internal->ShaderKeyTime;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReplaceShaderNormal(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
+{
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
+    "in vec3 normalMC;\n"
+    "in vec3 tangentMC;\n"
+    "uniform mat3 normalMatrix;\n"
+    "out vec3 btfNormalVC;\n"
+    "out vec3 btfTangentVC;\n");
+  vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
+    "btfNormalVC = normalMatrix * normalMC;\n"
+    "  btfTangentVC = normalMatrix * tangentMC;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
+    "in vec3 btfNormalVC;\n"
+    "in vec3 btfTangentVC;\n");
+  // The frame as vtkBTFSoftwareRenderer builds it: no flip for back faces
+  // (seen from behind, the view is below the horizon).
+  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
+    "vec3 btfN = normalize(btfNormalVC);\n"
+    "  vec3 btfT = btfTangentVC - dot(btfTangentVC, btfN) * btfN;\n"
+    "  if (!(length(btfT) > 0.0))\n"
+    "  {\n"
+    "    btfT = abs(btfN.x) < 0.9 ? cross(btfN, vec3(1.0, 0.0, 0.0)) : cross(btfN, vec3(0.0, 1.0, "
+    "0.0));\n"
+    "  }\n"
+    "  btfT = normalize(btfT);\n"
+    "  vec3 btfB = cross(btfN, btfT);\n");
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReplaceShaderTCoord(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
+{
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
+    "in vec2 tcoord;\n"
+    "out vec2 btfTCoordVS;\n");
+  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", "btfTCoordVS = tcoord;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", "in vec2 btfTCoordVS;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReplaceShaderPositionVC(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
+{
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(fs, "//VTK::Camera::Dec", "uniform int cameraParallel;\n", false);
+  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec", "out vec4 vertexVCVSOutput;");
+  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl",
+    "vertexVCVSOutput = MCVCMatrix * vertexMC;\n"
+    "  gl_Position = MCDCMatrix * vertexMC;\n");
+  vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec",
+    "uniform mat4 MCDCMatrix;\n"
+    "uniform mat4 MCVCMatrix;");
+  vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", "in vec4 vertexVCVSOutput;");
+  vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", "vec4 vertexVC = vertexVCVSOutput;");
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReplaceShaderLight(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
+{
+  const Internals& in = *this->Internal;
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  std::ostringstream defines;
+  defines << "#define BTF_CHANNELS " << std::max(1, in.Channels) << "\n"
+          << "#define BTF_LAYERS_PER_CHANNEL " << std::max(1, in.LayersPerChannel) << "\n"
+          << "#define BTF_LAYERS " << std::max(1, in.Channels * in.LayersPerChannel) << "\n"
+          << "#define BTF_LIGHTS " << in.ShaderLights << "\n"
+          << "#define BTF_OMEGA " << this->InverseOmega << "\n"
+          << "#define BTF_NEAREST " << (this->Interpolate ? 0 : 1) << "\n";
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::Light::Dec", defines.str() + FragmentDeclarations + "//VTK::Light::Dec");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", FragmentImplementation);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
+  const Internals& in = *this->Internal;
+  vtkShaderProgram* program = cellBO.Program;
+  if (!in.Active || !program->IsUniformUsed("btfGeometryMaps"))
+  {
+    return;
+  }
+  program->SetUniformi("btfGeometryMaps", in.GeometryMaps->GetTextureUnit());
+  program->SetUniformi("btfPAFs", in.PAFs->GetTextureUnit());
+  if (this->InverseOmega != Analytic && program->IsUniformUsed("btfOmegaLookup"))
+  {
+    program->SetUniformi("btfOmegaLookup", in.OmegaLookup->GetTextureUnit());
+    program->SetUniformf("btfOmegaLookupSize", static_cast<float>(in.LookupSize));
+  }
+  program->SetUniformi("btfNumberOfTerms", std::min(this->NumberOfTerms, in.Terms));
+  const float grid[4] = { static_cast<float>(in.Grid[0]), static_cast<float>(in.Grid[1]),
+    static_cast<float>(in.Grid[2]), static_cast<float>(in.Grid[3]) };
+  program->SetUniform4f("btfGrid", grid);
+  program->SetUniform2i("btfPAFBlocks", in.Blocks);
+  program->SetUniform4fv(
+    "btfTermScale", static_cast<int>(in.TermScales.size() / 4), in.TermScales.data());
+  const float tiling[2] = { static_cast<float>(this->TilingFactor[0]),
+    static_cast<float>(this->TilingFactor[1]) };
+  program->SetUniform2f("btfTiling", tiling);
+  program->SetUniformf("btfExposure", static_cast<float>(this->Exposure));
+  program->SetUniformi("btfEncodeSRGB", this->EncodeSRGB ? 1 : 0);
+  if (program->IsUniformUsed("btfColorModel"))
+  {
+    program->SetUniformi("btfColorModel", in.ColorModel);
+  }
+  if (program->IsUniformUsed("btfInverseColor"))
+  {
+    program->SetUniform3fv("btfInverseColor", 3, in.InverseColor);
+  }
+  program->SetUniformi("btfLightCosine", in.LightCosine ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::SetLightingShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer*, vtkActor*)
+{
+  const Internals& in = *this->Internal;
+  vtkShaderProgram* program = cellBO.Program;
+  if (!in.Active || !program->IsUniformUsed("btfNumberOfLights"))
+  {
+    return;
+  }
+  const int count = std::min(in.NumberOfLights, in.ShaderLights);
+  program->SetUniformi("btfNumberOfLights", count);
+  if (count > 0)
+  {
+    program->SetUniform3fv("btfLightVector", count, in.LightVector);
+    program->SetUniform3fv("btfLightColor", count, in.LightColor);
+    program->SetUniform1iv("btfLightPositional", count, in.LightPositional);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internal->ReleaseTextures(window);
+  this->Internal->Context = nullptr;
+  this->Internal->ShaderKey.clear();
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "InverseOmega: " << this->InverseOmega << "\n";
+  os << indent << "LookupTableSize: " << this->LookupTableSize << "\n";
+  os << indent << "Interpolate: " << this->Interpolate << "\n";
+  os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
+  os << indent << "MaximumNumberOfTerms: " << this->MaximumNumberOfTerms << "\n";
+  os << indent << "TilingFactor: " << this->TilingFactor[0] << ", " << this->TilingFactor[1]
+     << "\n";
+  os << indent << "GeometryMapFilter: " << this->GeometryMapFilter << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "EncodeSRGB: " << this->EncodeSRGB << "\n";
+  os << indent << "UploadedTerms: " << this->GetNumberOfUploadedTerms() << "\n";
+}
