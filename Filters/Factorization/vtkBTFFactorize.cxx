@@ -13,6 +13,7 @@
 #include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <Eigen/Dense>
@@ -29,6 +30,10 @@ extern "C"
   void dgesdd_(const char* jobz, const int* m, const int* n, double* a, const int* lda, double* s,
     double* u, const int* ldu, double* vt, const int* ldvt, double* work, const int* lwork,
     int* iwork, int* info);
+  void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau, double* work,
+    const int* lwork, int* info);
+  void dorgqr_(const int* m, const int* n, const int* k, double* a, const int* lda,
+    const double* tau, double* work, const int* lwork, int* info);
   void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
     double* w, double* work, const int* lwork, int* iwork, const int* liwork, int* info);
 }
@@ -51,28 +56,50 @@ struct SampleMatrices
   vtkIdType Images;
   double Weight[3][3];
 
-  // blocks[i] = columns k0 .. k0 + count - 1 of A_{first + i}.
-  void Blocks(vtkIdType k0, vtkIdType count, int first, std::vector<Matrix>& blocks) const
+  // blocks[i] = columns k0 .. k0 + count - 1 of A_{first + i}, in the
+  // precision of the blocks' scalar type.
+  template <typename MatrixT>
+  void Blocks(vtkIdType k0, vtkIdType count, int first, std::vector<MatrixT>& blocks) const
   {
+    using Scalar = typename MatrixT::Scalar;
     const int channels = static_cast<int>(blocks.size());
-    for (Matrix& block : blocks)
+    for (MatrixT& block : blocks)
     {
       block.resize(this->Texels, count);
     }
-    for (vtkIdType j = 0; j < count; ++j)
-    {
-      const float* image = this->Data + 3 * (k0 + j) * this->Texels;
-      for (int i = 0; i < channels; ++i)
+    // Images in parallel. A weight row of a single RGB channel (the
+    // per-channel mode) is a strided copy, which vectorizes.
+    vtkSMPTools::For(0, count,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const double* w = this->Weight[first + i];
-        double* column = blocks[i].col(j).data();
-        for (vtkIdType x = 0; x < this->Texels; ++x)
+        for (vtkIdType j = begin; j < end; ++j)
         {
-          const float* rgb = image + 3 * x;
-          column[x] = w[0] * rgb[0] + w[1] * rgb[1] + w[2] * rgb[2];
+          const float* image = this->Data + 3 * (k0 + j) * this->Texels;
+          for (int i = 0; i < channels; ++i)
+          {
+            const double* w = this->Weight[first + i];
+            Scalar* column = blocks[i].col(j).data();
+            const int nonzero = (w[0] != 0.0) + (w[1] != 0.0) + (w[2] != 0.0);
+            const int only = w[0] != 0.0 ? 0 : w[1] != 0.0 ? 1 : 2;
+            if (nonzero <= 1)
+            {
+              const double scale = w[only];
+              const float* source = image + only;
+              for (vtkIdType x = 0; x < this->Texels; ++x)
+              {
+                column[x] = static_cast<Scalar>(scale * source[3 * x]);
+              }
+              continue;
+            }
+            const double w0 = w[0], w1 = w[1], w2 = w[2];
+            for (vtkIdType x = 0; x < this->Texels; ++x)
+            {
+              column[x] = static_cast<Scalar>(
+                w0 * image[3 * x] + w1 * image[3 * x + 1] + w2 * image[3 * x + 2]);
+            }
+          }
         }
-      }
-    }
+      });
   }
 
   Matrix Dense(int c) const
@@ -80,22 +107,6 @@ struct SampleMatrices
     std::vector<Matrix> blocks(1);
     this->Blocks(0, this->Images, c, blocks);
     return std::move(blocks[0]);
-  }
-
-  // ||A_c||_F^2 of every channel.
-  std::vector<double> Energies() const
-  {
-    std::vector<double> sums(3, 0.0);
-    std::vector<Matrix> blocks(3);
-    for (vtkIdType k = 0; k < this->Images; k += 64)
-    {
-      this->Blocks(k, std::min<vtkIdType>(64, this->Images - k), 0, blocks);
-      for (int c = 0; c < 3; ++c)
-      {
-        sums[c] += blocks[c].squaredNorm();
-      }
-    }
-    return sums;
   }
 };
 
@@ -106,6 +117,7 @@ struct Factors
   Vector Sigma;
   Matrix U;
   Matrix V;
+  double Energy = 0.0; // ||A||_F^2
 };
 
 int ToInt(vtkIdType value, const char* what)
@@ -120,6 +132,7 @@ int ToInt(vtkIdType value, const char* what)
 Factors ExactSVD(const SampleMatrices& a, int c, int terms)
 {
   Matrix dense = a.Dense(c);
+  const double energy = dense.squaredNorm();
   const int m = ToInt(a.Texels, "the number of texels");
   const int n = ToInt(a.Images, "the number of images");
   const int k = std::min(m, n);
@@ -142,12 +155,14 @@ Factors ExactSVD(const SampleMatrices& a, int c, int terms)
   f.Sigma = sigma;
   f.U = u.leftCols(terms);
   f.V = vt.topRows(terms).transpose();
+  f.Energy = energy;
   return f;
 }
 
 Factors GramSVD(const SampleMatrices& a, int c, int terms)
 {
   Matrix dense = a.Dense(c);
+  const double energy = dense.squaredNorm();
   const int n = ToInt(a.Images, "the number of images");
   Matrix gram = Matrix::Zero(n, n);
   gram.selfadjointView<Eigen::Lower>().rankUpdate(dense.transpose());
@@ -174,6 +189,7 @@ Factors GramSVD(const SampleMatrices& a, int c, int terms)
   {
     f.Sigma[i] = std::sqrt(std::max(eigenvalues[n - 1 - i], 0.0));
   }
+  f.Energy = energy;
   f.V = gram.rowwise().reverse().leftCols(terms);
   // U = A V / sigma; the caller multiplies by sigma again, so keep A V here
   // and divide only where sigma is not zero.
@@ -189,20 +205,48 @@ Factors GramSVD(const SampleMatrices& a, int c, int terms)
   return f;
 }
 
-Matrix Orthonormalize(const Matrix& y)
+// An orthonormal basis of y's columns: Householder QR by LAPACK (blocked,
+// on OpenBLAS), the thin Q formed in place.
+Matrix Orthonormalize(Matrix y)
 {
-  Eigen::HouseholderQR<Matrix> qr(y);
-  return qr.householderQ() * Matrix::Identity(y.rows(), y.cols());
+  const int m = ToInt(y.rows(), "the number of rows"), n = ToInt(y.cols(), "the number of columns");
+  if (m == 0 || n == 0)
+  {
+    return y;
+  }
+  std::vector<double> tau(static_cast<size_t>(n));
+  int info = 0, lwork = -1;
+  double query = 0.0;
+  dgeqrf_(&m, &n, y.data(), &m, tau.data(), &query, &lwork, &info);
+  lwork = std::max(1, static_cast<int>(query));
+  std::vector<double> work(static_cast<size_t>(lwork));
+  dgeqrf_(&m, &n, y.data(), &m, tau.data(), work.data(), &lwork, &info);
+  lwork = -1;
+  dorgqr_(&m, &n, &n, y.data(), &m, tau.data(), &query, &lwork, &info);
+  lwork = std::max(1, static_cast<int>(query));
+  work.resize(static_cast<size_t>(lwork));
+  dorgqr_(&m, &n, &n, y.data(), &m, tau.data(), work.data(), &lwork, &info);
+  if (info != 0)
+  {
+    throw std::runtime_error("LAPACK dorgqr failed (info " + std::to_string(info) + ")");
+  }
+  return y;
 }
 
 // The three channels at once: each pass over A reads every block of images
-// once for all channels.
+// once for all channels. The range finder (the test matrix and the power
+// iterations) multiplies in single precision: its basis only has to span the
+// dominant subspace, and each row of a product is a dot product of one row
+// of A, so its relative precision holds at every scale of an HDR sample.
+// Each basis is orthonormalized in double, and B = Q^T A, whose SVD gives the
+// factors, and the energies are accumulated in double.
 std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int oversampling,
   int iterations, vtkIdType blockSize, unsigned int seed)
 {
+  using MatrixF = Eigen::MatrixXf;
   const vtkIdType k =
     std::min<vtkIdType>(terms + oversampling, std::min<vtkIdType>(a.Texels, a.Images));
-  std::vector<Matrix> omega(3, Matrix(a.Images, k));
+  std::vector<MatrixF> omega(3, MatrixF(a.Images, k));
   for (int c = 0; c < 3; ++c)
   {
     std::mt19937_64 generator(seed + 7919u * c);
@@ -211,15 +255,15 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
     {
       for (vtkIdType i = 0; i < a.Images; ++i)
       {
-        omega[c](i, j) = normal(generator);
+        omega[c](i, j) = static_cast<float>(normal(generator));
       }
     }
   }
-  std::vector<Matrix> blocks(3);
+  std::vector<MatrixF> blocks(3);
   // Y_c = A_c Z_c and Z_c = A_c^T Q_c, each block of A read once.
-  auto multiply = [&](const std::vector<Matrix>& z)
+  auto multiply = [&](const std::vector<MatrixF>& z)
   {
-    std::vector<Matrix> y(3, Matrix::Zero(a.Texels, k));
+    std::vector<MatrixF> y(3, MatrixF::Zero(a.Texels, k));
     for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
     {
       const vtkIdType count = std::min(blockSize, a.Images - k0);
@@ -231,9 +275,9 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
     }
     return y;
   };
-  auto multiplyTransposed = [&](const std::vector<Matrix>& q)
+  auto multiplyTransposed = [&](const std::vector<MatrixF>& q)
   {
-    std::vector<Matrix> z(3, Matrix(a.Images, k));
+    std::vector<MatrixF> z(3, MatrixF(a.Images, k));
     for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
     {
       const vtkIdType count = std::min(blockSize, a.Images - k0);
@@ -245,28 +289,43 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
     }
     return z;
   };
-  auto orthonormalize = [](std::vector<Matrix> m)
+  auto orthonormalize = [](const std::vector<MatrixF>& m)
   {
-    for (Matrix& block : m)
+    std::vector<MatrixF> q;
+    for (const MatrixF& block : m)
     {
-      block = Orthonormalize(block);
+      q.push_back(Orthonormalize(block.cast<double>()).cast<float>());
     }
-    return m;
+    return q;
   };
-  std::vector<Matrix> q = orthonormalize(multiply(omega));
+  std::vector<MatrixF> q = orthonormalize(multiply(omega));
   for (int it = 0; it < iterations; ++it)
   {
     q = orthonormalize(multiply(orthonormalize(multiplyTransposed(q))));
   }
-  // B_c = Q_c^T A_c (k x images), stored transposed; its SVD gives the factors.
-  std::vector<Matrix> bt = multiplyTransposed(q);
+  // In double: B_c = Q_c^T A_c (k x images), stored transposed, and ||A_c||^2.
   std::vector<Factors> factors(3);
+  std::vector<Matrix> basis(3), bt(3, Matrix(a.Images, k)), exact(3);
+  for (int c = 0; c < 3; ++c)
+  {
+    basis[c] = Orthonormalize(q[c].cast<double>());
+  }
+  for (vtkIdType k0 = 0; k0 < a.Images; k0 += blockSize)
+  {
+    const vtkIdType count = std::min(blockSize, a.Images - k0);
+    a.Blocks(k0, count, 0, exact);
+    for (int c = 0; c < 3; ++c)
+    {
+      bt[c].middleRows(k0, count).noalias() = exact[c].transpose() * basis[c];
+      factors[c].Energy += exact[c].squaredNorm();
+    }
+  }
   for (int c = 0; c < 3; ++c)
   {
     Eigen::BDCSVD<Matrix> svd(bt[c], Eigen::ComputeThinU | Eigen::ComputeThinV);
     factors[c].Sigma = svd.singularValues();
     factors[c].V = svd.matrixU().leftCols(terms);
-    factors[c].U = q[c] * svd.matrixV().leftCols(terms);
+    factors[c].U = basis[c] * svd.matrixV().leftCols(terms);
   }
   return factors;
 }
@@ -392,9 +451,11 @@ int vtkBTFFactorize::RequestData(
     return 0;
   }
 
-  // Terms to compute: the request of a consumer, else the budget's maximum
-  // or the fixed number; never more than the rank allows.
+  // Terms to compute: the budget's maximum or the fixed number, or fewer if
+  // a consumer asks for fewer; never more than the rank allows. Only a
+  // number somebody asked for explicitly warns when clamped to the rank.
   int wanted = this->ResidualBudget > 0.0 ? this->MaximumNumberOfTerms : this->NumberOfTerms;
+  bool explicitTerms = this->ResidualBudget <= 0.0;
   if (outInfo->Has(REQUESTED_TERMS()))
   {
     const int requested = outInfo->Get(REQUESTED_TERMS());
@@ -403,17 +464,20 @@ int vtkBTFFactorize::RequestData(
       vtkErrorMacro(<< "a consumer requested " << requested << " terms; at least 1 is needed");
       return 0;
     }
-    wanted = std::min(wanted, requested);
+    if (requested < wanted)
+    {
+      wanted = requested;
+      explicitTerms = true;
+    }
   }
   const vtkIdType rank = std::min(texels, images);
-  if (wanted > rank && this->ResidualBudget > 0.0 && !outInfo->Has(REQUESTED_TERMS()))
+  if (wanted > rank)
   {
-    wanted = static_cast<int>(rank);
-  }
-  else if (wanted > rank)
-  {
-    vtkWarningMacro(<< wanted << " terms requested, but the sample's rank is at most " << rank
-                    << " (" << texels << " texels, " << images << " images); using " << rank);
+    if (explicitTerms)
+    {
+      vtkWarningMacro(<< wanted << " terms requested, but the sample's rank is at most " << rank
+                      << " (" << texels << " texels, " << images << " images); using " << rank);
+    }
     wanted = static_cast<int>(rank);
   }
 
@@ -424,7 +488,6 @@ int vtkBTFFactorize::RequestData(
   }
 
   std::vector<Factors> factors(3);
-  std::vector<double> energies;
   try
   {
     SampleMatrices a{ data, texels, images, {} };
@@ -435,7 +498,6 @@ int vtkBTFFactorize::RequestData(
         a.Weight[c][j] = transform[3 * c + j];
       }
     }
-    energies = a.Energies();
     if (this->Method == Randomized)
     {
       factors = RandomizedSVD(
@@ -469,7 +531,7 @@ int vtkBTFFactorize::RequestData(
       bool within = true;
       for (int c = 0; c < 3; ++c)
       {
-        within &= Residual(factors[c].Sigma, terms, energies[c]) <= this->ResidualBudget;
+        within &= Residual(factors[c].Sigma, terms, factors[c].Energy) <= this->ResidualBudget;
       }
       if (within)
       {
@@ -512,9 +574,8 @@ int vtkBTFFactorize::RequestData(
     {
       spectrum->SetValue(i, f.Sigma[i]);
     }
-    energyArray->InsertNextValue(energies[c]);
-    this->RelativeResidual =
-      std::max(this->RelativeResidual, Residual(f.Sigma, terms, energies[c]));
+    energyArray->InsertNextValue(f.Energy);
+    this->RelativeResidual = std::max(this->RelativeResidual, Residual(f.Sigma, terms, f.Energy));
   }
   if (this->ColorMode == Decorrelated)
   {

@@ -17,8 +17,11 @@
  * - Randomized: the randomized truncated SVD of Halko, Martinsson and Tropp
  *   (2011): a Gaussian test matrix with Oversampling extra columns,
  *   PowerIterations subspace iterations re-orthonormalized each half step,
- *   A read in blocks of BlockSize images, so that the memory beyond the
- *   input is O((texels + images) (N + Oversampling)). The spectrum holds the
+ *   A read in blocks of BlockSize images for all three channels at once, so
+ *   that the memory beyond the input is O((texels + images) (N +
+ *   Oversampling)). The range finder multiplies in single precision (a
+ *   basis of the dominant subspace needs no more); B = Q^T A and the
+ *   energies are accumulated in double. The spectrum holds the
  *   N + Oversampling values computed.
  *
  * Terms: NumberOfTerms, or, when ResidualBudget > 0, the smallest N (at most
@@ -111,8 +114,11 @@ public:
   ///@{
   /**
    * Parameters of the randomized method: extra columns of the test matrix
-   * (default 10), subspace iterations (default 2), images per block of A
+   * (default 20), subspace iterations (default 3), images per block of A
    * (default 256), and the seed of the Gaussian test matrix (default 1).
+   * The defaults bring the residual of 40 terms of the built-in `hole`
+   * sample (a flat spectrum, the hard case) within 1.0004 of the exact SVD's;
+   * 2 iterations and 10 extra columns give 1.007 in 60% of the time.
    */
   vtkSetClampMacro(Oversampling, int, 0, 1000);
   vtkGetMacro(Oversampling, int);
@@ -144,8 +150,8 @@ protected:
   double ResidualBudget = 0.0;
   int MaximumNumberOfTerms = 40;
   int ColorMode = PerChannel;
-  int Oversampling = 10;
-  int PowerIterations = 2;
+  int Oversampling = 20;
+  int PowerIterations = 3;
   int BlockSize = 256;
   unsigned int Seed = 1;
   int ComputedTerms = 0;

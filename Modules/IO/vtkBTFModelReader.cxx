@@ -195,8 +195,8 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
       (field.Value == &header.Channels && header.Channels == 2))
     {
       msg.str("");
-      msg << "the " << field.Name << " attribute is " << *field.Value << ", outside ["
-          << field.Min << ", " << field.Max << "]"
+      msg << "the " << field.Name << " attribute is " << *field.Value << ", outside [" << field.Min
+          << ", " << field.Max << "]"
           << (field.Value == &header.Channels ? " (a model has 1 or 3 channels)" : "");
       return msg.str();
     }
@@ -279,8 +279,9 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     {
       msg.str("");
       msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
-          << window[3] << ") of part '" << partNames[q] << "' does not match the model, which needs (0, 0) - ("
-          << pw - 1 << ", " << ph - 1 << ")";
+          << window[3] << ") of part '" << partNames[q]
+          << "' does not match the model, which needs (0, 0) - (" << pw - 1 << ", " << ph - 1
+          << ")";
       return msg.str();
     }
     if (!(problem = findIn("compression", "compression")).empty())
@@ -345,8 +346,8 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
           " terms has not";
       }
     }
-    minimumPayload += static_cast<double>(pw) * ph * channels * n * (wantedType == 2 ? 4 : 2) /
-      maxRatio;
+    minimumPayload +=
+      static_cast<double>(pw) * ph * channels * n * (wantedType == 2 ? 4 : 2) / maxRatio;
   }
 
   // The offset tables (8 bytes per chunk) follow the headers; the chunks
@@ -424,14 +425,14 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
   header.PAFScales.resize(channels);
   for (int c = 0; c < channels; ++c)
   {
-    if (!(problem = readDoubles(Format::PerChannel(Format::SpectrumAttribute, c), -1,
-            header.Spectra[c]))
+    if (!(problem =
+            readDoubles(Format::PerChannel(Format::SpectrumAttribute, c), -1, header.Spectra[c]))
            .empty() ||
-      !(problem = readDoubles(Format::PerChannel(Format::GeometryScalesAttribute, c), n,
-          header.GeometryScales[c]))
-         .empty() ||
       !(problem = readDoubles(
-          Format::PerChannel(Format::PAFScalesAttribute, c), n, header.PAFScales[c]))
+          Format::PerChannel(Format::GeometryScalesAttribute, c), n, header.GeometryScales[c]))
+         .empty() ||
+      !(problem =
+          readDoubles(Format::PerChannel(Format::PAFScalesAttribute, c), n, header.PAFScales[c]))
          .empty())
     {
       return problem;
@@ -440,8 +441,7 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     {
       for (int s = 0; s < 2; ++s)
       {
-        const std::vector<double>& scales =
-          s == 0 ? header.GeometryScales[c] : header.PAFScales[c];
+        const std::vector<double>& scales = s == 0 ? header.GeometryScales[c] : header.PAFScales[c];
         for (int i = 0; i < n; ++i)
         {
           if (!(scales[i] > 0.0))
@@ -464,11 +464,11 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     }
     header.HasEnergy = true;
   }
-  if (!(problem = readDoubles(Format::ViewDirectionsAttribute, 3 * static_cast<int64_t>(m),
-          header.Views))
+  if (!(problem =
+          readDoubles(Format::ViewDirectionsAttribute, 3 * static_cast<int64_t>(m), header.Views))
          .empty() ||
-    !(problem = readDoubles(
-        Format::LightDirectionsAttribute, 3 * static_cast<int64_t>(m), header.Lights))
+    !(problem =
+        readDoubles(Format::LightDirectionsAttribute, 3 * static_cast<int64_t>(m), header.Lights))
        .empty())
   {
     return problem;
@@ -568,8 +568,8 @@ std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, 
               return msg.str();
             }
             // The same product as vtkBTFQuantize's, so the same float.
-            dst[i] = level ? static_cast<float>(static_cast<double>(v) * (*target.Scales)[c][i])
-                           : v;
+            dst[i] =
+              level ? static_cast<float>(static_cast<double>(v) * (*target.Scales)[c][i]) : v;
           }
         }
       }

@@ -11,6 +11,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -103,8 +104,7 @@ std::string CheckModel(vtkBTFModel* model)
     }
     if (!pafs || pafs->GetNumberOfComponents() != n || pafs->GetNumberOfTuples() != m)
     {
-      msg << "the PAFs of channel " << c << " are not " << m << " tuples of " << n
-          << " components";
+      msg << "the PAFs of channel " << c << " are not " << m << " tuples of " << n << " components";
       return msg.str();
     }
     vtkDoubleArray* spectrum = model->GetSpectrum(c);
@@ -167,8 +167,8 @@ std::string CheckModel(vtkBTFModel* model)
   {
     return "cannot allocate the direction check";
   }
-  for (const char* name :
-    { vtkBTFSample::VIEW_DIRECTIONS(), vtkBTFSample::LIGHT_DIRECTIONS(), vtkBTFSample::ANGULAR_GRID() })
+  for (const char* name : { vtkBTFSample::VIEW_DIRECTIONS(), vtkBTFSample::LIGHT_DIRECTIONS(),
+         vtkBTFSample::ANGULAR_GRID() })
   {
     if (vtkAbstractArray* array = fd->GetAbstractArray(name))
     {
@@ -198,8 +198,8 @@ struct PartSource
 // The file value of v (as T) under the quantization; throws naming the
 // value when the model does not hold what its quantization says.
 template <typename T>
-T Encode(float v, int quantization, double scale, const PartSource& source, int c, int i,
-  vtkIdType tuple)
+T Encode(
+  float v, int quantization, double scale, const PartSource& source, int c, int i, vtkIdType tuple)
 {
   auto fail = [&](const std::string& why)
   {
@@ -262,8 +262,8 @@ void WritePart(Imf::OutputPart& part, Imf::PixelType type, int quantization,
           const float* src = source.Arrays[c]->GetPointer(tuple * terms);
           for (int i = 0; i < terms; ++i)
           {
-            dst[c * terms + i] = Encode<T>(
-              src[i], quantization, source.Scales[c]->GetValue(i), source, c, i, tuple);
+            dst[c * terms + i] =
+              Encode<T>(src[i], quantization, source.Scales[c]->GetValue(i), source, c, i, tuple);
           }
         }
       }
@@ -326,6 +326,20 @@ int vtkBTFModelWriter::Write()
   this->Modified();
   this->Update();
   return this->Succeeded ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFModelWriter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The file holds every term, whatever another consumer of the same
+  // producer asked for. Removing the key would not do: a model produced for
+  // a smaller request would then count as up to date.
+  if (vtkInformation* inInfo = inputVector[0]->GetInformationObject(0))
+  {
+    inInfo->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), VTK_INT_MAX);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -27,7 +27,9 @@
  * The file is first written to `<FileName>.tmp-<pid>` and renamed onto
  * FileName only when complete, so a failed write leaves no file (and an
  * older file of that name untouched). Other field data arrays of the model
- * are not stored. The bytes written depend only on the model.
+ * are not stored. The bytes written depend only on the model. The writer
+ * asks its input for every term (REQUESTED_TERMS set to VTK_INT_MAX, see
+ * vtkBTFModelAlgorithm), whatever another consumer asked for.
  *
  * @sa vtkBTFModelReader vtkBTFModel
  */
@@ -75,6 +77,8 @@ protected:
   vtkBTFModelWriter();
   ~vtkBTFModelWriter() override;
 
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

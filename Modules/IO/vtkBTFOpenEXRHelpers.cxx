@@ -107,7 +107,8 @@ Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes)
 }
 
 //------------------------------------------------------------------------------
-std::string WriteAtomically(const std::string& name, const std::function<void(Imf::OStream&)>& write)
+std::string WriteAtomically(
+  const std::string& name, const std::function<void(Imf::OStream&)>& write)
 {
   std::ostringstream tmpName;
   tmpName << name << ".tmp-" << vtkBTFGetPid();

@@ -65,7 +65,8 @@ Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes);
  * is removed (an older file called name is left as it was) and the problem
  * is returned; on success an empty string.
  */
-std::string WriteAtomically(const std::string& name, const std::function<void(Imf::OStream&)>& write);
+std::string WriteAtomically(
+  const std::string& name, const std::function<void(Imf::OStream&)>& write);
 
 //------------------------------------------------------------------------------
 // Reading

@@ -1,7 +1,7 @@
 #include "vtkBTFSampleReader.h"
 
-#include "vtkBTFSample.h"
 #include "vtkBTFOpenEXRHelpers.h"
+#include "vtkBTFSample.h"
 #include "vtkBTFSampleFileFormat.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"

@@ -1,8 +1,8 @@
 #include "vtkBTFSampleWriter.h"
 
 #include "vtkBTFAngularGrid.h"
-#include "vtkBTFSample.h"
 #include "vtkBTFOpenEXRHelpers.h"
+#include "vtkBTFSample.h"
 #include "vtkBTFSampleFileFormat.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"

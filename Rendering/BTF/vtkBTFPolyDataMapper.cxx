@@ -354,6 +354,8 @@ struct vtkBTFPolyDataMapper::Internals
   int LookupSize = 0;
   int AppliedFilter = -1;
   bool Active = false;
+  int Uploads = 0;
+  std::string Format;
 
   // The lights of this frame, in view coordinates.
   int NumberOfLights = 0;
@@ -365,6 +367,7 @@ struct vtkBTFPolyDataMapper::Internals
   std::string ShaderKey;
   vtkTimeStamp ShaderKeyTime;
   int ShaderLights = 1;
+  bool Handedness = false;
 
   void ReleaseTextures(vtkWindow* window)
   {
@@ -394,6 +397,9 @@ vtkBTFPolyDataMapper::vtkBTFPolyDataMapper()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(2);
+  // The optional handedness of the frame (vtkBTFSurfaceFrames).
+  this->MapDataArrayToVertexAttribute(
+    "bitangentMC", "Bitangents", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
 }
 
 //------------------------------------------------------------------------------
@@ -437,6 +443,18 @@ vtkBTFModel* vtkBTFPolyDataMapper::GetModel()
 int vtkBTFPolyDataMapper::GetNumberOfUploadedTerms() const
 {
   return this->Internal->Ready ? this->Internal->Terms : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFPolyDataMapper::GetNumberOfTextureUploads() const
+{
+  return this->Internal->Uploads;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBTFPolyDataMapper::GetTextureFormat() const
+{
+  return this->Internal->Format.c_str();
 }
 
 //------------------------------------------------------------------------------
@@ -773,6 +791,8 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     in.Model = model;
     in.ModelTime = model->GetMTime();
     in.MaximumTerms = maximumTerms;
+    in.Format = bytes ? "RGBA8_SNORM" : (half ? "RGBA16F" : "RGBA32F");
+    ++in.Uploads;
     in.Ready = true;
   }
 
@@ -781,25 +801,8 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     (in.LookupSize != this->LookupTableSize || in.LookupMode != this->InverseOmega))
   {
     const int size = this->LookupTableSize;
-    std::vector<float> table(static_cast<size_t>(size) * size * 2);
-    for (int j = 0; j < size; ++j)
-    {
-      for (int i = 0; i < size; ++i)
-      {
-        const double p[2] = { -1.0 + 2.0 * i / (size - 1), -1.0 + 2.0 * j / (size - 1) };
-        double st[2];
-        if (this->InverseOmega == LookupXY)
-        {
-          vtkBTFConcentricMap::XYToSquare(p[0], p[1], st);
-        }
-        else
-        {
-          vtkBTFConcentricMap::DiskToSquare(p[0], p[1], st);
-        }
-        table[2 * (static_cast<size_t>(j) * size + i)] = static_cast<float>(st[0]);
-        table[2 * (static_cast<size_t>(j) * size + i) + 1] = static_cast<float>(st[1]);
-      }
-    }
+    vtkNew<vtkFloatArray> table;
+    ComputeInverseOmegaTable(this->InverseOmega, size, table);
     in.OmegaLookup->ReleaseGraphicsResources(renWin);
     in.OmegaLookup->SetContext(renWin);
     in.OmegaLookup->SetInternalFormat(GL_RG32F);
@@ -809,7 +812,7 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     in.OmegaLookup->SetWrapT(vtkTextureObject::ClampToEdge);
     in.OmegaLookup->SetMinificationFilter(vtkTextureObject::Linear);
     in.OmegaLookup->SetMagnificationFilter(vtkTextureObject::Linear);
-    if (!in.OmegaLookup->Create2DFromRaw(size, size, 2, VTK_FLOAT, table.data()))
+    if (!in.OmegaLookup->Create2DFromRaw(size, size, 2, VTK_FLOAT, table->GetPointer(0)))
     {
       this->ReportError("the Omega^-1 lookup texture could not be created");
       return false;
@@ -818,6 +821,31 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     in.LookupMode = this->InverseOmega;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ComputeInverseOmegaTable(int mode, int size, vtkFloatArray* table)
+{
+  size = std::max(2, size);
+  table->SetNumberOfComponents(2);
+  table->SetNumberOfTuples(static_cast<vtkIdType>(size) * size);
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const double p[2] = { -1.0 + 2.0 * i / (size - 1), -1.0 + 2.0 * j / (size - 1) };
+      double st[2];
+      if (mode == LookupXY)
+      {
+        vtkBTFConcentricMap::XYToSquare(p[0], p[1], st);
+      }
+      else
+      {
+        vtkBTFConcentricMap::DiskToSquare(p[0], p[1], st);
+      }
+      table->SetTuple2(static_cast<vtkIdType>(j) * size + i, st[0], st[1]);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -903,8 +931,10 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
   // What the shader compiles in; a change rebuilds it.
   in.ShaderLights = std::max(1, in.NumberOfLights);
   std::ostringstream key;
+  vtkDataArray* bitangents = this->CurrentInput->GetPointData()->GetArray("Bitangents");
+  in.Handedness = bitangents && bitangents->GetNumberOfComponents() == 3;
   key << in.Channels << " " << in.LayersPerChannel << " " << in.ShaderLights << " "
-      << this->InverseOmega << " " << this->Interpolate;
+      << this->InverseOmega << " " << this->Interpolate << " " << in.Handedness;
   if (key.str() != in.ShaderKey)
   {
     in.ShaderKey = key.str();
@@ -964,6 +994,27 @@ void vtkBTFPolyDataMapper::ReplaceShaderNormal(
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  if (this->Internal->Handedness)
+  {
+    // As vtkBTFSoftwareRenderer: B = N x T, or T x N where the interpolated
+    // `Bitangents` point the other way.
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
+      "in vec3 bitangentMC;\n"
+      "out vec3 btfBitangentVC;\n"
+      "//VTK::Normal::Dec");
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
+      "btfBitangentVC = normalMatrix * bitangentMC;\n"
+      "  //VTK::Normal::Impl");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
+      "in vec3 btfBitangentVC;\n"
+      "//VTK::Normal::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
+      "//VTK::Normal::Impl\n"
+      "  if (dot(btfBitangentVC, btfB) < 0.0)\n"
+      "  {\n"
+      "    btfB = -btfB;\n"
+      "  }\n");
+  }
   vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
     "in vec3 normalMC;\n"
     "in vec3 tangentMC;\n"

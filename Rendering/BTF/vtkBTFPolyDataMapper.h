@@ -10,8 +10,10 @@
  * model with LightCosineFactor, times the light's colour and intensity,
  * summed over the renderer's lights. It computes the same function as
  * vtkBTFSoftwareRenderer, per pixel instead of per texel:
- * - the frame {T, B = N x T, N} is the interpolated vertex normal and
- *   tangent (Gram-Schmidt) at the fragment, with no flipping for back faces;
+ * - the frame {T, B, N} is the interpolated vertex normal and tangent
+ *   (Gram-Schmidt) at the fragment, B = N x T, or T x N where the
+ *   surface's optional `Bitangents` array (vtkBTFSurfaceFrames),
+ *   interpolated, points the other way; no flipping for back faces;
  *   v_q points to the camera (along the view direction for a parallel
  *   projection), l_q to a directional light or from the fragment to a
  *   positional one (no attenuation, no cone); headlights, camera lights and
@@ -73,6 +75,7 @@
 #include <string> // For the last error
 
 class vtkBTFModel;
+class vtkFloatArray;
 class vtkTextureObject;
 
 class VTKBTFRENDERING_EXPORT vtkBTFPolyDataMapper : public vtkOpenGLPolyDataMapper
@@ -119,6 +122,14 @@ public:
   void SetInverseOmegaToLookupDisk() { this->SetInverseOmega(LookupDisk); }
   ///@}
 
+  /**
+   * The Omega^-1 lookup table of a mode (LookupXY or LookupDisk): size^2
+   * tuples of (s, t), row j, column i at the point (-1 + 2i / (size - 1),
+   * -1 + 2j / (size - 1)) of (x, y) or of the disk; the shader reads it
+   * bilinearly, so that its texel centres span [-1, 1] exactly.
+   */
+  static void ComputeInverseOmegaTable(int mode, int size, vtkFloatArray* table);
+
   ///@{
   /**
    * Texels per side of the Omega^-1 lookup texture (RG32F). Default 256.
@@ -152,6 +163,15 @@ public:
    * first render).
    */
   int GetNumberOfUploadedTerms() const;
+
+  /**
+   * How many times the textures were uploaded (each new model, model
+   * modification, MaximumNumberOfTerms change or new window), and the
+   * internal format of the last upload: "RGBA32F", "RGBA16F" or
+   * "RGBA8_SNORM" (empty before the first).
+   */
+  int GetNumberOfTextureUploads() const;
+  const char* GetTextureFormat() const;
 
   ///@{
   /**

@@ -19,6 +19,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -201,8 +203,8 @@ bool ExpectFailure(const std::string& file, const std::string& fragment, const c
   return true;
 }
 
-int Write(vtkBTFModel* model, const std::string& file, std::string* message,
-  vtkTypeInt64* size = nullptr)
+int Write(
+  vtkBTFModel* model, const std::string& file, std::string* message, vtkTypeInt64* size = nullptr)
 {
   vtkNew<vtkBTFModelWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
@@ -461,26 +463,31 @@ bool TestRoundTrips()
 
   // Int8: the reader's values are exactly vtkBTFQuantize's products.
   const Result read = Read(PathOf("int8.exr"));
-  for (int c = 0; c < 3 && !read.Failed; ++c)
+  auto onLattice = [&]()
   {
-    vtkFloatArray* g = read.Output->GetGeometryMaps(c);
-    for (vtkIdType t = 0; t < g->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < 3; ++c)
     {
-      for (int i = 0; i < 4; ++i)
+      vtkFloatArray* g = read.Output->GetGeometryMaps(c);
+      for (vtkIdType t = 0; g && t < g->GetNumberOfTuples(); ++t)
       {
-        const double scale = int8->GetGeometryScales(c)->GetValue(i);
-        const double level = std::round(int8->GetGeometryMaps(c)->GetTypedComponent(t, i) / scale);
-        if (std::abs(level) > 127 || g->GetTypedComponent(t, i) != static_cast<float>(level * scale))
+        for (int i = 0; i < 4; ++i)
         {
-          std::cerr << "int8 value of channel " << c << ", texel " << t << ", term " << i
-                    << " is not its level times its scale\n";
-          ok = false;
-          c = 3;
-          break;
+          const double scale = int8->GetGeometryScales(c)->GetValue(i);
+          const double level =
+            std::round(int8->GetGeometryMaps(c)->GetTypedComponent(t, i) / scale);
+          if (std::abs(level) > 127 ||
+            g->GetTypedComponent(t, i) != static_cast<float>(level * scale))
+          {
+            std::cerr << "int8 value of channel " << c << ", texel " << t << ", term " << i
+                      << " is not its level times its scale\n";
+            return false;
+          }
         }
       }
     }
-  }
+    return true;
+  };
+  ok &= !read.Failed && onLattice();
   return ok;
 }
 
@@ -553,8 +560,8 @@ bool TestLayout()
             in.setFrameBuffer(frameBuffer);
             in.readPixels(0, ph - 1);
             vtkFloatArray* values = part == 0 ? m->GetGeometryMaps(c) : m->GetPAFs(c);
-            const double scale = part == 0 ? m->GetGeometryScales(c)->GetValue(i)
-                                           : m->GetPAFScales(c)->GetValue(i);
+            const double scale =
+              part == 0 ? m->GetGeometryScales(c)->GetValue(i) : m->GetPAFScales(c)->GetValue(i);
             for (int r = 0; r < ph; ++r)
             {
               for (int u = 0; u < pw; ++u)
@@ -634,6 +641,24 @@ bool TestFactorizedModel()
             << "  raw float32 RGB sample:          " << raw << " bytes\n"
             << "  sample file (float32, ZIP):      " << fs::file_size(PathOf("sample.exr"))
             << " bytes\n";
+  // Connected to a producer that another consumer asked for 2 terms, the
+  // writer still writes all 5.
+  factorize->GetOutputInformation(0)->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), 2);
+  factorize->Update();
+  const int requested = factorize->GetOutput()->GetNumberOfTerms();
+  vtkNew<vtkBTFModelWriter> connected;
+  connected->SetInputConnection(factorize->GetOutputPort());
+  connected->SetFileName(PathOf("connected.exr").c_str());
+  const Result all = connected->Write() ? Read(PathOf("connected.exr")) : Result();
+  if (requested != 2 || !all.Output || all.Output->GetNumberOfTerms() != 5 ||
+    !Difference(model, all.Output).empty())
+  {
+    std::cerr << "the writer did not ask its producer for every term (the producer gave "
+              << requested << " on request, the file has "
+              << (all.Output ? all.Output->GetNumberOfTerms() : -1) << ": "
+              << (all.Output ? Difference(model, all.Output) : "") << ")\n";
+    ok = false;
+  }
   const char* names[3] = { "float32", "float16", "int8" };
   for (int q : { vtkBTFModel::Float32, vtkBTFModel::Float16, vtkBTFModel::Int8 })
   {
@@ -641,8 +666,9 @@ bool TestFactorizedModel()
     const std::string file = PathOf(std::string("factorized-") + names[q] + ".exr");
     ok &= RoundTrip(quantized, std::string("factorized-") + names[q] + ".exr", names[q]);
     const auto size = fs::file_size(file);
-    std::cout << "  model file, 5 terms, " << names[q] << ":" << std::string(10 - strlen(names[q]), ' ')
-              << size << " bytes (" << static_cast<double>(raw) / size << " times smaller)\n";
+    std::cout << "  model file, 5 terms, " << names[q] << ":"
+              << std::string(10 - strlen(names[q]), ' ') << size << " bytes ("
+              << static_cast<double>(raw) / size << " times smaller)\n";
     if (size * 10 > static_cast<uintmax_t>(raw))
     {
       std::cerr << names[q] << ": the model file is not even 10 times smaller than the sample\n";
@@ -661,8 +687,8 @@ struct Part
   std::map<std::string, std::vector<float>> Pixels;
 };
 
-bool Rewrite(
-  const std::string& src, const std::string& dst, const std::function<void(std::vector<Part>&)>& edit)
+bool Rewrite(const std::string& src, const std::string& dst,
+  const std::function<void(std::vector<Part>&)>& edit)
 {
   try
   {
@@ -753,8 +779,8 @@ bool TestBadFiles()
   Save(text, "v/1");
   ok &= ExpectFailure(text, "too short", "three bytes");
   // A sample file is a single-part OpenEXR file.
-  ok &= ExpectFailure(PathOf("sample.exr"), "single-part OpenEXR file is not a vtkbtf model file",
-    "a sample file");
+  ok &= ExpectFailure(
+    PathOf("sample.exr"), "single-part OpenEXR file is not a vtkbtf model file", "a sample file");
 
   const std::string bytes = Bytes(good);
   const std::string patched = PathOf("patched.exr");
@@ -899,16 +925,15 @@ bool TestBadFiles()
       p[1].Header.channels() = channels;
     });
   ok &= ExpectFailure(edited, "part 'pafs' has no channel c1.t02", "one channel missing");
-  ok &= rewrite(
-    good, [](std::vector<Part>& p) { p[0].Header.channels().insert("A", Imf::Channel(Imf::FLOAT)); });
+  ok &= rewrite(good,
+    [](std::vector<Part>& p) { p[0].Header.channels().insert("A", Imf::Channel(Imf::FLOAT)); });
   ok &= ExpectFailure(edited, "part 'geometry' has a channel A", "an extra channel");
   ok &= rewrite(good,
-    [](std::vector<Part>& p)
-    { p[0].Header.channels().insert("c2.t01", Imf::Channel(Imf::HALF)); });
+    [](std::vector<Part>& p) { p[0].Header.channels().insert("c2.t01", Imf::Channel(Imf::HALF)); });
   ok &= ExpectFailure(edited, "channel c2.t01 of part 'geometry' is not of the pixel type",
     "a half channel in a float file");
-  ok &= rewrite(
-    good, [](std::vector<Part>& p) { p[1].Header.compression() = Imf::PIZ_COMPRESSION; });
+  ok &=
+    rewrite(good, [](std::vector<Part>& p) { p[1].Header.compression() = Imf::PIZ_COMPRESSION; });
   ok &= ExpectFailure(edited, "compression 4 is not one of the lossless ones", "PIZ");
   ok &= rewrite(good, [](std::vector<Part>& p) { p[0].Header.erase("vtkbtfSpectrum1"); });
   ok &= ExpectFailure(edited, "has no vtkbtfSpectrum1 attribute", "no spectrum");
@@ -933,13 +958,14 @@ bool TestBadFiles()
       p[0].Header.erase("vtkbtfTiling");
       p[0].Header.insert("vtkbtfTiling", Imf::StringAttribute("2.5 0.14"));
     });
-  ok &= ExpectFailure(
-    edited, "vtkbtfTiling attribute in the header of part 'geometry' is of type 'string'", "tiling type");
+  ok &= ExpectFailure(edited,
+    "vtkbtfTiling attribute in the header of part 'geometry' is of type 'string'", "tiling type");
   // Views replaced by the lights: unit vectors, but not the grid's.
   ok &= rewrite(good,
     [](std::vector<Part>& p)
     { p[0].Header.insert("vtkbtfViewDirections", p[0].Header["vtkbtfLightDirections"]); });
-  ok &= ExpectFailure(edited, "directions are not those of a BTF sample: image 1", "views = lights");
+  ok &=
+    ExpectFailure(edited, "directions are not those of a BTF sample: image 1", "views = lights");
   ok &= rewrite(good, [](std::vector<Part>& p) { p[0].Header.erase("vtkbtfAngularGrid"); });
   {
     // Without its grid the file is an irregular model, whose PAF image is
@@ -958,14 +984,16 @@ bool TestBadFiles()
   ok &= rewrite(good,
     [](std::vector<Part>& p)
     { p[1].Pixels["c2.t00"][3 * 4 + 1] = -std::numeric_limits<float>::infinity(); });
-  ok &= ExpectFailure(edited, "part 'pafs', channel c2.t00 (term 0 of channel 2) at image 13 has "
-                              "the value -inf, which is not finite",
+  ok &= ExpectFailure(edited,
+    "part 'pafs', channel c2.t00 (term 0 of channel 2) at image 13 has "
+    "the value -inf, which is not finite",
     "-Inf in the PAFs");
   // Int8 levels that are not integers in [-127, 127].
   ok &= rewrite(goodInt8, [](std::vector<Part>& p) { p[1].Pixels["c0.t03"][5] = 3.5f; });
   ok &= ExpectFailure(edited, "image 5 has the value 3.5, which is not an Int8 level", "3.5");
   ok &= rewrite(goodInt8, [](std::vector<Part>& p) { p[0].Pixels["c2.t01"][0] = -128.0f; });
-  ok &= ExpectFailure(edited, "texel (0, 4) has the value -128, which is not an Int8 level", "-128");
+  ok &=
+    ExpectFailure(edited, "texel (0, 4) has the value -128, which is not an Int8 level", "-128");
   ok &= rewrite(goodInt8,
     [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfQuantization", Imf::IntAttribute(0)); });
   ok &= ExpectFailure(edited, "is not of the pixel type of a Float32 model (float)",
@@ -1035,11 +1063,12 @@ bool TestWriterFailures()
     }
     return count;
   };
-  auto expect = [&](vtkBTFModel* model, const std::string& name, const std::string& fragment,
-                  const char* what)
+  auto expect =
+    [&](vtkBTFModel* model, const std::string& name, const std::string& fragment, const char* what)
   {
     vtkTypeInt64 size = -1;
-    if (Write(model, PathOf(name), &message, &size) || message.find(fragment) == std::string::npos ||
+    if (Write(model, PathOf(name), &message, &size) ||
+      message.find(fragment) == std::string::npos ||
       message.find("'" + PathOf(name) + "'") == std::string::npos || leftovers(name) != 0 ||
       size != 0)
     {
@@ -1066,25 +1095,28 @@ bool TestWriterFailures()
   // found.
   auto nan = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   nan->GetPAFs(2)->SetValue(16 * 2 - 1, std::nanf(""));
-  ok &= expect(nan, "nan.exr", "PAF term 1 of channel 2 at image 15 has the value nan, which is not finite",
-    "NaN");
+  ok &= expect(nan, "nan.exr",
+    "PAF term 1 of channel 2 at image 15 has the value nan, which is not finite", "NaN");
   auto inf = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   inf->GetGeometryMaps(1)->SetTypedComponent(4 * 2 + 3, 0, std::numeric_limits<float>::infinity());
-  ok &= expect(inf, "inf.exr", "geometry map term 0 of channel 1 at texel (3, 2) has the value inf",
-    "Inf");
+  ok &= expect(
+    inf, "inf.exr", "geometry map term 0 of channel 1 at texel (3, 2) has the value inf", "Inf");
 
   auto notHalf = Quantize(model, vtkBTFModel::Float16);
   notHalf->GetPAFs(0)->SetValue(7, 0.1f);
-  ok &= expect(notHalf, "nothalf.exr", "which is not a half although the model is quantized to Float16",
-    "Float16 model with a float value");
+  ok &=
+    expect(notHalf, "nothalf.exr", "which is not a half although the model is quantized to Float16",
+      "Float16 model with a float value");
   auto notInt8 = Quantize(model, vtkBTFModel::Int8);
   notInt8->GetGeometryMaps(2)->SetValue(5,
-    static_cast<float>(notInt8->GetGeometryMaps(2)->GetValue(5) + 0.25 * notInt8->GetGeometryScales(2)->GetValue(1)));
+    static_cast<float>(notInt8->GetGeometryMaps(2)->GetValue(5) +
+      0.25 * notInt8->GetGeometryScales(2)->GetValue(1)));
   ok &= expect(notInt8, "notint8.exr", "not an integer in [-127, 127] times the term's scale",
     "Int8 model off the lattice");
   auto zeroScale = Quantize(model, vtkBTFModel::Int8);
   zeroScale->GetPAFScales(1)->SetValue(0, 0.0);
-  ok &= expect(zeroScale, "zeroscale.exr", "an Int8 model needs positive finite scales", "zero scale");
+  ok &=
+    expect(zeroScale, "zeroscale.exr", "an Int8 model needs positive finite scales", "zero scale");
   auto shortPAFs = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   shortPAFs->GetPAFs(1)->SetNumberOfTuples(15);
   ok &= expect(shortPAFs, "short.exr", "the PAFs of channel 1 are not 16 tuples of 2 components",
@@ -1094,8 +1126,8 @@ bool TestWriterFailures()
   ok &= expect(noLights, "nolights.exr", "the model has no LightDirections", "no light directions");
   auto badGrid = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   badGrid->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS())->SetTuple3(2, 0, 0, 1);
-  ok &= expect(badGrid, "badgrid.exr", "directions are not those of a BTF sample",
-    "directions off the grid");
+  ok &= expect(
+    badGrid, "badgrid.exr", "directions are not those of a BTF sample", "directions off the grid");
   auto energy = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   vtkDataArray::SafeDownCast(energy->GetFieldData()->GetArray("TotalEnergy"))->SetNumberOfTuples(2);
   ok &= expect(energy, "energy.exr", "TotalEnergy is not 3 finite values", "TotalEnergy of 2");

@@ -255,7 +255,7 @@ def test_bad_files(tmp_path):
     for old, new, fragment in (
         (b"vtkbtf.model", b"vtkbtf.mode!", "the vtkbtfFormat tag is 'vtkbtf.mode!'"),
         (b"vtkbtfFormat\0", b"vtkbtfFormaX\0", "without the vtkbtfFormat tag"),
-        (b"pafs\0", b"pafz\0", "the file has no part 'pafs'"),
+        (b"string\0\4\0\0\0pafs", b"string\0\4\0\0\0pafz", "the file has no part 'pafs'"),
         (b"c1.t01\0", b"c1.t09\0", "has no channel c1.t01"),
         (b"vtkbtfSpectrum2\0", b"vtkbtfSpectrumX\0", "no vtkbtfSpectrum2 attribute"),
     ):
@@ -267,23 +267,26 @@ def test_bad_files(tmp_path):
 
 
 def test_nan_in_a_part_is_named(tmp_path):
-    # Float32 pixels are stored as they are: patch one in the file's bytes
-    # after writing a model whose single nonzero value marks it (the parts
-    # are ZIP compressed, so write with a recognisable value and compare).
+    # A 4 x 4 PAF image of 16 random floats does not deflate, so OpenEXR
+    # stores that chunk raw: one value can be patched in the file's bytes.
     model = make_model(2, 2, 1, channels=1, seed=2)
-    as_numpy(model.GetPAFs(0))[:] = 0
     path = tmp_path / "model.exr"
     assert write(model, path)[0] == 1
-    # With the PAFs all zero, the only PAF error the reader can give is one
-    # we put there: rewrite a PAF through a model whose value is NaN is
-    # impossible (the writer refuses), which the writer test covers; here,
-    # the reader rejects a NaN only a foreign writer could produce, checked
-    # in the C++ test through OpenEXR. What Python can check is the writer.
+    data = path.read_bytes()
+    value = as_numpy(model.GetPAFs(0))[9].astype("<f4").tobytes()
+    assert data.count(value) == 1
+    patched = tmp_path / "nan.exr"
+    patched.write_bytes(data.replace(value, np.array([np.nan], "<f4").tobytes()))
+    out, message = read(patched)
+    assert "part 'pafs', channel c0.t00 (term 0 of channel 0) at image 9 has the value nan" in message
+    assert out.GetNumberOfChannels() == 0
+
+    # The writer refuses to write one.
     as_numpy(model.GetPAFs(0))[9] = np.nan
-    ok, message, size = write(model, tmp_path / "nan.exr")
+    ok, message, size = write(model, tmp_path / "nan-written.exr")
     assert ok == 0 and size == 0
     assert "PAF term 0 of channel 0 at image 9 has the value nan, which is not finite" in message
-    assert sorted(os.listdir(tmp_path)) == ["model.exr"]
+    assert sorted(os.listdir(tmp_path)) == ["model.exr", "nan.exr"]
 
 
 def test_failed_writes_leave_no_file(tmp_path):

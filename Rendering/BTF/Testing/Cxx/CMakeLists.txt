@@ -5,5 +5,12 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
 # comes from the test command, see scripts/test.sh).
 vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA
-  TestBTFPolyDataMapper.cxx)
+  TestBTFPolyDataMapper.cxx
+  TestBTFPolyDataMapperGrazing.cxx
+  TestBTFPolyDataMapperInverseOmega.cxx
+  TestBTFPolyDataMapperLights.cxx
+  TestBTFPolyDataMapperProgressive.cxx
+  TestBTFPolyDataMapperQuantized.cxx
+  TestBTFPolyDataMapperSphere.cxx
+  TestBTFPolyDataMapperTorus.cxx)
 vtk_test_cxx_executable(vtkBTFRenderingCxxTests tests)

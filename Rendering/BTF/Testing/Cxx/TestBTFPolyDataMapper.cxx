@@ -17,7 +17,7 @@ int TestBTFPolyDataMapper(int argc, char* argv[])
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, model);
   scene.AddLight(0.5, 0.3, 1.0);
-  const double position[3] = { 0.6, -2.6, 3.2 }, focal[3] = { 0.0, 0.0, 0.3 },
+  const double position[3] = { 0.7, -3.3, 4.0 }, focal[3] = { 0.0, 0.0, 0.3 },
                up[3] = { 0.0, 0.0, 1.0 };
   scene.SetCamera(position, focal, up);
   scene.Mapper->SetExposure(1.5);
