@@ -40,6 +40,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore
   FiltersGeneral
   FiltersSources
+  FiltersTexture
   ImagingCore
   IOImage
   InteractionStyle
@@ -54,7 +55,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 # Baselines live in the source tree, so ExternalData only links them; it
 # needs an object store all the same.
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
-set(ExternalData_LINK_CONTENT MD5)
 
 # pytest files of a module run under ctest with the build tree's package.
 function (vtkbtf_add_python_tests)

@@ -12,5 +12,6 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFPolyDataMapperProgressive.cxx
   TestBTFPolyDataMapperQuantized.cxx
   TestBTFPolyDataMapperSphere.cxx
-  TestBTFPolyDataMapperTorus.cxx)
+  TestBTFPolyDataMapperTorus.cxx
+  TestBTFSoftwareRendererImage.cxx)
 vtk_test_cxx_executable(vtkBTFRenderingCxxTests tests)
