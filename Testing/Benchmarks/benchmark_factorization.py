@@ -21,6 +21,8 @@ import time
 import numpy as np
 from vtkmodules.util import numpy_support
 
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
 import vtkbtf
 from vtkbtf import evaluation, plots
 
@@ -121,6 +123,41 @@ def compare_methods(sample, sample_bytes, terms=40):
     return results, spectra["Exact"]
 
 
+def gram_precision_synthetic():
+    """The Gram method against the exact SVD on a sample whose spectrum
+    falls from 1 to 1e-12 (64 x 32 texels, 512 images): where the singular
+    values it computes part from the exact ones."""
+    rng = np.random.default_rng(8)
+    texels, images, rank = 64 * 32, 512, 512
+    u, _ = np.linalg.qr(rng.standard_normal((texels, rank)))
+    v, _ = np.linalg.qr(rng.standard_normal((images, rank)))
+    sigma = np.logspace(0, -12, rank)
+    a = (u * sigma) @ v.T  # texels x images
+    grid = vtkbtf.vtkBTFAngularGrid()
+    grid.SetResolution(4, 4, 4, 8)
+    sample = vtkImageData()
+    vtkbtf.vtkBTFSample.Allocate(sample, 64, 32, images)
+    grid.StoreIn(sample)
+    values = numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample)).reshape(images, texels, 3)
+    values[:] = (a.T * 1e3)[:, :, None]
+    spectra = {}
+    for method in ("Exact", "Gram"):
+        model, _, _ = factorize(sample, method, 1)
+        spectra[method] = numpy_support.vtk_to_numpy(model.GetSpectrum(0)).copy()
+    exact, gram = spectra["Exact"], spectra["Gram"]
+    relative = np.abs(gram - exact) / exact
+    ratio = exact / exact[0]
+    parted = np.nonzero(relative > 1e-3)[0]
+    return {
+        "note": "a float32 sample; both methods see the same rounded matrix, so the exact SVD "
+                "is the reference",
+        "first_index_off_by_1e-3": int(parted[0]) if len(parted) else None,
+        "sigma_over_sigma1_there": float(ratio[parted[0]]) if len(parted) else None,
+        "by_sigma_ratio": [{"sigma_over_sigma1": float(ratio[i]), "relative_error": float(relative[i])}
+                           for i in range(0, len(exact), 32)],
+    }
+
+
 def trade_off(sample, surface, references, name):
     """Every (N, quantization, colour mode) of one sample."""
     rows = []
@@ -187,6 +224,9 @@ def main():
     report = {"benchmark": "factorization", "texels": [size, size], "angular_grid": [grid] * 4,
               "rays_per_texel": rays, "terms": list(TERMS), "settings": [s[0] for s in evaluation.SETTINGS],
               "methods": None, "trade_off": [], "spectra": {}}
+    report["gram_precision_synthetic"] = gram_precision_synthetic()
+    print("Gram against exact on a spectrum from 1 to 1e-12: singular values part (1e-3) at "
+          f"sigma/sigma_1 = {report['gram_precision_synthetic']['sigma_over_sigma1_there']}")
     for index, pattern in enumerate(args.patterns):
         source = vtkbtf.vtkBTFHeightFieldSource()
         source.SetPatternByName(pattern)
