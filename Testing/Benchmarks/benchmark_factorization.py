@@ -16,6 +16,7 @@ the paper's Fig. 8, and error against size) into the output folder.
 import argparse
 import json
 import os
+import tempfile
 import time
 
 import numpy as np
@@ -158,8 +159,9 @@ def gram_precision_synthetic():
     }
 
 
-def trade_off(sample, surface, references, name):
-    """Every (N, quantization, colour mode) of one sample."""
+def trade_off(sample, surface, references, name, scratch):
+    """Every (N, quantization, colour mode) of one sample; model files are
+    written into `scratch` to measure their size on disk."""
     rows = []
     error = vtkbtf.vtkBTFModelError()
     dims = sample.GetDimensions()
@@ -185,11 +187,17 @@ def trade_off(sample, surface, references, name):
                     reference, reference_mask = references[setting[0]]
                     psnrs[setting[0]] = evaluation.psnr(reference, image, reference_mask)
                 size = evaluation.storage_bytes(stored)
+                writer = vtkbtf.vtkBTFModelWriter()
+                writer.SetInputData(stored)
+                writer.SetFileName(os.path.join(scratch, "model.exr"))
+                writer.Write()
+                file_bytes = writer.GetFileSize()
                 rows.append({
                     "sample": name, "terms": n, "quantization": quant_key, "colour": colour_key,
                     "allocation": "uniform", "residual_e": e, "rmse": error.GetRMSE(), "relative_error": error.GetRelativeError(),
-                    "psnr_db": psnrs, "model_bytes": size, "raw_bytes": raw_bytes,
-                    "compression_ratio": raw_bytes / size,
+                    "psnr_db": psnrs, "model_bytes": size, "model_file_bytes": file_bytes,
+                    "raw_bytes": raw_bytes, "compression_ratio": raw_bytes / size,
+                    "file_compression_ratio": raw_bytes / file_bytes if file_bytes else None,
                     "factorization_seconds_at_40": seconds,
                 })
             # Equal size, terms where the energy is: 3 N terms split among
@@ -206,8 +214,8 @@ def trade_off(sample, surface, references, name):
             })
             last = rows[-4:-1]
             print(f"  {name} {colour_key:12s} N={n:2d}: e={e:.4g} " + "  ".join(
-                f"{r['quantization']}: rmse {r['rmse']:.4g} psnr {min(r['psnr_db'].values()):.1f}"
-                for r in last))
+                f"{r['quantization']}: rmse {r['rmse']:.4g} psnr {min(r['psnr_db'].values()):.1f} "
+                f"file {r['model_file_bytes'] / 1e6:.2f} MB" for r in last))
     return rows, spectra
 
 
@@ -243,7 +251,8 @@ def main():
             report["methods"]["sample"] = pattern
             report["exact_spectrum"] = exact_spectrum[:256].tolist()
         references = {s[0]: evaluation.software_render(sample, surface, s) for s in evaluation.SETTINGS}
-        rows, spectra = trade_off(sample, surface, references, pattern)
+        with tempfile.TemporaryDirectory() as scratch:
+            rows, spectra = trade_off(sample, surface, references, pattern, scratch)
         report["trade_off"].extend(rows)
         report["spectra"][pattern] = spectra
         del source, sample
