@@ -489,40 +489,6 @@ double RadicalInverse2(uint32_t bits)
   return bits * 2.3283064365386963e-10;
 }
 
-std::string CheckDirections(vtkDataArray* array, const char* name)
-{
-  std::ostringstream msg;
-  if (array->GetNumberOfComponents() != 3)
-  {
-    msg << name << " has " << array->GetNumberOfComponents() << " components, expected 3";
-    return msg.str();
-  }
-  if (array->GetNumberOfTuples() < 1)
-  {
-    msg << name << " is empty";
-    return msg.str();
-  }
-  for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
-  {
-    double d[3];
-    array->GetTuple(k, d);
-    const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (!std::isfinite(length) || std::abs(length - 1.0) > 1e-4)
-    {
-      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
-          << ") is not a unit vector";
-      return msg.str();
-    }
-    if (d[2] < -1e-6)
-    {
-      msg << name << "[" << k << "] = (" << d[0] << ", " << d[1] << ", " << d[2]
-          << ") is below the horizon";
-      return msg.str();
-    }
-  }
-  return std::string();
-}
-
 // The scalars of a 2D image, or the reason there are none.
 vtkDataArray* ImageValues(vtkImageData* image, const char* what, std::string& error)
 {
@@ -863,16 +829,9 @@ int vtkBTFHeightFieldSource::RequestInformation(
     m = static_cast<vtkIdType>(this->AngularResolution[0]) * this->AngularResolution[1] *
       this->AngularResolution[2] * this->AngularResolution[3];
   }
-  const int extent[6] = { 0, std::max(this->TextureSize[0], 1) - 1, 0,
-    std::max(this->TextureSize[1], 1) - 1, 0,
-    static_cast<int>(std::min<vtkIdType>(std::max<vtkIdType>(m, 1), VTK_INT_MAX)) - 1 };
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  const double spacing[3] = { 1.0, 1.0, 1.0 };
-  const double origin[3] = { 0.0, 0.0, 0.0 };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  vtkBTFSample::SetOutputInformation(outputVector->GetInformationObject(0),
+    std::max(this->TextureSize[0], 1), std::max(this->TextureSize[1], 1),
+    std::max<vtkIdType>(m, 1));
   return 1;
 }
 
@@ -909,7 +868,7 @@ int vtkBTFHeightFieldSource::RequestData(
     for (auto named : { std::make_pair(this->ViewDirections.Get(), "ViewDirections"),
            std::make_pair(this->LightDirections.Get(), "LightDirections") })
     {
-      const std::string problem = CheckDirections(named.first, named.second);
+      const std::string problem = vtkBTFSample::CheckDirections(named.first, named.second, -1);
       if (!problem.empty())
       {
         vtkErrorMacro(<< problem);

@@ -5,34 +5,37 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkBTFSample);
 
-namespace
+//------------------------------------------------------------------------------
+std::string vtkBTFSample::CheckDirections(vtkDataArray* array, const char* name, vtkIdType count)
 {
-std::string CheckDirections(vtkFieldData* fd, const char* name, vtkIdType m)
-{
-  vtkDataArray* array = fd ? fd->GetArray(name) : nullptr;
   std::ostringstream msg;
   if (!array)
   {
-    msg << "the sample has no field data array " << name;
+    msg << name << " is missing";
     return msg.str();
   }
-  if (array->GetNumberOfComponents() != 3 || array->GetNumberOfTuples() != m)
+  const vtkIdType tuples = array->GetNumberOfTuples();
+  if (array->GetNumberOfComponents() != 3 || (count >= 0 ? tuples != count : tuples < 1))
   {
-    msg << name << " has " << array->GetNumberOfTuples() << " x " << array->GetNumberOfComponents()
-        << " values, expected " << m << " x 3";
+    msg << name << " has " << tuples << " x " << array->GetNumberOfComponents()
+        << " values, expected " << (count >= 0 ? std::to_string(count) : std::string("at least 1"))
+        << " x 3";
     return msg.str();
   }
-  for (vtkIdType k = 0; k < m; ++k)
+  for (vtkIdType k = 0; k < tuples; ++k)
   {
     double d[3];
     array->GetTuple(k, d);
@@ -52,6 +55,18 @@ std::string CheckDirections(vtkFieldData* fd, const char* name, vtkIdType m)
   }
   return std::string();
 }
+
+//------------------------------------------------------------------------------
+void vtkBTFSample::SetOutputInformation(vtkInformation* outInfo, int x, int y, vtkIdType m)
+{
+  const int extent[6] = { 0, x - 1, 0, y - 1, 0,
+    static_cast<int>(std::min<vtkIdType>(m, VTK_INT_MAX)) - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
 }
 
 //------------------------------------------------------------------------------
@@ -98,7 +113,8 @@ std::string vtkBTFSample::Validate(vtkImageData* sample)
   vtkFieldData* fd = sample->GetFieldData();
   for (const char* name : { VIEW_DIRECTIONS(), LIGHT_DIRECTIONS() })
   {
-    std::string problem = CheckDirections(fd, name, m);
+    std::string problem =
+      CheckDirections(fd->GetArray(name), (std::string("the field data array ") + name).c_str(), m);
     if (!problem.empty())
     {
       return problem;

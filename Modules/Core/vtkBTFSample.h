@@ -21,8 +21,10 @@
 
 #include <string> // For the validation message
 
+class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
+class vtkInformation;
 
 class VTKBTFCORE_EXPORT vtkBTFSample : public vtkObject
 {
@@ -50,6 +52,21 @@ public:
    * sample is valid, otherwise a message that names the problem.
    */
   static std::string Validate(vtkImageData* sample);
+
+  /**
+   * Check one direction array: 3 components, `count` tuples (any positive
+   * number when count < 0), every tuple finite, of unit length within 1e-4
+   * and with z >= -1e-6. Returns an empty string or a message naming the
+   * array (as `name`) and the first bad tuple.
+   */
+  static std::string CheckDirections(vtkDataArray* array, const char* name, vtkIdType count);
+
+  /**
+   * The pipeline information of a sample of x * y texels and m images that
+   * a source or reader announces in RequestInformation: the whole extent,
+   * unit spacing, origin 0 and float RGB scalars.
+   */
+  static void SetOutputInformation(vtkInformation* outInfo, int x, int y, vtkIdType m);
 
   /**
    * The `BTF` array of a sample, or nullptr if it has none of type float.

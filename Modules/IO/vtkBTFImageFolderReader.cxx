@@ -251,14 +251,8 @@ int vtkBTFImageFolderReader::RequestInformation(
   }
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, this->Internals->Width - 1, 0, this->Internals->Height - 1, 0,
-    static_cast<int>(images.size()) - 1 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  const double spacing[3] = { 1.0, 1.0, 1.0 };
-  const double origin[3] = { 0.0, 0.0, 0.0 };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  vtkBTFSample::SetOutputInformation(outInfo, this->Internals->Width, this->Internals->Height,
+    static_cast<vtkIdType>(images.size()));
   return 1;
 }
 

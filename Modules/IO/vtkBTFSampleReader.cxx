@@ -288,13 +288,7 @@ int vtkBTFSampleReader::RequestInformation(
   }
   this->FilePixelType = header.Half ? 1 : 0;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, header.X - 1, 0, header.Y - 1, 0, header.M - 1 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  const double spacing[3] = { 1.0, 1.0, 1.0 };
-  const double origin[3] = { 0.0, 0.0, 0.0 };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  vtkBTFSample::SetOutputInformation(outInfo, header.X, header.Y, header.M);
   return 1;
 }
 

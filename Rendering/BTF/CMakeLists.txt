@@ -2,5 +2,20 @@ set(classes
   vtkBTFPolyDataMapper
   vtkBTFSoftwareRenderer)
 
+# Rendering without an X server: a surfaceless EGL context (Mesa) under a
+# generic VTK window, when libEGL is there.
+find_package(OpenGL QUIET COMPONENTS EGL)
+if (OpenGL_EGL_FOUND)
+  list(APPEND classes vtkBTFEGLRenderWindow)
+endif ()
+
 vtk_module_add_module(vtkbtf::RenderingBTF
   CLASSES ${classes})
+
+if (OpenGL_EGL_FOUND)
+  vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::EGL)
+  if (TARGET OpenGL::OpenGL)
+    vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::OpenGL)
+  endif ()
+  vtk_module_definitions(vtkbtf::RenderingBTF PUBLIC VTKBTF_HAVE_EGL=1)
+endif ()

@@ -5,12 +5,14 @@
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFModelAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
@@ -64,8 +66,8 @@ std::vector<std::vector<std::pair<int, float>>> AreaWeights(int n, int m)
 }
 
 // One mip level down: layers x h x w RGBA floats to layers x h2 x w2.
-std::vector<float> Downsample(const std::vector<float>& source, int layers, int w, int h, int w2,
-  int h2)
+std::vector<float> Downsample(
+  const std::vector<float>& source, int layers, int w, int h, int w2, int h2)
 {
   const auto wx = AreaWeights(w, w2), wy = AreaWeights(h, h2);
   std::vector<float> rows(static_cast<size_t>(layers) * h * w2 * 4, 0.0f);
@@ -115,8 +117,7 @@ std::vector<signed char> ToBytes(const std::vector<float>& values)
   std::vector<signed char> bytes(values.size());
   for (size_t i = 0; i < values.size(); ++i)
   {
-    bytes[i] =
-      static_cast<signed char>(std::max(-127L, std::min(127L, std::lround(values[i]))));
+    bytes[i] = static_cast<signed char>(std::max(-127L, std::min(127L, std::lround(values[i]))));
   }
   return bytes;
 }
@@ -257,11 +258,14 @@ const char* FragmentImplementation = R"glsl(
   float btfLightCos[BTF_LIGHTS];
   bool btfLightOn[BTF_LIGHTS];
   vec3 btfSum[BTF_LIGHTS];
-  for (int i = 0; i < btfNumberOfLights; ++i)
+  // Loops over the lights have a constant bound (the shader is rebuilt when
+  // the number of lights changes), so that they unroll and the arrays stay
+  // in registers.
+  for (int i = 0; i < BTF_LIGHTS; ++i)
   {
     vec3 toLight = btfLightPositional[i] != 0 ? btfLightVector[i] - vertexVC.xyz : btfLightVector[i];
     vec3 l = vec3(dot(toLight, btfT), dot(toLight, btfB), dot(toLight, btfN));
-    btfLightOn[i] = btfV.z > 0.0 && l.z > 0.0;
+    btfLightOn[i] = i < btfNumberOfLights && btfV.z > 0.0 && l.z > 0.0;
     btfSum[i] = vec3(0.0);
     btfLightCos[i] = l.z / max(length(l), 1e-30);
     vec4 sq = vec4(btfViewSquare, btfDirectionToSquare(l));
@@ -288,7 +292,7 @@ const char* FragmentImplementation = R"glsl(
       vec4 mask = clamp(vec4(float(btfNumberOfTerms - 4 * q)) - vec4(0.0, 1.0, 2.0, 3.0), 0.0, 1.0);
       vec4 geometry = texture(btfGeometryMaps, vec3(btfTC, float(g))) * btfTermScale[g] * mask;
       vec2 block = vec2(float(g % btfPAFBlocks.x), float(g / btfPAFBlocks.x)) / vec2(btfPAFBlocks);
-      for (int i = 0; i < btfNumberOfLights; ++i)
+      for (int i = 0; i < BTF_LIGHTS; ++i)
       {
         if (btfLightOn[i])
         {
@@ -305,7 +309,7 @@ const char* FragmentImplementation = R"glsl(
   }
 
   vec3 btfRadiance = vec3(0.0);
-  for (int i = 0; i < btfNumberOfLights; ++i)
+  for (int i = 0; i < BTF_LIGHTS; ++i)
   {
     if (btfLightOn[i])
     {
@@ -403,7 +407,16 @@ vtkBTFPolyDataMapper::vtkBTFPolyDataMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkBTFPolyDataMapper::~vtkBTFPolyDataMapper() = default;
+vtkBTFPolyDataMapper::~vtkBTFPolyDataMapper()
+{
+  // The superclass's destructor releases only its own resources. A context
+  // still set means the window is alive (its finalization would have
+  // released this mapper and cleared it).
+  if (this->Internal->Context)
+  {
+    this->Internal->ReleaseTextures(this->Internal->Context);
+  }
+}
 
 //------------------------------------------------------------------------------
 int vtkBTFPolyDataMapper::FillInputPortInformation(int port, vtkInformation* info)
@@ -547,7 +560,18 @@ void vtkBTFPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
   {
     if (vtkAlgorithm* producer = this->GetInputAlgorithm(1, 0))
     {
-      producer->Update();
+      // Demand-driven terms: a factorization upstream computes no more than
+      // the mapper will upload.
+      vtkInformation* info = this->GetInputInformation(1, 0);
+      if (this->MaximumNumberOfTerms < VTK_INT_MAX)
+      {
+        info->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), this->MaximumNumberOfTerms);
+      }
+      else
+      {
+        info->Remove(vtkBTFModelAlgorithm::REQUESTED_TERMS());
+      }
+      producer->Update(this->GetInputConnection(1, 0)->GetIndex());
     }
   }
   if (!this->Static && this->GetInputAlgorithm())
@@ -624,8 +648,7 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     }
     const int blocksX = std::max(1, std::min(layers, max3D / std::max(1, n[0])));
     const int blocksY = (layers + blocksX - 1) / blocksX;
-    if (problem.str().empty() &&
-      (max3D < n[0] || blocksY * n[1] > max3D || n[2] * n[3] > max3D))
+    if (problem.str().empty() && (max3D < n[0] || blocksY * n[1] > max3D || n[2] * n[3] > max3D))
     {
       problem << "the PAF volume (" << n[0] << " x " << n[1] << " x " << n[2] * n[3]
               << " per block, " << layers << " blocks) exceeds GL_MAX_3D_TEXTURE_SIZE " << max3D;
@@ -643,8 +666,8 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     {
       vtkDoubleArray* gs = model->GetGeometryScales(c);
       vtkDoubleArray* ps = model->GetPAFScales(c);
-      bytes = gs && ps && gs->GetNumberOfValues() >= modelTerms &&
-        ps->GetNumberOfValues() >= modelTerms;
+      bytes =
+        gs && ps && gs->GetNumberOfValues() >= modelTerms && ps->GetNumberOfValues() >= modelTerms;
     }
     const bool half = model->GetQuantization() == vtkBTFModel::Float16;
     const GLenum internalFormat = bytes ? GL_RGBA8_SNORM : (half ? GL_RGBA16F : GL_RGBA32F);
@@ -703,8 +726,8 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
       if (bytes)
       {
         const std::vector<signed char> data = ToBytes(level);
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type,
-          data.data());
+        glTexImage3D(
+          GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type, data.data());
       }
       else
       {
@@ -747,7 +770,8 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
             for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
             {
               const int t = 4 * q + j;
-              out[j] = stored(pafs[k * modelTerms + t], bytes ? model->GetPAFScales(c)->GetValue(t) : 1);
+              out[j] =
+                stored(pafs[k * modelTerms + t], bytes ? model->GetPAFScales(c)->GetValue(t) : 1);
             }
           }
     }
@@ -907,8 +931,7 @@ void vtkBTFPolyDataMapper::UpdateLights(vtkRenderer* ren)
     for (int c = 0; c < 3; ++c)
     {
       in.LightVector[i][c] = static_cast<float>(vc[c]);
-      in.LightColor[i][c] =
-        static_cast<float>(light->GetDiffuseColor()[c] * light->GetIntensity());
+      in.LightColor[i][c] = static_cast<float>(light->GetDiffuseColor()[c] * light->GetIntensity());
     }
     in.LightPositional[i] = positional ? 1 : 0;
     ++in.NumberOfLights;
@@ -961,6 +984,16 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
   }
   in.Active = true;
   this->LastError.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
+{
+  // Nothing without the textures (the error was reported).
+  if (this->Internal->Active)
+  {
+    this->Superclass::RenderPieceDraw(ren, actor);
+  }
 }
 
 //------------------------------------------------------------------------------

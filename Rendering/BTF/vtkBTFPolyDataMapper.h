@@ -176,7 +176,9 @@ public:
   ///@{
   /**
    * Terms of each channel to upload (at most the model's). Lower it to save
-   * texture memory when fewer terms will ever be shown. Default all.
+   * texture memory when fewer terms will ever be shown; the mapper asks its
+   * model producer for just these (vtkBTFModelAlgorithm::REQUESTED_TERMS),
+   * so a factorization upstream computes no more. Default all.
    */
   vtkSetClampMacro(MaximumNumberOfTerms, int, 1, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfTerms, int);
@@ -245,6 +247,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;

@@ -16,3 +16,34 @@ if (TARGET vtkbtf::Sources)
     PRIVATE
       "VTKBTF_BENCHMARK_OUTPUT=\"${vtkbtf_benchmark_output}\"")
 endif ()
+
+# The GPU mapper against a plain textured mapper and the software renderer
+# (800 x 600 offscreen; needs a display: xvfb-run). The plot uses VTK's charts.
+find_package(VTK 9.1 QUIET COMPONENTS ChartsCore ViewsContext2D RenderingContextOpenGL2)
+if (TARGET vtkbtf::RenderingBTF AND TARGET vtkbtf::Sources AND TARGET vtkbtf::Factorization AND
+    TARGET VTK::ChartsCore AND TARGET VTK::ViewsContext2D AND TARGET VTK::RenderingContextOpenGL2)
+  add_executable(vtkBTFBenchmarkMapper BenchmarkMapper.cxx)
+  target_link_libraries(vtkBTFBenchmarkMapper
+    PRIVATE
+      vtkbtf::RenderingBTF
+      vtkbtf::Sources
+      vtkbtf::Factorization
+      vtkbtf::Core
+      VTK::ChartsCore
+      VTK::CommonColor
+      VTK::CommonComputationalGeometry
+      VTK::FiltersSources
+      VTK::InteractionStyle
+      VTK::IOImage
+      VTK::RenderingContextOpenGL2
+      VTK::RenderingFreeType
+      VTK::RenderingOpenGL2
+      VTK::ViewsContext2D)
+  vtk_module_autoinit(
+    TARGETS vtkBTFBenchmarkMapper
+    MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+      VTK::RenderingOpenGL2)
+  target_compile_definitions(vtkBTFBenchmarkMapper
+    PRIVATE
+      "VTKBTF_BENCHMARK_OUTPUT=\"${vtkbtf_benchmark_output}\"")
+endif ()

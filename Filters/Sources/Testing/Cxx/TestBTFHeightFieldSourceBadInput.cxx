@@ -103,7 +103,7 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
       s->SetViewDirections(views);
       s->SetLightDirections(Pole(2));
     });
-  ok &= ExpectFailure("two-component directions", "components",
+  ok &= ExpectFailure("two-component directions", "expected at least 1 x 3",
     [](vtkBTFHeightFieldSource* s)
     {
       vtkNew<vtkDoubleArray> flat;

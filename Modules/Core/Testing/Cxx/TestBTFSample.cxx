@@ -64,7 +64,7 @@ int TestBTFSample(int, char*[])
 
   auto noViews = ValidSample();
   noViews->GetFieldData()->RemoveArray("ViewDirections");
-  ok &= Expect(noViews, "no field data array ViewDirections", "missing views");
+  ok &= Expect(noViews, "the field data array ViewDirections is missing", "missing views");
 
   auto notUnit = ValidSample();
   notUnit->GetFieldData()->GetArray("LightDirections")->SetTuple3(5, 0.0, 0.0, 2.0);

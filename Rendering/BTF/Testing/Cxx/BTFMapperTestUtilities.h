@@ -6,6 +6,9 @@
 
 #include "vtkActor.h"
 #include "vtkBTFAngularGrid.h"
+#ifdef VTKBTF_HAVE_EGL
+#include "vtkBTFEGLRenderWindow.h"
+#endif
 #include "vtkBTFFactorize.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFModel.h"
@@ -19,12 +22,12 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkParametricFunction.h"
 #include "vtkParametricFunctionSource.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPNGWriter.h"
-#include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -34,11 +37,11 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <string>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace btfmapper
@@ -154,11 +157,24 @@ inline vtkSmartPointer<vtkPolyData> QuadricPatch(int resolution = 48, double til
   return Surface(patch, resolution, tiling);
 }
 
+// An offscreen window: without an X server (vtkBTFEGLRenderWindow) where
+// libEGL was found and Mesa makes a surfaceless context; else through X.
+inline vtkSmartPointer<vtkRenderWindow> NewWindow()
+{
+#ifdef VTKBTF_HAVE_EGL
+  if (vtkBTFEGLRenderWindow::IsAvailable())
+  {
+    return vtkSmartPointer<vtkBTFEGLRenderWindow>::New();
+  }
+#endif
+  return vtkSmartPointer<vtkRenderWindow>::New();
+}
+
 // A renderer with explicit lights (no automatic headlight) in an offscreen
 // window.
 struct Scene
 {
-  vtkNew<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderWindow> Window = NewWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkBTFPolyDataMapper> Mapper;
@@ -277,11 +293,12 @@ inline Capture TexturedImage(
   actor->GetProperty()->SetAmbient(0.0);
   actor->GetProperty()->SetDiffuse(1.0);
 
-  scene.Renderer->RemoveActor(scene.Actor);
+  // Hidden, not removed: removing an actor releases its mapper's textures.
+  scene.Actor->VisibilityOff();
   scene.Renderer->AddActor(actor);
   Capture capture = Grab(scene.Window);
   scene.Renderer->RemoveActor(actor);
-  scene.Renderer->AddActor(scene.Actor);
+  scene.Actor->VisibilityOn();
   return capture;
 }
 
@@ -490,8 +507,8 @@ inline bool MatchesSoftware(Scene& scene, vtkPolyData* surface, vtkBTFModel* mod
   scene.Mapper->SetGeometryMapFilter(vtkBTFPolyDataMapper::Nearest);
   scene.Mapper->SetNumberOfTerms(terms);
   const Capture gpu = Grab(scene.Window);
-  const Capture cpu = SoftwareImage(scene, surface, model, true, terms,
-    scene.Mapper->GetInterpolate());
+  const Capture cpu =
+    SoftwareImage(scene, surface, model, true, terms, scene.Mapper->GetInterpolate());
   scene.Mapper->SetGeometryMapFilter(filter);
   scene.Mapper->SetNumberOfTerms(mapperTerms);
   Write(gpu, std::string(label) + "-gpu");
@@ -529,7 +546,8 @@ inline bool MatchesSoftware(Scene& scene, vtkPolyData* surface, vtkBTFModel* mod
   bool ok = true;
   if (kept < 0.95 * gpu.CoveredCount())
   {
-    std::cerr << label << ": " << gpu.CoveredCount() - kept << " pixels near the horizon left out\n";
+    std::cerr << label << ": " << gpu.CoveredCount() - kept
+              << " pixels near the horizon left out\n";
     ok = false;
   }
   if (gpu.CoveredCount() < minimumCovered)

@@ -15,3 +15,13 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFPolyDataMapperTorus.cxx
   TestBTFSoftwareRendererImage.cxx)
 vtk_test_cxx_executable(vtkBTFRenderingCxxTests tests)
+# With vtkBTFEGLRenderWindow the mapper tests need no X server: they run
+# with DISPLAY unset, so that a fallback to X would fail them.
+if (TARGET OpenGL::EGL)
+  foreach (name IN ITEMS
+      TestBTFPolyDataMapper TestBTFPolyDataMapperGrazing TestBTFPolyDataMapperInverseOmega
+      TestBTFPolyDataMapperLights TestBTFPolyDataMapperProgressive
+      TestBTFPolyDataMapperQuantized TestBTFPolyDataMapperSphere TestBTFPolyDataMapperTorus)
+    set_property(TEST "${_vtk_build_test}Cxx-${name}" APPEND PROPERTY ENVIRONMENT "DISPLAY=")
+  endforeach ()
+endif ()

@@ -17,12 +17,13 @@ int TestBTFPolyDataMapper(int argc, char* argv[])
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, model);
   scene.AddLight(0.5, 0.3, 1.0);
-  const double position[3] = { 0.7, -3.3, 4.0 }, focal[3] = { 0.0, 0.0, 0.3 },
+  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
                up[3] = { 0.0, 0.0, 1.0 };
   scene.SetCamera(position, focal, up);
   scene.Mapper->SetExposure(1.5);
 
   bool ok = true;
+  std::cout << "window: " << scene.Window->GetClassName() << "\n";
   scene.Mapper->SetGeometryMapFilter(vtkBTFPolyDataMapper::Nearest);
   const btfmapper::Capture gpu = btfmapper::Grab(scene.Window);
   const btfmapper::Capture cpu = btfmapper::SoftwareImage(scene, surface, model, true);

@@ -20,8 +20,7 @@ int Darkest(const btfmapper::Capture& image, int dark, size_t* darkCount)
   {
     if (image.Covered(p))
     {
-      const int value =
-        std::max({ image.RGB[3 * p], image.RGB[3 * p + 1], image.RGB[3 * p + 2] });
+      const int value = std::max({ image.RGB[3 * p], image.RGB[3 * p + 1], image.RGB[3 * p + 2] });
       darkest = std::min(darkest, value);
       *darkCount += value < dark ? 1 : 0;
     }
@@ -43,8 +42,7 @@ int TestBTFPolyDataMapperGrazing(int argc, char* argv[])
   auto model = btfmapper::SmoothModel();
   auto surface = btfmapper::Square(4.0);
   btfmapper::Scene scene(surface, model);
-  const double thetas[2] = { vtkMath::RadiansFromDegrees(86.0),
-    vtkMath::RadiansFromDegrees(89.5) };
+  const double thetas[2] = { vtkMath::RadiansFromDegrees(86.0), vtkMath::RadiansFromDegrees(89.5) };
   vtkLight* low = scene.AddLight(std::sin(thetas[0]) * std::cos(0.5),
     std::sin(thetas[0]) * std::sin(0.5), std::cos(thetas[0]), false, 0.7);
   scene.AddLight(-std::sin(thetas[1]), 0.0, std::cos(thetas[1]), false, 0.5);

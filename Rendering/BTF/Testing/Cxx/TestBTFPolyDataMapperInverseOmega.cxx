@@ -22,7 +22,8 @@ void Lookup(vtkFloatArray* table, int size, const double p[2], double st[2])
   double x = 0.5 * (p[0] + 1.0) * (size - 1), y = 0.5 * (p[1] + 1.0) * (size - 1);
   x = std::min(std::max(x, 0.0), size - 1.0);
   y = std::min(std::max(y, 0.0), size - 1.0);
-  const int i = std::min(static_cast<int>(x), size - 2), j = std::min(static_cast<int>(y), size - 2);
+  const int i = std::min(static_cast<int>(x), size - 2),
+            j = std::min(static_cast<int>(y), size - 2);
   const double fx = x - i, fy = y - j;
   for (int c = 0; c < 2; ++c)
   {
@@ -52,17 +53,19 @@ int TestBTFPolyDataMapperInverseOmega(int argc, char* argv[])
           std::cos(theta) };
         double exact[2], looked[2];
         vtkBTFConcentricMap::DirectionToSquare(d, exact);
-        const double scale = mode == vtkBTFPolyDataMapper::LookupXY ? 1.0 : 1.0 / std::sqrt(1.0 + d[2]);
+        const double scale =
+          mode == vtkBTFPolyDataMapper::LookupXY ? 1.0 : 1.0 / std::sqrt(1.0 + d[2]);
         const double p[2] = { d[0] * scale, d[1] * scale };
         Lookup(table, size, p, looked);
-        const double error = std::max(std::abs(looked[0] - exact[0]), std::abs(looked[1] - exact[1]));
+        const double error =
+          std::max(std::abs(looked[0] - exact[0]), std::abs(looked[1] - exact[1]));
         double& w = worst[mode][a >= 800 ? 1 : 0];
         w = std::max(w, error);
       }
     }
-    std::cout << (mode == vtkBTFPolyDataMapper::LookupXY ? "(x, y)" : "disk")
-              << " table of " << size << "^2: largest (s, t) error " << worst[mode][0]
-              << " below 80 degrees, " << worst[mode][1] << " from 80 to 90 degrees\n";
+    std::cout << (mode == vtkBTFPolyDataMapper::LookupXY ? "(x, y)" : "disk") << " table of "
+              << size << "^2: largest (s, t) error " << worst[mode][0] << " below 80 degrees, "
+              << worst[mode][1] << " from 80 to 90 degrees\n";
   }
   // A 4^4 grid cell is 0.25 wide: the disk table is off by less than 1e-3
   // everywhere (its largest errors sit on the concentric map's kinks, the
@@ -79,7 +82,7 @@ int TestBTFPolyDataMapperInverseOmega(int argc, char* argv[])
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, model);
   scene.AddLight(0.4, -0.5, 1.0);
-  const double position[3] = { 0.7, -3.3, 4.0 }, focal[3] = { 0.0, 0.0, 0.3 },
+  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
                up[3] = { 0.0, 0.0, 1.0 };
   scene.SetCamera(position, focal, up);
   scene.Mapper->SetExposure(2.0);

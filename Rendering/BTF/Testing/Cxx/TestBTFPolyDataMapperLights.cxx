@@ -19,7 +19,7 @@ int TestBTFPolyDataMapperLights(int argc, char* argv[])
     scene.AddLight(0.0, -1.0, 1.0, false, 1.0, 0.0, 1.0, 0.0),
   };
   lights[3]->SwitchOff();
-  const double position[3] = { 0.7, -3.3, 4.0 }, focal[3] = { 0.0, 0.0, 0.3 },
+  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
                up[3] = { 0.0, 0.0, 1.0 };
   scene.SetCamera(position, focal, up);
   scene.Mapper->SetExposure(1.5);

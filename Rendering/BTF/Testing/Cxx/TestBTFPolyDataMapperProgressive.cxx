@@ -32,7 +32,7 @@ int TestBTFPolyDataMapperProgressive(int argc, char* argv[])
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, model);
   scene.AddLight(-0.6, 0.8, 0.9);
-  const double position[3] = { 0.7, -3.3, 4.0 }, focal[3] = { 0.0, 0.0, 0.3 },
+  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
                up[3] = { 0.0, 0.0, 1.0 };
   scene.SetCamera(position, focal, up);
   scene.Mapper->SetExposure(2.0);
@@ -73,7 +73,7 @@ int TestBTFPolyDataMapperProgressive(int argc, char* argv[])
   }
 
   // The sheet: four viewports, one mapper.
-  vtkNew<vtkRenderWindow> window;
+  vtkSmartPointer<vtkRenderWindow> window = btfmapper::NewWindow();
   window->SetSize(400, 400);
   window->SetMultiSamples(0);
   window->OffScreenRenderingOn();
@@ -82,7 +82,8 @@ int TestBTFPolyDataMapperProgressive(int argc, char* argv[])
   for (int i = 0; i < 4; ++i)
   {
     vtkNew<vtkRenderer> renderer;
-    renderer->SetViewport(0.5 * (i % 2), 0.5 * (1 - i / 2), 0.5 * (i % 2) + 0.5, 1.0 - 0.5 * (i / 2));
+    renderer->SetViewport(
+      0.5 * (i % 2), 0.5 * (1 - i / 2), 0.5 * (i % 2) + 0.5, 1.0 - 0.5 * (i / 2));
     renderer->AutomaticLightCreationOff();
     renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
     vtkCollectionSimpleIterator it;
