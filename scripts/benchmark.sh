@@ -2,6 +2,7 @@
 # Run one benchmark after building: scripts/benchmark.sh NAME [ARGS...]
 #   heightfield    the ray-traced height-field source (C++)
 #   factorization  the factorization trade-off (Python)
+#   mapper         the GPU mapper's frame rates (C++; rendering without X)
 # Each writes its JSON (and plots) into build/benchmarks/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,6 +18,8 @@ case "$NAME" in
   factorization)
     xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
       "$ROOT/Testing/Benchmarks/benchmark_factorization.py" --output "$BUILD/benchmarks" "$@" ;;
+  mapper)
+    "$BUILD/bin/vtkBTFBenchmarkMapper" "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2
     exit 2 ;;

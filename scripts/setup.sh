@@ -10,10 +10,10 @@ BUILD="${VTKBTF_BUILD_DIR:-$ROOT/build}"
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-numpy python3-pytest
-  libcgal-dev libcgal-demo libeigen3-dev libopenblas-dev liblapacke-dev
+  libcgal-dev libcgal-demo libeigen3-dev libopenblas-dev
   libopenmesh-dev libflann-dev
   libopenexr-dev libopenimageio-dev openimageio-tools
-  libosmesa6-dev xvfb xauth
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xvfb xauth
 )
 
 missing=()

@@ -18,6 +18,7 @@ set(vtkbtf_python_files
   __main__.py
   evaluation.py
   plots.py
+  rendering.py
   sheets.py)
 foreach (file IN LISTS vtkbtf_python_files)
   configure_file(

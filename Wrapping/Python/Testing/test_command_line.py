@@ -42,3 +42,10 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     assert psnr["overhead_N40_psnr_db"] > psnr["overhead_N5_psnr_db"] > psnr["overhead_N1_psnr_db"]
     for name in ("hole_factors.png", "hole_renderings.png"):
         assert (tmp_path / name).stat().st_size > 1000
+    # The GPU renderings: hole (the only default --render sample generated
+    # here) on the patch and the torus, three lights; and the N strip.
+    real_time = report["real_time"]
+    width, height = png_size(tmp_path / real_time["lights_sheet"])
+    assert (width, height) == (3 * 300 + 4 * 4, 2 * (300 + 8) + 4)
+    width, height = png_size(tmp_path / real_time["progressive_strip"])
+    assert (width, height) == (4 * 300 + 5 * 4, 300 + 8)

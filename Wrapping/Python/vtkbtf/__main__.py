@@ -94,9 +94,47 @@ def factorization_figures(sample, output):
     return report
 
 
+def real_time_model(sample, terms):
+    """The model the GPU renderings use: randomized SVD, decorrelated colour."""
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    factorize.SetNumberOfTerms(max(terms, 10))
+    factorize.Update()
+    model = vtkbtf.vtkBTFModel()
+    model.DeepCopy(factorize.GetOutput())
+    return model
+
+
+def real_time_figures(models, output, terms):
+    """vtkBTFPolyDataMapper renderings: each model on the patch and the torus
+    under three lights, and a progressive N = 1, 2, 5, 10 strip."""
+    from vtkbtf import rendering
+
+    start = time.perf_counter()
+    rows = rendering.light_sheet(models, terms)
+    path = os.path.join(output, "real_time_lights.png")
+    sheets.write_png(sheets.stack([sheets.strip(row) for row in rows]), path)
+    last = list(models)[-1]
+    strip = rendering.progressive_strip(models[last])
+    strip_path = os.path.join(output, f"real_time_progressive_{last}.png")
+    sheets.write_png(sheets.strip(strip), strip_path)
+    seconds = time.perf_counter() - start
+    print(f"real-time renderings ({terms} terms): {path}, {strip_path} in {seconds:.1f} s")
+    return {
+        "lights_sheet": os.path.basename(path),
+        "lights_layout": "rows: " + ", ".join(f"{p} on {s}" for p in models for s in rendering.SURFACES)
+        + "; columns: light directions " + ", ".join(str(l) for l in rendering.LIGHTS),
+        "progressive_strip": os.path.basename(strip_path),
+        "progressive_terms": [1, 2, 5, 10],
+        "terms": terms,
+        "seconds": round(seconds, 2),
+    }
+
+
 def run_main(args):
     os.makedirs(args.output, exist_ok=True)
     report = {"samples": []}
+    models = {}
     for pattern in args.patterns:
         sample, seconds = generate(pattern, args.size, args.grid, args.rays, args.seed)
         problem = vtkbtf.vtkBTFSample.Validate(sample)
@@ -126,7 +164,11 @@ def run_main(args):
               f"{seconds:.1f} s, mean {entry['mean']:.4f}, max {entry['max']:.4f} -> {path}")
         if pattern == args.factorize:
             report["factorization"] = factorization_figures(sample, args.output)
+        if pattern in args.render:
+            models[pattern] = real_time_model(sample, args.terms)
         del sample, values
+    if models:
+        report["real_time"] = real_time_figures(models, args.output, args.terms)
     with open(os.path.join(args.output, "report.json"), "w") as stream:
         json.dump(report, stream, indent=2)
     print(f"report: {os.path.join(args.output, 'report.json')}")
@@ -143,6 +185,10 @@ def main(argv=None):
     job.add_argument("--grid", type=int, default=8, help="samples per angular dimension")
     job.add_argument("--rays", type=int, default=4, help="jittered rays per texel")
     job.add_argument("--seed", type=int, default=1)
+    job.add_argument("--render", nargs="*", default=["hole", "bean", "weave"],
+                     choices=BUILT_IN_PATTERNS,
+                     help="samples rendered with the GPU mapper (none: --render)")
+    job.add_argument("--terms", type=int, default=12, help="terms of the GPU renderings")
     job.add_argument("--factorize", default="hole", choices=BUILT_IN_PATTERNS + ("none",),
                      help="the sample to factorize for Table 1 and Figs. 1 and 9")
     args = parser.parse_args(argv)
