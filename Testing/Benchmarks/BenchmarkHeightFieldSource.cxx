@@ -178,14 +178,19 @@ int main(int argc, char* argv[])
   single.Threads = 1;
   // Other work on the machine slows either run: keep the best of three,
   // alternating.
+  // VTK 9.1's TBB backend may ignore the first LocalScope: a "one thread"
+  // run that used more than one core's CPU time does not count.
+  bool haveSingle = false;
   for (int repeat = 0; repeat < 3; ++repeat)
   {
     Run s = single, p = parallel;
     Generate(s);
     Generate(p);
-    if (repeat == 0 || s.Seconds < single.Seconds)
+    const bool oneCore = s.CpuSeconds < 1.3 * s.Seconds;
+    if (oneCore && (!haveSingle || s.Seconds < single.Seconds))
     {
       single = s;
+      haveSingle = true;
     }
     if (repeat == 0 || p.Seconds < parallel.Seconds)
     {

@@ -13,7 +13,8 @@ import vtkmodules.vtkRenderingContextOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 COLOURS = ((31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
-           (140, 86, 75))
+           (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+           (0, 0, 0), (255, 187, 120))
 
 
 def line_chart(series, path, title, x_title, y_title, log_x=False, log_y=False,
