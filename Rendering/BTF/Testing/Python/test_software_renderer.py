@@ -88,3 +88,42 @@ def test_renderer_asks_the_factorization_for_its_terms():
     renderer.SetNumberOfTerms(5)
     renderer.Update()
     assert factorize.GetOutput().GetNumberOfTerms() == 5
+
+
+def test_bitangents_pointing_against_n_cross_t_mirror_the_local_frame():
+    """With Bitangents = -y, B = T x N: a parallel camera and a directional
+    light give what the plain frame gives with both mirrored in y."""
+    rng = np.random.default_rng(1)
+    sample = make_sample(n=4, texels=4)
+    numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample))[:] = rng.random((16 * 256, 3))
+
+    def render(surface, eye, light_position):
+        camera = vtkCamera()
+        camera.ParallelProjectionOn()
+        camera.SetFocalPoint(0.0, 0.0, 0.0)
+        camera.SetPosition(*eye)
+        light = vtkLight()
+        light.SetLightTypeToSceneLight()
+        light.SetPosition(*light_position)
+        light.SetFocalPoint(0.0, 0.0, 0.0)
+        lights = vtkLightCollection()
+        lights.AddItem(light)
+        renderer = vtkbtf.vtkBTFSoftwareRenderer()
+        renderer.SetInputData(surface)
+        renderer.SetBTFData(sample)
+        renderer.SetCamera(camera)
+        renderer.SetLights(lights)
+        renderer.Update()
+        return numpy_support.vtk_to_numpy(renderer.GetOutput().GetPointData().GetArray("Radiance")).copy()
+
+    plain = make_plane()
+    flipped = make_plane()
+    bitangents = numpy_support.numpy_to_vtk(
+        np.tile([0.0, -1.0, 0.0], (flipped.GetNumberOfPoints(), 1)), deep=True)
+    bitangents.SetName("Bitangents")
+    flipped.GetPointData().AddArray(bitangents)
+    eye, light = (0.4, 0.7, 1.0), (-0.5, 0.3, 0.8)
+    mirrored = render(plain, (eye[0], -eye[1], eye[2]), (light[0], -light[1], light[2]))
+    assert np.allclose(render(flipped, eye, light), mirrored, atol=1e-6)
+    # And the mirror matters: without flipping, the images differ.
+    assert not np.allclose(render(plain, eye, light), mirrored, atol=1e-3)
