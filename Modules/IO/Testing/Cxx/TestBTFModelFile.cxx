@@ -5,6 +5,7 @@
 // rewritten with OpenEXR or patched byte by byte, every truncation of small
 // files, writer failures) rejected with a message, an empty output and no
 // file left behind.
+#include "BTFIOTestUtilities.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFFactorize.h"
 #include "vtkBTFModel.h"
@@ -24,7 +25,6 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
-#include "vtkTestErrorObserver.h"
 
 #include <ImfChannelList.h>
 #include <ImfCompressionAttribute.h>
@@ -158,26 +158,11 @@ vtkSmartPointer<vtkBTFModel> Quantize(vtkBTFModel* model, int quantization)
   return out;
 }
 
-struct Result
-{
-  bool Failed = false;
-  std::string Message;
-  vtkSmartPointer<vtkBTFModel> Output;
-};
+using Result = btfiotest::Result<vtkBTFModel>;
 
 Result Read(const std::string& file)
 {
-  vtkNew<vtkBTFModelReader> reader;
-  vtkNew<vtkTest::ErrorObserver> errors;
-  reader->AddObserver(vtkCommand::ErrorEvent, errors);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  Result result;
-  result.Failed = errors->GetError();
-  result.Message = errors->GetErrorMessage();
-  result.Output = reader->GetOutput();
-  return result;
+  return btfiotest::Read<vtkBTFModelReader, vtkBTFModel>(file);
 }
 
 bool ExpectFailure(const std::string& file, const std::string& fragment, const char* what)
@@ -224,40 +209,10 @@ int Write(
   return ok;
 }
 
-std::string Bytes(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void Save(const std::string& file, const std::string& bytes)
-{
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-// Offset of the value of the nth (from 0) attribute name of type type in an
-// OpenEXR file's bytes.
-size_t ValueOffset(
-  const std::string& bytes, const std::string& name, const std::string& type, int nth = 0)
-{
-  const std::string key = name + '\0' + type + '\0';
-  size_t at = bytes.find(key);
-  for (int i = 0; i < nth && at != std::string::npos; ++i)
-  {
-    at = bytes.find(key, at + 1);
-  }
-  return at == std::string::npos ? at : at + key.size() + 4;
-}
-
-void PutInt(std::string& bytes, size_t offset, int32_t value)
-{
-  const uint32_t bits = static_cast<uint32_t>(value);
-  for (int b = 0; b < 4; ++b)
-  {
-    bytes[offset + b] = static_cast<char>((bits >> (8 * b)) & 0xff);
-  }
-}
+using btfiotest::Bytes;
+using btfiotest::PutInt;
+using btfiotest::Save;
+using btfiotest::ValueOffset;
 
 template <typename T>
 bool SameBits(const T* a, const T* b, size_t count)
@@ -1014,38 +969,14 @@ bool TestTruncations(vtkBTFModel* model, const char* name, size_t stride)
   }
   const std::string bytes = Bytes(file);
   const std::string prefix = PathOf(std::string("prefix-") + name);
-  std::map<std::string, int> kinds;
-  bool ok = true;
-  for (size_t length = 0; length < bytes.size(); length += stride)
-  {
-    Save(prefix, bytes.substr(0, length));
-    const Result result = Read(prefix);
-    if (!result.Failed || result.Output->GetNumberOfChannels() != 0 ||
-      result.Message.find("'" + prefix + "'") == std::string::npos)
-    {
-      std::cerr << name << " truncated to " << length << " of " << bytes.size()
-                << " bytes: no clean failure (" << result.Message << ")\n";
-      ok = false;
-      break;
-    }
-    // Tally the kinds of message (the text after the file name, up to a
-    // digit, quote or parenthesis) to show that each stage of the file is
-    // hit.
-    std::string kind = result.Message.substr(result.Message.find("': ") + 3);
-    kind = kind.substr(0, kind.find_first_of("0123456789('\n"));
-    ++kinds[kind];
-  }
+  bool ok = btfiotest::EveryTruncationFails<vtkBTFModelReader, vtkBTFModel>(bytes, prefix, stride,
+    name, [](vtkBTFModel* output) { return output->GetNumberOfChannels() == 0; });
   Save(prefix, bytes);
   const Result full = Read(prefix);
   if (full.Failed || !Difference(model, full.Output).empty())
   {
     std::cerr << name << ": the untruncated copy does not read\n";
     ok = false;
-  }
-  std::cout << name << " (" << bytes.size() << " bytes) truncations:\n";
-  for (const auto& kind : kinds)
-  {
-    std::cout << "  " << kind.second << " x " << kind.first << "\n";
   }
   return ok;
 }

@@ -2,6 +2,7 @@
 // and half, the file's layout checked through OpenEXR itself, and every kind
 // of bad input (files rewritten with OpenEXR or patched byte by byte, every
 // truncation of small files) rejected with a message and an empty output.
+#include "BTFIOTestUtilities.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFSample.h"
 #include "vtkBTFSampleReader.h"
@@ -15,7 +16,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
-#include "vtkTestErrorObserver.h"
 
 #include <ImfChannelList.h>
 #include <ImfCompressionAttribute.h>
@@ -37,7 +37,6 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -91,26 +90,11 @@ vtkSmartPointer<vtkImageData> MakeSample(int x, int y, bool withGrid, bool halfR
   return sample;
 }
 
-struct Result
-{
-  bool Failed = false;
-  std::string Message;
-  vtkSmartPointer<vtkImageData> Output;
-};
+using Result = btfiotest::Result<vtkImageData>;
 
 Result Read(const std::string& file)
 {
-  vtkNew<vtkBTFSampleReader> reader;
-  vtkNew<vtkTest::ErrorObserver> errors;
-  reader->AddObserver(vtkCommand::ErrorEvent, errors);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  Result result;
-  result.Failed = errors->GetError();
-  result.Message = errors->GetErrorMessage();
-  result.Output = reader->GetOutput();
-  return result;
+  return btfiotest::Read<vtkBTFSampleReader, vtkImageData>(file);
 }
 
 bool ExpectFailure(const std::string& file, const std::string& fragment, const char* what)
@@ -144,34 +128,10 @@ int Write(vtkImageData* sample, const std::string& file, int pixelType, std::str
   return ok;
 }
 
-std::string Bytes(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void Save(const std::string& file, const std::string& bytes)
-{
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-// Offset of the value of attribute name in an OpenEXR file's bytes.
-size_t ValueOffset(const std::string& bytes, const std::string& name, const std::string& type)
-{
-  const std::string key = name + '\0' + type + '\0';
-  const size_t at = bytes.find(key);
-  return at == std::string::npos ? at : at + key.size() + 4;
-}
-
-void PutInt(std::string& bytes, size_t offset, int32_t value)
-{
-  const uint32_t bits = static_cast<uint32_t>(value);
-  for (int b = 0; b < 4; ++b)
-  {
-    bytes[offset + b] = static_cast<char>((bits >> (8 * b)) & 0xff);
-  }
-}
+using btfiotest::Bytes;
+using btfiotest::PutInt;
+using btfiotest::Save;
+using btfiotest::ValueOffset;
 
 // Read src with OpenEXR, let edit change its header and pixels (float RGB,
 // file scanline order), and write dst with OpenEXR.
@@ -558,37 +518,14 @@ bool TestTruncations(vtkImageData* sample, int pixelType, const char* name, size
   }
   const std::string bytes = Bytes(file);
   const std::string prefix = PathOf(std::string("prefix-") + name);
-  std::map<std::string, int> kinds;
-  bool ok = true;
-  for (size_t length = 0; length < bytes.size(); length += stride)
-  {
-    Save(prefix, bytes.substr(0, length));
-    const Result result = Read(prefix);
-    if (!result.Failed || result.Output->GetNumberOfPoints() != 0 ||
-      result.Message.find("'" + prefix + "'") == std::string::npos)
-    {
-      std::cerr << name << " truncated to " << length << " of " << bytes.size()
-                << " bytes: no clean failure (" << result.Message << ")\n";
-      ok = false;
-      break;
-    }
-    // Tally the kinds of message (the text after the file name, up to a
-    // digit or parenthesis) to show that each stage of the file is hit.
-    std::string kind = result.Message.substr(result.Message.find("': ") + 3);
-    kind = kind.substr(0, kind.find_first_of("0123456789(\n"));
-    ++kinds[kind];
-  }
+  bool ok = btfiotest::EveryTruncationFails<vtkBTFSampleReader, vtkImageData>(bytes, prefix, stride,
+    name, [](vtkImageData* output) { return output->GetNumberOfPoints() == 0; });
   Save(prefix, bytes);
   const Result full = Read(prefix);
   if (full.Failed || !SameBits(full.Output, Read(file).Output))
   {
     std::cerr << name << ": the untruncated copy does not read\n";
     ok = false;
-  }
-  std::cout << name << " (" << bytes.size() << " bytes) truncations:\n";
-  for (const auto& kind : kinds)
-  {
-    std::cout << "  " << kind.second << " x " << kind.first << "\n";
   }
   return ok;
 }
