@@ -126,15 +126,27 @@ def residual(model, terms):
     return max(0.0, total - kept) / total if total > 0 else 0.0
 
 
+def new_window():
+    """An offscreen render window: through a surfaceless EGL context (no X
+    server needed) where vtkBTFEGLRenderWindow works, else through X."""
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
+
+    egl = getattr(vtkbtf, "vtkBTFEGLRenderWindow", None)
+    if egl is not None and egl.IsAvailable():
+        return egl()
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    return window
+
+
 def show_textured(surface, btf, setting, terms=40, exposure=3.0, size=(400, 400)):
     """The software rendering as a user sees it: the intermediate texture
     (sRGB, 8-bit) on the surface through ordinary VTK texture mapping, in
     an offscreen window with the setting's camera. Returns (H, W, 3) uint8,
     row 0 at the bottom."""
     from vtkmodules.vtkRenderingCore import (
-        vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer, vtkTexture,
-        vtkWindowToImageFilter)
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
+        vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTexture, vtkWindowToImageFilter)
 
     camera, lights = scene(setting)
     software = vtkbtf.vtkBTFSoftwareRenderer()
@@ -172,8 +184,7 @@ def show_textured(surface, btf, setting, terms=40, exposure=3.0, size=(400, 400)
     renderer.SetActiveCamera(camera)
     renderer.SetBackground(0.12, 0.12, 0.15)
     renderer.ResetCameraClippingRange()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
+    window = new_window()
     window.SetMultiSamples(0)
     window.SetSize(*size)
     window.AddRenderer(renderer)

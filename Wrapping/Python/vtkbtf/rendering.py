@@ -9,7 +9,7 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderWindow, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
 
 import vtkbtf
@@ -50,16 +50,6 @@ SURFACES = {
 }
 
 
-def new_window():
-    """Offscreen without an X server where vtkBTFEGLRenderWindow works."""
-    egl = getattr(vtkbtf, "vtkBTFEGLRenderWindow", None)
-    if egl is not None and egl.IsAvailable():
-        return egl()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    return window
-
-
 def render(model, surface, eye, focal, light_direction, terms, size=300, exposure=3.0):
     """One frame: (size, size, 3) uint8 sRGB, row 0 at the bottom."""
     mapper = vtkbtf.vtkBTFPolyDataMapper()
@@ -85,7 +75,7 @@ def render(model, surface, eye, focal, light_direction, terms, size=300, exposur
     camera.SetViewUp(0.0, 0.0, 1.0)
     camera.SetViewAngle(30.0)
     renderer.ResetCameraClippingRange()
-    window = new_window()
+    window = evaluation.new_window()
     window.SetSize(size, size)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
