@@ -49,7 +49,6 @@
 #include "vtkBTFFactorizationModule.h" // For export macro
 #include "vtkBTFModelAlgorithm.h"
 
-
 class VTKBTFFACTORIZATION_EXPORT vtkBTFFactorize : public vtkBTFModelAlgorithm
 {
 public:

@@ -76,8 +76,8 @@ public:
    * constant past them); otherwise the nearest cell. Fills up to 16 image
    * indices and weights (summing to 1) and returns how many.
    */
-  int GetInterpolationWeights(
-    const double v[3], const double l[3], bool linear, vtkIdType images[16], double weights[16]) const;
+  int GetInterpolationWeights(const double v[3], const double l[3], bool linear,
+    vtkIdType images[16], double weights[16]) const;
 
   /**
    * Write `AngularGrid`, `ViewDirections` and `LightDirections` into the

@@ -23,8 +23,8 @@
 
 namespace
 {
-constexpr int N = 4;       // angular resolution
-constexpr int Texels = 4;  // BTF texels per side
+constexpr int N = 4;        // angular resolution
+constexpr int Texels = 4;   // BTF texels per side
 constexpr double Tiles = 2; // tcoords span [0, 2]
 
 double Affine(const double sq[4], int x, int c)
