@@ -78,14 +78,15 @@ def spectrum_plot(report, path):
 
 
 def error_size_plot(report, path):
-    """RMSE against model bytes for each sample and quantization
-    (per-channel colour)."""
+    """RMSE against the model file's size on disk for each sample and
+    quantization (per-channel colour)."""
     series = []
     for sample in report["spectra"]:
         for quantization in ("float32", "float16", "int8"):
             rows = [r for r in report["trade_off"] if r["sample"] == sample and
                     r["quantization"] == quantization and r["colour"] == "per_channel"
                     and r["allocation"] == "uniform"]
-            series.append((f"{sample} {quantization}", [r["model_bytes"] for r in rows],
+            series.append((f"{sample} {quantization}", [r["model_file_bytes"] for r in rows],
                            [r["rmse"] for r in rows]))
-    line_chart(series, path, "Error against size", "model bytes", "RMSE", log_x=True, log_y=True)
+    line_chart(series, path, "Error against size", "model file bytes", "RMSE", log_x=True,
+               log_y=True)
