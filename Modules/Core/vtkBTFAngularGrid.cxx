@@ -86,6 +86,13 @@ int vtkBTFAngularGrid::GetInterpolationWeights(
   double square[4];
   vtkBTFConcentricMap::DirectionToSquare(v, square);
   vtkBTFConcentricMap::DirectionToSquare(l, square + 2);
+  return this->GetSquareInterpolationWeights(square, linear, images, weights);
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFAngularGrid::GetSquareInterpolationWeights(
+  const double square[4], bool linear, vtkIdType images[16], double weights[16]) const
+{
   // Per dimension: the two neighbouring cells and the weight of the upper.
   int lower[4], upper[4];
   double t[4];

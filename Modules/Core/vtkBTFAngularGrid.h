@@ -80,6 +80,14 @@ public:
     vtkIdType images[16], double weights[16]) const;
 
   /**
+   * The same from the Omega square positions (s_v, t_v, s_l, t_l) of the
+   * directions, for callers that reuse one direction's position (a view
+   * under several lights).
+   */
+  int GetSquareInterpolationWeights(
+    const double square[4], bool linear, vtkIdType images[16], double weights[16]) const;
+
+  /**
    * Write `AngularGrid`, `ViewDirections` and `LightDirections` into the
    * field data of obj, replacing arrays of those names.
    */

@@ -1,6 +1,7 @@
 #include "vtkBTFSoftwareRenderer.h"
 
 #include "vtkBTFAngularGrid.h"
+#include "vtkBTFConcentricMap.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSample.h"
@@ -425,17 +426,21 @@ int vtkBTFSoftwareRenderer::RequestData(
         {
           const size_t texel = static_cast<size_t>(j) * width + i;
           double rgb[3] = { 0.0, 0.0, 0.0 };
-          if (samples.Covered[texel])
+          const double* frame = &samples.Frames[12 * texel];
+          double toEye[3];
+          for (int c = 0; c < 3; ++c)
           {
-            const double* frame = &samples.Frames[12 * texel];
+            toEye[c] = parallel ? -viewDirection[c] : eye[c] - frame[c];
+          }
+          const double v[3] = { vtkMath::Dot(toEye, frame + 3), vtkMath::Dot(toEye, frame + 6),
+            vtkMath::Dot(toEye, frame + 9) };
+          // Seen from below the horizon (or not covered): black. The view's
+          // Omega^-1 position serves every light.
+          double square[4];
+          if (samples.Covered[texel] && v[2] > 0.0)
+          {
+            vtkBTFConcentricMap::DirectionToSquare(v, square);
             const double* q = frame;
-            double toEye[3];
-            for (int c = 0; c < 3; ++c)
-            {
-              toEye[c] = parallel ? -viewDirection[c] : eye[c] - q[c];
-            }
-            const double v[3] = { vtkMath::Dot(toEye, frame + 3), vtkMath::Dot(toEye, frame + 6),
-              vtkMath::Dot(toEye, frame + 9) };
             const vtkIdType x = (i % texels[0]) + static_cast<vtkIdType>(j % texels[1]) * texels[0];
             for (const Light& light : lights)
             {
@@ -446,13 +451,15 @@ int vtkBTFSoftwareRenderer::RequestData(
               }
               const double l[3] = { vtkMath::Dot(toLight, frame + 3),
                 vtkMath::Dot(toLight, frame + 6), vtkMath::Dot(toLight, frame + 9) };
-              if (!(v[2] > 0.0) || !(l[2] > 0.0))
+              if (!(l[2] > 0.0))
               {
                 continue;
               }
+              vtkBTFConcentricMap::DirectionToSquare(l, square + 2);
               vtkIdType images[16];
               double weights[16];
-              const int count = grid->GetInterpolationWeights(v, l, interpolate, images, weights);
+              const int count =
+                grid->GetSquareInterpolationWeights(square, interpolate, images, weights);
               double value[3] = { 0.0, 0.0, 0.0 };
               if (sampleData)
               {
