@@ -95,10 +95,13 @@ def factorization_figures(sample, output):
 
 
 def real_time_model(sample, terms):
-    """The model the GPU renderings use: randomized SVD, decorrelated colour."""
+    """The model the GPU renderings use (randomized SVD, per channel), with
+    the terms of the renderings and of the progressive strip."""
+    from vtkbtf.rendering import PROGRESSIVE_TERMS
+
     factorize = vtkbtf.vtkBTFFactorize()
     factorize.SetInputData(sample)
-    factorize.SetNumberOfTerms(max(terms, 10))
+    factorize.SetNumberOfTerms(max(terms, *PROGRESSIVE_TERMS))
     factorize.Update()
     model = vtkbtf.vtkBTFModel()
     model.DeepCopy(factorize.GetOutput())
@@ -125,7 +128,7 @@ def real_time_figures(models, output, terms):
         "lights_layout": "rows: " + ", ".join(f"{p} on {s}" for p in models for s in rendering.SURFACES)
         + "; columns: light directions " + ", ".join(str(l) for l in rendering.LIGHTS),
         "progressive_strip": os.path.basename(strip_path),
-        "progressive_terms": [1, 2, 5, 10],
+        "progressive_terms": list(rendering.PROGRESSIVE_TERMS),
         "terms": terms,
         "seconds": round(seconds, 2),
     }

@@ -19,6 +19,9 @@ from vtkbtf import evaluation
 # from the front right, and low from the side.
 LIGHTS = ((-0.6, 0.5, 1.0), (0.7, -0.6, 0.8), (1.0, 0.15, 0.3))
 
+# Terms of the progressive strip (paper Fig. 13).
+PROGRESSIVE_TERMS = (1, 2, 5, 10)
+
 
 def torus(tiling=(8.0, 4.0), resolution=96):
     """A torus with BTF frames; the BTF repeats tiling[0] times around the
@@ -97,8 +100,8 @@ def light_sheet(models, terms=12, size=300):
     return rows
 
 
-def progressive_strip(model, surface_name="torus", counts=(1, 2, 5, 10), size=300):
-    """The same frame with N = 1, 2, 5, 10 terms (paper Fig. 13)."""
+def progressive_strip(model, surface_name="torus", counts=PROGRESSIVE_TERMS, size=300):
+    """The same frame with each of `counts` terms (paper Fig. 13)."""
     make, eye, focal = SURFACES[surface_name]
     surface = make()
     return [render(model, surface, eye, focal, LIGHTS[0], n, size) for n in counts]
