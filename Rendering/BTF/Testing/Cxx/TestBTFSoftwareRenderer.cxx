@@ -268,7 +268,8 @@ int TestBTFSoftwareRenderer(int, char*[])
     }
   }
 
-  // 5. Nearest: every value is a sample value times the light colour.
+  // 5. Nearest: each texel is the sample value of the grid cell that holds
+  //    the exact directions (the affine BTF at that cell's centre).
   camera->SetPosition(0.3, 0.4, 1.5);
   light->SetIntensity(1.0);
   light->SetDiffuseColor(1, 1, 1);
@@ -276,19 +277,38 @@ int TestBTFSoftwareRenderer(int, char*[])
   renderer->Update();
   auto* nearest =
     vtkFloatArray::SafeDownCast(renderer->GetOutput()->GetPointData()->GetArray("Radiance"));
-  vtkFloatArray* values = vtkBTFSample::GetBTFArray(sample);
-  for (vtkIdType t = 0; t < nearest->GetNumberOfValues(); t += 7)
+  for (int j = 0; j < dims[1]; ++j)
   {
-    bool found = false;
-    for (vtkIdType s = 0; s < values->GetNumberOfValues() && !found; ++s)
+    for (int i = 0; i < dims[0]; ++i)
     {
-      found = values->GetValue(s) == nearest->GetValue(t);
-    }
-    if (!found)
-    {
-      std::cerr << "nearest value " << nearest->GetValue(t) << " is not in the sample\n";
-      ok = false;
-      break;
+      double q[3], v[3];
+      TexelPoint(i, j, q);
+      for (int c = 0; c < 3; ++c)
+      {
+        v[c] = camera->GetPosition()[c] - q[c];
+      }
+      double sq[4], centre[4];
+      vtkBTFConcentricMap::DirectionToSquare(v, sq);
+      vtkBTFConcentricMap::DirectionToSquare(lightDirection, sq + 2);
+      for (int d = 0; d < 4; ++d)
+      {
+        centre[d] = (std::min(N - 1, static_cast<int>(sq[d] * N)) + 0.5) / N;
+      }
+      const int x = (i % Texels) + Texels * (j % Texels);
+      for (int c = 0; c < 3; ++c)
+      {
+        const double expected = Affine(centre, x, c);
+        const double got = nearest->GetComponent(i + dims[0] * j, c);
+        if (!(std::abs(got - expected) < 1e-5))
+        {
+          std::cerr << "nearest: texel (" << i << ", " << j << ") channel " << c << " is " << got
+                    << ", expected " << expected << "\n";
+          ok = false;
+          i = dims[0];
+          j = dims[1];
+          break;
+        }
+      }
     }
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
