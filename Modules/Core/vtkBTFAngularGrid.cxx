@@ -170,11 +170,13 @@ void vtkBTFAngularGrid::StoreIn(vtkDataObject* obj) const
 //------------------------------------------------------------------------------
 bool vtkBTFAngularGrid::ReadFrom(vtkDataObject* obj)
 {
-  if (!obj || !obj->GetFieldData())
-  {
-    return false;
-  }
-  vtkDataArray* grid = obj->GetFieldData()->GetArray(vtkBTFSample::ANGULAR_GRID());
+  return obj && this->ReadFromFieldData(obj->GetFieldData());
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFAngularGrid::ReadFromFieldData(vtkFieldData* fd)
+{
+  vtkDataArray* grid = fd ? fd->GetArray(vtkBTFSample::ANGULAR_GRID()) : nullptr;
   if (!grid || grid->GetNumberOfComponents() * grid->GetNumberOfTuples() != 4)
   {
     return false;

@@ -19,6 +19,7 @@
 #include "vtkObject.h"
 
 class vtkDataObject;
+class vtkFieldData;
 
 class VTKBTFCORE_EXPORT vtkBTFAngularGrid : public vtkObject
 {
@@ -98,6 +99,7 @@ public:
    * leaves this grid unchanged, when obj has no valid grid array.
    */
   bool ReadFrom(vtkDataObject* obj);
+  bool ReadFromFieldData(vtkFieldData* fd);
 
 protected:
   vtkBTFAngularGrid() = default;

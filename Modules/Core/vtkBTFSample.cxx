@@ -110,7 +110,17 @@ std::string vtkBTFSample::Validate(vtkImageData* sample)
         << btf->GetNumberOfComponents() << " components, expected " << expected << " of 3";
     return msg.str();
   }
-  vtkFieldData* fd = sample->GetFieldData();
+  return ValidateDirections(sample->GetFieldData(), m);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBTFSample::ValidateDirections(vtkFieldData* fd, vtkIdType m)
+{
+  std::ostringstream msg;
+  if (!fd)
+  {
+    return "there is no field data";
+  }
   for (const char* name : { VIEW_DIRECTIONS(), LIGHT_DIRECTIONS() })
   {
     std::string problem =
@@ -123,7 +133,7 @@ std::string vtkBTFSample::Validate(vtkImageData* sample)
   if (fd->GetAbstractArray(ANGULAR_GRID()))
   {
     vtkNew<vtkBTFAngularGrid> grid;
-    if (!grid->ReadFrom(sample))
+    if (!grid->ReadFromFieldData(fd))
     {
       return "the AngularGrid array is not 4 positive resolutions";
     }

@@ -22,6 +22,7 @@
 #include <string> // For the validation message
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkFloatArray;
 class vtkImageData;
 class vtkInformation;
@@ -52,6 +53,14 @@ public:
    * sample is valid, otherwise a message that names the problem.
    */
   static std::string Validate(vtkImageData* sample);
+
+  /**
+   * The direction part of Validate(), for any field data (a model's, or
+   * arrays read from a file): `ViewDirections` and `LightDirections` of m
+   * unit upper directions and, if there is an `AngularGrid`, agreement with
+   * it. Returns an empty string or the message.
+   */
+  static std::string ValidateDirections(vtkFieldData* fd, vtkIdType m);
 
   /**
    * Check one direction array: 3 components, `count` tuples (any positive

@@ -7,7 +7,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -473,13 +472,9 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
   {
     return problem;
   }
-  // The directions (and grid) as a sample holds them, checked by
-  // vtkBTFSample on a 1 x 1 x M stand-in.
-  vtkNew<vtkImageData> standIn;
-  if (!vtkBTFSample::Allocate(standIn, 1, 1, m))
-  {
-    return "cannot allocate the direction check";
-  }
+  // The directions (and grid) as a sample holds them, checked as vtkBTFSample
+  // checks a sample's.
+  vtkNew<vtkFieldData> fd;
   for (int d = 0; d < 2; ++d)
   {
     vtkNew<vtkDoubleArray> directions;
@@ -487,7 +482,7 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
       d == 0 ? vtkBTFSample::VIEW_DIRECTIONS() : vtkBTFSample::LIGHT_DIRECTIONS());
     directions->SetNumberOfComponents(3);
     directions->SetArray(d == 0 ? header.Views.data() : header.Lights.data(), 3 * m, 1);
-    standIn->GetFieldData()->AddArray(directions);
+    fd->AddArray(directions);
   }
   if (header.HasGrid)
   {
@@ -498,9 +493,9 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     {
       grid->SetValue(d, header.Grid[d]);
     }
-    standIn->GetFieldData()->AddArray(grid);
+    fd->AddArray(grid);
   }
-  problem = vtkBTFSample::Validate(standIn);
+  problem = vtkBTFSample::ValidateDirections(fd, m);
   if (!problem.empty())
   {
     return "the file's directions are not those of a BTF sample: " + problem;

@@ -9,7 +9,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
@@ -153,8 +152,7 @@ std::string CheckModel(vtkBTFModel* model)
       return msg.str();
     }
   }
-  // The directions (and grid) as a sample holds them: vtkBTFSample checks
-  // them on a 1 x 1 x M stand-in.
+  // The directions (and grid) as a sample holds them.
   for (const char* name : { vtkBTFSample::VIEW_DIRECTIONS(), vtkBTFSample::LIGHT_DIRECTIONS() })
   {
     if (!fd->GetArray(name))
@@ -162,20 +160,7 @@ std::string CheckModel(vtkBTFModel* model)
       return "the model has no " + std::string(name) + " field data array";
     }
   }
-  vtkNew<vtkImageData> standIn;
-  if (!vtkBTFSample::Allocate(standIn, 1, 1, static_cast<int>(m)))
-  {
-    return "cannot allocate the direction check";
-  }
-  for (const char* name : { vtkBTFSample::VIEW_DIRECTIONS(), vtkBTFSample::LIGHT_DIRECTIONS(),
-         vtkBTFSample::ANGULAR_GRID() })
-  {
-    if (vtkAbstractArray* array = fd->GetAbstractArray(name))
-    {
-      standIn->GetFieldData()->AddArray(array);
-    }
-  }
-  const std::string problem = vtkBTFSample::Validate(standIn);
+  const std::string problem = vtkBTFSample::ValidateDirections(fd, m);
   if (!problem.empty())
   {
     return "the model's directions are not those of a BTF sample: " + problem;

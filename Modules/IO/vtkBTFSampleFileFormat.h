@@ -87,20 +87,6 @@ inline std::string EncodeInt32s(const std::vector<int32_t>& values)
   return bytes;
 }
 
-inline std::vector<int32_t> DecodeInt32s(const char* bytes, size_t count)
-{
-  std::vector<int32_t> values(count);
-  for (size_t i = 0; i < count; ++i)
-  {
-    uint32_t bits = 0;
-    for (int b = 0; b < 4; ++b)
-    {
-      bits |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[4 * i + b])) << (8 * b);
-    }
-    values[i] = static_cast<int32_t>(bits);
-  }
-  return values;
-}
 }
 
 #endif

@@ -520,9 +520,20 @@ bool TestTruncations(vtkImageData* sample, int pixelType, const char* name, size
   const std::string prefix = PathOf(std::string("prefix-") + name);
   bool ok = btfiotest::EveryTruncationFails<vtkBTFSampleReader, vtkImageData>(bytes, prefix, stride,
     name, [](vtkImageData* output) { return output->GetNumberOfPoints() == 0; });
+  // The untruncated copy gives back the sample (rounded to half for HALF).
+  vtkNew<vtkImageData> expected;
+  expected->DeepCopy(sample);
+  if (pixelType == vtkBTFSampleWriter::HALF)
+  {
+    vtkFloatArray* values = vtkBTFSample::GetBTFArray(expected);
+    for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+    {
+      values->SetValue(i, static_cast<float>(half(values->GetValue(i))));
+    }
+  }
   Save(prefix, bytes);
   const Result full = Read(prefix);
-  if (full.Failed || !SameBits(full.Output, Read(file).Output))
+  if (full.Failed || !SameBits(full.Output, expected) || !SameDirections(full.Output, sample))
   {
     std::cerr << name << ": the untruncated copy does not read\n";
     ok = false;
