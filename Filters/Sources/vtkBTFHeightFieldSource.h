@@ -83,8 +83,8 @@
  * visibility map, then over the texel rows of each view; progress is
  * reported, and AbortExecute checked, from the calling thread between
  * lights and between views. An aborted run leaves an empty output. The
- * default sample (128^2 texels x 4,096 images x 4 rays, 268 M evaluations)
- * takes about 4 to 7 s on two cores (Testing/Benchmarks).
+ * cost of the default sample (128^2 texels x 4,096 images x 4 rays, 268 M
+ * evaluations) is measured by `scripts/benchmark.sh heightfield`.
  */
 
 #ifndef vtkBTFHeightFieldSource_h

@@ -38,7 +38,10 @@ struct Run
   double Seconds = 0.0, CpuSeconds = 0.0, Evaluations = 0.0;
   double Checksum = 0.0;
   bool Valid = false;
-  double RaysPerSecond() const { return this->Evaluations / this->Seconds; }
+  double RaysPerSecond() const
+  {
+    return this->Seconds > 0.0 ? this->Evaluations / this->Seconds : 0.0;
+  }
 };
 
 double CpuSeconds()
@@ -131,8 +134,16 @@ std::string Figure(const std::string& name, double value, const std::string& uni
   std::ostringstream o;
   o << std::setprecision(6) << "{\"name\": " << Quote(name) << ", \"value\": " << value
     << ", \"unit\": " << Quote(unit) << ", \"baseline\": {\"name\": " << Quote(baselineName)
-    << ", \"value\": " << baseline << ", \"unit\": " << Quote(unit)
-    << "}, \"ratio\": " << value / baseline << ", \"note\": " << Quote(note) << "}";
+    << ", \"value\": " << baseline << ", \"unit\": " << Quote(unit) << "}, \"ratio\": ";
+  if (baseline > 0.0 && std::isfinite(value / baseline))
+  {
+    o << value / baseline;
+  }
+  else
+  {
+    o << "null";
+  }
+  o << ", \"note\": " << Quote(note) << "}";
   return o.str();
 }
 }
@@ -199,7 +210,8 @@ int main(int argc, char* argv[])
   }
   const std::string loadAfter = LoadAverage();
 
-  bool valid = oneRay.Valid && single.Valid && parallel.Valid;
+  // No qualifying one-thread run leaves single invalid, and the JSON says so.
+  bool valid = oneRay.Valid && single.Valid && parallel.Valid && haveSingle;
   std::vector<std::string> figures;
   for (const Run& r : defaults)
   {
@@ -207,19 +219,19 @@ int main(int argc, char* argv[])
     figures.push_back(Figure("seconds_default_" + r.Pattern, r.Seconds, "s", "target", 60.0,
       "wall time of the default sample (128^2 x 8^4, 4 rays) against the 60 s target"));
     figures.push_back(Figure("rays_per_second_default_" + r.Pattern, r.RaysPerSecond(),
-      "evaluations/s", "reduced_one_thread_" + single.Pattern, single.RaysPerSecond(),
-      "(texel, view, light, ray) evaluations per second, all threads, against one thread on "
-      "the 64^2 sample"));
+      "evaluations/s", "reduced_all_threads_" + parallel.Pattern, parallel.RaysPerSecond(),
+      "(texel, view, light, ray) evaluations per second of the default sample against the 64^2 "
+      "sample on the same threads (the cost of 4 times the texels per visibility map)"));
   }
   const Run& first = defaults.front();
   figures.push_back(Figure("seconds_default_4_rays_" + first.Pattern, first.Seconds, "s",
     "seconds_default_1_ray_" + first.Pattern, oneRay.Seconds,
     "cost of 4 rays per texel against 1 (4 would be proportional; the per-light visibility "
     "maps are shared)"));
-  figures.push_back(Figure("parallel_speedup_" + single.Pattern, single.Seconds / parallel.Seconds,
-    "x", "one thread", 1.0,
-    "one-thread time over all-threads time, best of 3 each, 64^2 x 8^4 x 4 rays, " +
-      std::to_string(parallel.Threads) + " threads"));
+  figures.push_back(Figure("seconds_all_threads_" + parallel.Pattern, parallel.Seconds, "s",
+    "seconds_one_thread_" + single.Pattern, single.Seconds,
+    "64^2 x 8^4 x 4 rays, best of 3 each, on " + std::to_string(parallel.Threads) +
+      " threads against 1 (the ratio is the inverse of the parallel speed-up)"));
   figures.push_back(Figure("cpu_utilization_default_" + first.Pattern,
     first.CpuSeconds / first.Seconds, "cores", "threads", static_cast<double>(first.Threads),
     "CPU seconds per wall second during the default run"));
