@@ -339,8 +339,7 @@ struct vtkBTFPolyDataMapper::Internals
   vtkNew<vtkTextureObject> PAFs;
   vtkNew<vtkTextureObject> OmegaLookup;
 
-  // What the textures hold.
-  bool Ready = false;
+  // What the textures hold (Model is set once they hold it).
   vtkBTFModel* Model = nullptr;
   vtkMTimeType ModelTime = 0;
   int MaximumTerms = 0;
@@ -349,7 +348,6 @@ struct vtkBTFPolyDataMapper::Internals
   int LayersPerChannel = 0;
   int Blocks[2] = { 1, 1 };
   int Grid[4] = { 1, 1, 1, 1 };
-  int Levels = 1;
   std::vector<float> TermScales;
   int ColorModel = 0;
   float InverseColor[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
@@ -388,7 +386,6 @@ struct vtkBTFPolyDataMapper::Internals
       this->PAFs->ReleaseGraphicsResources(window);
       this->OmegaLookup->ReleaseGraphicsResources(window);
     }
-    this->Ready = false;
     this->Model = nullptr;
     this->LookupSize = 0;
     this->AppliedFilter = -1;
@@ -455,7 +452,7 @@ vtkBTFModel* vtkBTFPolyDataMapper::GetModel()
 //------------------------------------------------------------------------------
 int vtkBTFPolyDataMapper::GetNumberOfUploadedTerms() const
 {
-  return this->Internal->Ready ? this->Internal->Terms : 0;
+  return this->Internal->Model ? this->Internal->Terms : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -609,7 +606,7 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
   Internals& in = *this->Internal;
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   const int maximumTerms = std::min(model->GetNumberOfTerms(), this->MaximumNumberOfTerms);
-  const bool current = in.Ready && in.Model == model && in.ModelTime == model->GetMTime() &&
+  const bool current = in.Model == model && in.ModelTime == model->GetMTime() &&
     in.MaximumTerms == maximumTerms && in.Context == renWin;
   if (!current)
   {
@@ -750,7 +747,6 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
     in.GeometryMaps->Deactivate();
     in.AppliedFilter = -1;
-    in.Levels = levels;
 
     // PAFs: one n_sv x n_tv block per layer, t_l slabs stacked in z.
     const int sizeX = n[0] * blocksX, sizeY = n[1] * blocksY, sizeZ = n[2] * n[3];
@@ -817,7 +813,6 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     in.MaximumTerms = maximumTerms;
     in.Format = bytes ? "RGBA8_SNORM" : (half ? "RGBA16F" : "RGBA32F");
     ++in.Uploads;
-    in.Ready = true;
   }
 
   // The Omega^-1 lookup table, when used.

@@ -438,7 +438,18 @@ int main(int argc, char* argv[])
   std::vector<double> termsN, termsBTF, termsPlain, termsSoftwareN, termsSoftware;
   Timing at12, software12;
   show(btfActor);
-  for (int n = 1; n <= 40; n += (quick ? 13 : 1))
+  // The quick sweep keeps N = 12, where the targets are measured.
+  const std::vector<int> sweep = quick ? std::vector<int>{ 1, 12, 26, 40 }
+                                       : []
+  {
+    std::vector<int> all;
+    for (int n = 1; n <= 40; ++n)
+    {
+      all.push_back(n);
+    }
+    return all;
+  }();
+  for (int n : sweep)
   {
     resetCamera();
     mapper->SetNumberOfTerms(n);
@@ -450,7 +461,7 @@ int main(int argc, char* argv[])
     termsPlain.push_back(flat.Milliseconds);
     termsJson << (n > 1 ? ",\n" : "") << "    {\"terms\": " << n << ", \"against_plain\": "
               << Figure("BTF mapper", btf, "plain textured vtkPolyDataMapper", flat) << "}";
-    if (n == 12 || (quick && n == 14))
+    if (n == 12)
     {
       at12 = btf;
     }
@@ -470,11 +481,10 @@ int main(int argc, char* argv[])
       software12 = cpu;
     }
   }
-  const int targetTerms = quick ? 14 : 12;
-  figures.push_back(Figure("BTF mapper at N = " + std::to_string(targetTerms), at12,
-    "plain textured vtkPolyDataMapper", flat, "target: ratio <= 4"));
-  figures.push_back(Figure("BTF mapper at N = " + std::to_string(targetTerms), at12,
-    "vtkBTFSoftwareRenderer at N = 12", software12, "target: ratio <= 1/20 (20 x faster)"));
+  figures.push_back(Figure(
+    "BTF mapper at N = 12", at12, "plain textured vtkPolyDataMapper", flat, "target: ratio <= 4"));
+  figures.push_back(Figure("BTF mapper at N = 12", at12, "vtkBTFSoftwareRenderer at N = 12",
+    software12, "target: ratio <= 1/20 (20 x faster)"));
   const bool withinFour = at12.Milliseconds <= 4.0 * flat.Milliseconds;
   const bool twentyTimes = 20.0 * at12.Milliseconds <= software12.Milliseconds;
 
@@ -610,7 +620,7 @@ int main(int argc, char* argv[])
     std::cerr << "could not write " << path << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "at N = " << targetTerms << ": " << at12.Milliseconds / flat.Milliseconds
+  std::cout << "at N = 12: " << at12.Milliseconds / flat.Milliseconds
             << " x the plain textured mapper (target <= 4: " << (withinFour ? "met" : "missed")
             << "), " << software12.Milliseconds / at12.Milliseconds
             << " x faster than the software renderer (target >= 20: "
