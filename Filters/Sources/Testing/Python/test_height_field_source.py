@@ -178,3 +178,42 @@ def test_bad_input_fails_with_an_error():
     source.SetRaysPerTexel(1)
     ok, _ = run_catching_errors(source)
     assert ok and source.GetOutput().GetNumberOfPoints() == 64
+
+
+def test_sloped_field_shades_with_the_surface_normal():
+    """Gentle waves in x and y, seen from the pole under lights tilted along
+    +-x and +-y: every texel is albedo / pi * n.l with n from the analytic
+    gradient (no shadows or masking at these slopes). A wrong sign, axis or
+    scale of the shading normal fails."""
+    width, height, a, b = 32, 32, 1.0, 0.75
+    x = np.arange(width) + 0.5  # the nodes sit at the texel centres
+    y = np.arange(height) + 0.5
+    heights = a * np.sin(2 * np.pi * x / width)[None, :] + b * np.sin(2 * np.pi * y / height)[:, None]
+    gx = np.broadcast_to(a * 2 * np.pi / width * np.cos(2 * np.pi * x / width)[None, :], heights.shape)
+    gy = np.broadcast_to(b * 2 * np.pi / height * np.cos(2 * np.pi * y / height)[:, None], heights.shape)
+    normals = np.stack([-gx, -gy, np.ones_like(heights)], axis=-1)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    source = vtkbtf.vtkBTFHeightFieldSource()
+    source.SetPatternToUser()
+    source.SetHeightImage(image_from_numpy(heights))
+    source.SetTextureSize(width, height)
+    source.SetRaysPerTexel(1)
+    source.JitterOff()
+    source.SetSpecularAlbedo(0.0)
+    s, c = math.sin(math.radians(30.0)), math.cos(math.radians(30.0))
+    light_set = [(s, 0.0, c), (-s, 0.0, c), (0.0, s, c), (0.0, -s, c)]
+    views, lights = vtkDoubleArray(), vtkDoubleArray()
+    views.SetNumberOfComponents(3)
+    lights.SetNumberOfComponents(3)
+    for light in light_set:
+        views.InsertNextTuple3(0.0, 0.0, 1.0)
+        lights.InsertNextTuple3(*light)
+    source.SetViewDirections(views)
+    source.SetLightDirections(lights)
+    source.Update()
+    btf, _, _ = btf_of(source)
+    for k, light in enumerate(light_set):
+        expected = 0.7 / math.pi * np.clip(normals @ np.array(light), 0.0, None)
+        # The code's central differences differ from the analytic gradient
+        # by the factor sin(h)/h of the node spacing (0.6% of the slope).
+        assert np.allclose(btf[k, :, :, 0], expected, atol=1e-3), k
