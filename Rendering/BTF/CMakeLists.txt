@@ -10,7 +10,8 @@ if (OpenGL_EGL_FOUND)
 endif ()
 
 vtk_module_add_module(vtkbtf::RenderingBTF
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkBTFSceneLights.h)
 
 if (OpenGL_EGL_FOUND)
   vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::EGL)

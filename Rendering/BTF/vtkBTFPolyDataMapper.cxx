@@ -6,6 +6,7 @@
 #include "vtkBTFConcentricMap.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
+#include "vtkBTFSceneLights.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -13,8 +14,6 @@
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerRequestKey.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -874,61 +873,33 @@ void vtkBTFPolyDataMapper::UpdateLights(vtkRenderer* ren)
   vtkCamera* camera = ren->GetActiveCamera();
   vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
   in.NumberOfLights = 0;
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  bool warned = false;
-  while (vtkLight* light = lights->GetNextLight(it))
+  const std::vector<vtkBTFSceneLight> lights = vtkBTFGetSceneLights(ren->GetLights(), camera);
+  if (lights.size() > static_cast<size_t>(MaximumLights))
   {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
-    {
-      continue;
-    }
+    vtkWarningMacro(<< "only the first " << MaximumLights << " lights are used");
+  }
+  for (const vtkBTFSceneLight& light : lights)
+  {
     if (in.NumberOfLights == MaximumLights)
     {
-      if (!warned)
-      {
-        vtkWarningMacro(<< "only the first " << MaximumLights << " lights are used");
-        warned = true;
-      }
       break;
     }
-    // As vtkBTFSoftwareRenderer: world coordinates, then to view coordinates.
-    double position[4], focal[3];
-    if (light->LightTypeIsHeadlight())
+    // World coordinates (as vtkBTFSoftwareRenderer) to view coordinates.
+    const double world[4] = { light.Vector[0], light.Vector[1], light.Vector[2],
+      light.Positional ? 1.0 : 0.0 };
+    double vc[4];
+    view->MultiplyPoint(world, vc);
+    if (!light.Positional)
     {
-      camera->GetPosition(position);
-      camera->GetFocalPoint(focal);
-    }
-    else
-    {
-      light->GetTransformedPosition(position);
-      light->GetTransformedFocalPoint(focal);
+      vtkMath::Normalize(vc);
     }
     const int i = in.NumberOfLights;
-    const bool positional = light->GetPositional() != 0;
-    double vc[4];
-    if (positional)
-    {
-      position[3] = 1.0;
-      view->MultiplyPoint(position, vc);
-    }
-    else
-    {
-      double direction[4] = { position[0] - focal[0], position[1] - focal[1],
-        position[2] - focal[2], 0.0 };
-      view->MultiplyPoint(direction, vc);
-      if (vtkMath::Normalize(vc) == 0.0)
-      {
-        continue;
-      }
-    }
     for (int c = 0; c < 3; ++c)
     {
       in.LightVector[i][c] = static_cast<float>(vc[c]);
-      in.LightColor[i][c] = static_cast<float>(light->GetDiffuseColor()[c] * light->GetIntensity());
+      in.LightColor[i][c] = static_cast<float>(light.Color[c]);
     }
-    in.LightPositional[i] = positional ? 1 : 0;
+    in.LightPositional[i] = light.Positional ? 1 : 0;
     ++in.NumberOfLights;
   }
 }

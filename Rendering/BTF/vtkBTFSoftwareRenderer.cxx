@@ -5,6 +5,7 @@
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFSceneLights.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -41,12 +42,6 @@ struct vtkBTFSoftwareRenderer::SurfaceSamples
 
 namespace
 {
-struct Light
-{
-  bool Positional;
-  double Vector[3]; // direction toward the light, or its position
-  double Color[3];  // colour times intensity
-};
 
 double Interpolate3(const double* a, const double* b, const double* c, const double w[3], int i)
 {
@@ -352,41 +347,7 @@ int vtkBTFSoftwareRenderer::RequestData(
   }
 
   // The lights, in world coordinates.
-  std::vector<Light> lights;
-  if (this->Lights)
-  {
-    vtkCollectionSimpleIterator it;
-    this->Lights->InitTraversal(it);
-    while (vtkLight* light = this->Lights->GetNextLight(it))
-    {
-      if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
-      {
-        continue;
-      }
-      double position[3], focal[3];
-      if (light->LightTypeIsHeadlight())
-      {
-        this->Camera->GetPosition(position);
-        this->Camera->GetFocalPoint(focal);
-      }
-      else
-      {
-        light->GetTransformedPosition(position);
-        light->GetTransformedFocalPoint(focal);
-      }
-      Light l;
-      l.Positional = light->GetPositional() != 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        l.Vector[c] = l.Positional ? position[c] : position[c] - focal[c];
-        l.Color[c] = light->GetDiffuseColor()[c] * light->GetIntensity();
-      }
-      if (l.Positional || vtkMath::Normalize(l.Vector) > 0.0)
-      {
-        lights.push_back(l);
-      }
-    }
-  }
+  const std::vector<vtkBTFSceneLight> lights = vtkBTFGetSceneLights(this->Lights, this->Camera);
   double eye[3];
   this->Camera->GetPosition(eye);
   const bool parallel = this->Camera->GetParallelProjection() != 0;
@@ -442,7 +403,7 @@ int vtkBTFSoftwareRenderer::RequestData(
             vtkBTFConcentricMap::DirectionToSquare(v, square);
             const double* q = frame;
             const vtkIdType x = (i % texels[0]) + static_cast<vtkIdType>(j % texels[1]) * texels[0];
-            for (const Light& light : lights)
+            for (const vtkBTFSceneLight& light : lights)
             {
               double toLight[3];
               for (int c = 0; c < 3; ++c)
