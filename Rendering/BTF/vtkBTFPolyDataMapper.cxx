@@ -249,10 +249,16 @@ const char* FragmentImplementation = R"glsl(
   vec4 btfN4 = btfGrid;
   vec2 btfBlockScale = 1.0 / (btfN4.xy * vec2(btfPAFBlocks));
   float btfDepth = btfN4.z * btfN4.w;
+  // the PAF coordinates inside a block come from the view alone
+#if BTF_NEAREST
+  vec2 btfViewCell = min(floor(btfViewSquare * btfN4.xy), btfN4.xy - 1.0) + 0.5;
+#else
+  vec2 btfViewCell = clamp(btfViewSquare * btfN4.xy, vec2(0.5), btfN4.xy - 0.5);
+#endif
+  vec2 btfViewCoord = btfViewCell * btfBlockScale;
 
-  // per light: the PAF coordinates inside a block (xy), the two t_l slabs
-  // (z1, z2) and their weight
-  vec4 btfLightCoord[BTF_LIGHTS];
+  // per light: the two t_l slabs (z1, z2) and their weight
+  vec2 btfLightCoord[BTF_LIGHTS];
   float btfLightWeight[BTF_LIGHTS];
   float btfLightCos[BTF_LIGHTS];
   bool btfLightOn[BTF_LIGHTS];
@@ -267,18 +273,17 @@ const char* FragmentImplementation = R"glsl(
     btfLightOn[i] = i < btfNumberOfLights && btfV.z > 0.0 && l.z > 0.0;
     btfSum[i] = vec3(0.0);
     btfLightCos[i] = l.z / max(length(l), 1e-30);
-    vec4 sq = vec4(btfViewSquare, btfDirectionToSquare(l));
+    vec2 sq = btfDirectionToSquare(l);
 #if BTF_NEAREST
-    vec4 u = min(floor(sq * btfN4), btfN4 - 1.0) + 0.5;
+    vec2 u = min(floor(sq * btfN4.zw), btfN4.zw - 1.0) + 0.5;
 #else
-    vec4 u = clamp(sq * btfN4, vec4(0.5), btfN4 - 0.5);
+    vec2 u = clamp(sq * btfN4.zw, vec2(0.5), btfN4.zw - 0.5);
 #endif
-    float tl = u.w - 0.5;
+    float tl = u.y - 0.5;
     float i0 = floor(tl);
     float i1 = min(i0 + 1.0, btfN4.w - 1.0);
     btfLightWeight[i] = tl - i0;
-    btfLightCoord[i] = vec4(u.xy * btfBlockScale, (i0 * btfN4.z + u.z) / btfDepth,
-      (i1 * btfN4.z + u.z) / btfDepth);
+    btfLightCoord[i] = vec2((i0 * btfN4.z + u.x) / btfDepth, (i1 * btfN4.z + u.x) / btfDepth);
   }
 
   vec2 btfTC = btfTCoordVS * btfTiling;
@@ -290,16 +295,16 @@ const char* FragmentImplementation = R"glsl(
       int g = c * BTF_LAYERS_PER_CHANNEL + q;
       vec4 mask = clamp(vec4(float(btfNumberOfTerms - 4 * q)) - vec4(0.0, 1.0, 2.0, 3.0), 0.0, 1.0);
       vec4 geometry = texture(btfGeometryMaps, vec3(btfTC, float(g))) * btfTermScale[g] * mask;
-      vec2 block = vec2(float(g % btfPAFBlocks.x), float(g / btfPAFBlocks.x)) / vec2(btfPAFBlocks);
+      vec2 xy = vec2(float(g % btfPAFBlocks.x), float(g / btfPAFBlocks.x)) / vec2(btfPAFBlocks) +
+        btfViewCoord;
       for (int i = 0; i < BTF_LIGHTS; ++i)
       {
         if (btfLightOn[i])
         {
-          vec2 xy = block + btfLightCoord[i].xy;
-          vec4 paf = texture(btfPAFs, vec3(xy, btfLightCoord[i].z));
+          vec4 paf = texture(btfPAFs, vec3(xy, btfLightCoord[i].x));
           if (btfLightWeight[i] > 0.0)
           {
-            paf = mix(paf, texture(btfPAFs, vec3(xy, btfLightCoord[i].w)), btfLightWeight[i]);
+            paf = mix(paf, texture(btfPAFs, vec3(xy, btfLightCoord[i].y)), btfLightWeight[i]);
           }
           btfSum[i][c] += dot(geometry, paf);
         }
