@@ -52,6 +52,7 @@
 #define vtkBTFModelFileFormat_h
 
 #include "vtkBTFSampleFileFormat.h" // For the array attribute types
+#include "vtkType.h"                // For vtkIdType
 
 #include <cstdio>
 #include <string>
@@ -99,6 +100,27 @@ inline std::string ChannelName(int channel, int term)
 inline std::string PerChannel(const char* attribute, int channel)
 {
   return attribute + std::to_string(channel);
+}
+
+// The part images' sizes and pixel order (see above): the PAF image is
+// (n_sv n_tv) x (n_sl n_tl) on a grid, 1 x M otherwise.
+inline void PAFImageSize(bool hasGrid, const int grid[4], int m, int& width, int& height)
+{
+  width = hasGrid ? grid[0] * grid[1] : 1;
+  height = hasGrid ? grid[2] * grid[3] : m;
+}
+
+// The texel of pixel (u, r) of the geometry part: upright, so scanline 0 is
+// texel row height - 1.
+inline vtkIdType GeometryTuple(int width, int height, int u, int r)
+{
+  return u + static_cast<vtkIdType>(width) * (height - 1 - r);
+}
+
+// The image of pixel (u, r) of the PAF part: row-major in image order.
+inline vtkIdType PAFTuple(int pafWidth, int u, int r)
+{
+  return u + static_cast<vtkIdType>(pafWidth) * r;
 }
 }
 

@@ -241,8 +241,7 @@ std::string ParseHeader(const std::string& name, ModelHeader& header)
     }
     header.HasGrid = true;
   }
-  header.PAFWidth = header.HasGrid ? header.Grid[0] * header.Grid[1] : 1;
-  header.PAFHeight = header.HasGrid ? header.Grid[2] * header.Grid[3] : m;
+  Format::PAFImageSize(header.HasGrid, header.Grid, m, header.PAFWidth, header.PAFHeight);
 
   // Both parts: type, data window, compression, chunks, channels.
   const int sizes[2][2] = { { w, h }, { header.PAFWidth, header.PAFHeight } };
@@ -667,7 +666,7 @@ int vtkBTFModelReader::RequestData(
   geometry.Width = w;
   geometry.Height = h;
   geometry.Part = Format::GeometryPart;
-  geometry.Tuple = [w, h](int u, int r) { return u + static_cast<vtkIdType>(w) * (h - 1 - r); };
+  geometry.Tuple = [w, h](int u, int r) { return Format::GeometryTuple(w, h, u, r); };
   geometry.Describe = [w](vtkIdType t)
   { return "texel (" + std::to_string(t % w) + ", " + std::to_string(t / w) + ")"; };
   pafs.Scales = &header.PAFScales;
@@ -675,7 +674,7 @@ int vtkBTFModelReader::RequestData(
   pafs.Height = header.PAFHeight;
   pafs.Part = Format::PAFPart;
   const int pafWidth = header.PAFWidth;
-  pafs.Tuple = [pafWidth](int u, int r) { return u + static_cast<vtkIdType>(pafWidth) * r; };
+  pafs.Tuple = [pafWidth](int u, int r) { return Format::PAFTuple(pafWidth, u, r); };
   pafs.Describe = [](vtkIdType k) { return "image " + std::to_string(k); };
   try
   {

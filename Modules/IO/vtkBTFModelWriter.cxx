@@ -357,8 +357,8 @@ int vtkBTFModelWriter::RequestData(
   vtkNew<vtkBTFAngularGrid> grid;
   const bool hasGrid = grid->ReadFrom(model);
   const int* g = grid->GetResolution();
-  const int pafWidth = hasGrid ? g[0] * g[1] : 1;
-  const int pafHeight = hasGrid ? g[2] * g[3] : m;
+  int pafWidth, pafHeight;
+  Format::PAFImageSize(hasGrid, g, static_cast<int>(m), pafWidth, pafHeight);
 
   const Imf::PixelType type = quantization == vtkBTFModel::Float32 ? Imf::FLOAT : Imf::HALF;
   Imf::Header headers[2] = { Imf::Header(w, h), Imf::Header(pafWidth, pafHeight) };
@@ -431,13 +431,13 @@ int vtkBTFModelWriter::RequestData(
   geometry.Height = h;
   geometry.What = "geometry map";
   // File scanlines run down, VTK's rows up.
-  geometry.Tuple = [w, h](int u, int r) { return u + static_cast<vtkIdType>(w) * (h - 1 - r); };
+  geometry.Tuple = [w, h](int u, int r) { return Format::GeometryTuple(w, h, u, r); };
   geometry.Describe = [w](vtkIdType t)
   { return "texel (" + std::to_string(t % w) + ", " + std::to_string(t / w) + ")"; };
   pafs.Width = pafWidth;
   pafs.Height = pafHeight;
   pafs.What = "PAF";
-  pafs.Tuple = [pafWidth](int u, int r) { return u + static_cast<vtkIdType>(pafWidth) * r; };
+  pafs.Tuple = [pafWidth](int u, int r) { return Format::PAFTuple(pafWidth, u, r); };
   pafs.Describe = [](vtkIdType k) { return "image " + std::to_string(k); };
 
   const std::string error = Exr::WriteAtomically(name,
