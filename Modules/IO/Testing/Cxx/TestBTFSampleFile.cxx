@@ -544,6 +544,17 @@ bool TestTruncations(vtkImageData* sample, int pixelType, const char* name, size
 bool TestWriterFailures()
 {
   bool ok = true;
+  {
+    vtkNew<vtkBTFSampleWriter> writer;
+    vtkNew<vtkTest::ErrorObserver> errors;
+    writer->AddObserver(vtkCommand::ErrorEvent, errors);
+    writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos)
+    {
+      std::cerr << "no input: '" << errors->GetErrorMessage() << "'\n";
+      ok = false;
+    }
+  }
   auto sample = MakeSample(4, 3, true, false);
   std::string message;
   auto leftovers = [](const std::string& stem)
