@@ -851,13 +851,13 @@ int vtkBTFHeightFieldSource::RequestData(
     return 0;
   }
 
-  // The (view, light) pairs: unique views and lights, and per view the list
-  // of (image, light) it is paired with.
-  std::vector<std::array<double, 3>> views, lights;
-  std::vector<std::vector<std::pair<vtkIdType, int>>> pairs;
+  // The (view, light) pair of each image, from the explicit lists or from
+  // the grid's directions (stored in `directions`, then in the output).
   vtkNew<vtkBTFAngularGrid> grid;
+  vtkNew<vtkImageData> directions;
   const bool explicitList = this->ViewDirections || this->LightDirections;
-  vtkIdType m = 0;
+  vtkDataArray* viewArray = nullptr;
+  vtkDataArray* lightArray = nullptr;
   if (explicitList)
   {
     if (!this->ViewDirections || !this->LightDirections)
@@ -875,21 +875,15 @@ int vtkBTFHeightFieldSource::RequestData(
         return 0;
       }
     }
-    m = this->ViewDirections->GetNumberOfTuples();
-    if (this->LightDirections->GetNumberOfTuples() != m)
+    if (this->LightDirections->GetNumberOfTuples() != this->ViewDirections->GetNumberOfTuples())
     {
-      vtkErrorMacro("ViewDirections has " << m << " directions but LightDirections has "
+      vtkErrorMacro("ViewDirections has " << this->ViewDirections->GetNumberOfTuples()
+                                          << " directions but LightDirections has "
                                           << this->LightDirections->GetNumberOfTuples());
       return 0;
     }
-    std::vector<int> viewIndex, lightIndex;
-    Unique(this->ViewDirections, views, viewIndex);
-    Unique(this->LightDirections, lights, lightIndex);
-    pairs.resize(views.size());
-    for (vtkIdType k = 0; k < m; ++k)
-    {
-      pairs[viewIndex[k]].emplace_back(k, lightIndex[k]);
-    }
+    viewArray = this->ViewDirections;
+    lightArray = this->LightDirections;
   }
   else
   {
@@ -901,40 +895,21 @@ int vtkBTFHeightFieldSource::RequestData(
       return 0;
     }
     grid->SetResolution(this->AngularResolution);
-    m = grid->GetNumberOfImages();
-    for (int itv = 0; itv < n[1]; ++itv)
-    {
-      for (int isv = 0; isv < n[0]; ++isv)
-      {
-        std::array<double, 3> d;
-        grid->GetViewDirection(grid->GetImageIndex(isv, itv, 0, 0), d.data());
-        views.push_back(d);
-      }
-    }
-    for (int itl = 0; itl < n[3]; ++itl)
-    {
-      for (int isl = 0; isl < n[2]; ++isl)
-      {
-        std::array<double, 3> d;
-        grid->GetLightDirection(grid->GetImageIndex(0, 0, isl, itl), d.data());
-        lights.push_back(d);
-      }
-    }
-    pairs.resize(views.size());
-    for (int itv = 0; itv < n[1]; ++itv)
-    {
-      for (int isv = 0; isv < n[0]; ++isv)
-      {
-        for (int itl = 0; itl < n[3]; ++itl)
-        {
-          for (int isl = 0; isl < n[2]; ++isl)
-          {
-            pairs[itv * n[0] + isv].emplace_back(
-              grid->GetImageIndex(isv, itv, isl, itl), itl * n[2] + isl);
-          }
-        }
-      }
-    }
+    grid->StoreIn(directions);
+    viewArray = directions->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS());
+    lightArray = directions->GetFieldData()->GetArray(vtkBTFSample::LIGHT_DIRECTIONS());
+  }
+  // Unique views and lights, and per view the list of (image, light) it is
+  // paired with.
+  const vtkIdType m = viewArray->GetNumberOfTuples();
+  std::vector<std::array<double, 3>> views, lights;
+  std::vector<int> viewIndex, lightIndex;
+  Unique(viewArray, views, viewIndex);
+  Unique(lightArray, lights, lightIndex);
+  std::vector<std::vector<std::pair<vtkIdType, int>>> pairs(views.size());
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    pairs[viewIndex[k]].emplace_back(k, lightIndex[k]);
   }
   if (m > VTK_INT_MAX)
   {

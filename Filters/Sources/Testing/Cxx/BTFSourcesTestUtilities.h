@@ -38,20 +38,20 @@ public:
 // catcher (if given) instead of being printed.
 inline bool Run(vtkAlgorithm* alg, ErrorCatcher* catcher = nullptr)
 {
-  unsigned long tag = 0;
+  unsigned long tag = 0, executiveTag = 0;
   if (catcher)
   {
     catcher->Count = 0;
     catcher->Message.clear();
     tag = alg->AddObserver(vtkCommand::ErrorEvent, catcher);
-    alg->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
+    executiveTag = alg->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
   }
   alg->Modified();
   const int ok = alg->GetExecutive()->Update();
   if (catcher)
   {
     alg->RemoveObserver(tag);
-    alg->GetExecutive()->RemoveObservers(vtkCommand::ErrorEvent);
+    alg->GetExecutive()->RemoveObserver(executiveTag);
   }
   return ok != 0;
 }
