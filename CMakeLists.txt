@@ -79,17 +79,46 @@ vtk_module_scan(
   PROVIDES_MODULES vtkbtf_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 
-
+set(vtkbtf_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/vtkbtf")
 vtk_module_build(
   MODULES ${vtkbtf_modules}
   PACKAGE vtkbtf
   INSTALL_EXPORT vtkbtf
   INSTALL_HEADERS ON
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkbtf"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkbtf"
+  CMAKE_DESTINATION "${vtkbtf_cmake_destination}"
   TEST_DIRECTORY_NAME Testing
   TEST_DATA_TARGET vtkbtf-data
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+# The CMake package, for find_package(vtkbtf COMPONENTS Core IO ...) from an
+# install prefix (or from the build tree, with vtkbtf_DIR set to
+# build/lib/cmake/vtkbtf): a config around the targets and module properties
+# that vtk_module_build exports, and VTK's file of the packages the modules
+# find with vtk_module_find_package.
+vtk_module_export_find_packages(
+  CMAKE_DESTINATION "${vtkbtf_cmake_destination}"
+  FILE_NAME "vtkbtf-vtk-module-find-packages.cmake"
+  MODULES ${vtkbtf_modules})
+string(REPLACE "vtkbtf::" "" vtkbtf_components "${vtkbtf_modules}")
+string(REPLACE ";" ", " vtkbtf_components_doc "${vtkbtf_components}")
+set(vtkbtf_vtk_version "${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}")
+configure_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/cmake/vtkbtf-config.cmake.in"
+  "${CMAKE_BINARY_DIR}/${vtkbtf_cmake_destination}/vtkbtf-config.cmake"
+  @ONLY)
+include(CMakePackageConfigHelpers)
+# Before 1.0 a minor version may change the API.
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${vtkbtf_cmake_destination}/vtkbtf-config-version.cmake"
+  VERSION "${PROJECT_VERSION}"
+  COMPATIBILITY SameMinorVersion)
+install(
+  FILES
+    "${CMAKE_BINARY_DIR}/${vtkbtf_cmake_destination}/vtkbtf-config.cmake"
+    "${CMAKE_BINARY_DIR}/${vtkbtf_cmake_destination}/vtkbtf-config-version.cmake"
+  DESTINATION "${vtkbtf_cmake_destination}"
+  COMPONENT development)
 
 vtk_module_wrap_python(
   MODULES ${vtkbtf_modules}
@@ -97,7 +126,7 @@ vtk_module_wrap_python(
   INSTALL_EXPORT vtkbtfPython
   PYTHON_PACKAGE "vtkbtf"
   MODULE_DESTINATION "${vtkbtf_python_destination}"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkbtf"
+  CMAKE_DESTINATION "${vtkbtf_cmake_destination}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)

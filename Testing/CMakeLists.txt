@@ -12,3 +12,14 @@ add_test(NAME vtkbtf-install
           "-DPYTHON=${Python3_EXECUTABLE}"
           "-DPYTHON_DESTINATION=${vtkbtf_python_destination}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.cmake")
+
+# C++ projects outside vtkbtf configured, built and run against a fresh
+# install prefix through find_package(vtkbtf).
+add_test(NAME vtkbtf-install-cxx
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+          "-DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix-cxx"
+          "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/install-consumer"
+          "-DGENERATOR=${CMAKE_GENERATOR}"
+          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/TestConsumer.cmake")

@@ -1,13 +1,6 @@
 # Install into a fresh prefix and import every wrapped class from there,
 # with the build tree out of the way.
-file(REMOVE_RECURSE "${PREFIX}")
-execute_process(
-  COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}"
-  RESULT_VARIABLE result
-  OUTPUT_QUIET)
-if (result)
-  message(FATAL_ERROR "cmake --install failed: ${result}")
-endif ()
+include("${CMAKE_CURRENT_LIST_DIR}/Install/InstallPrefix.cmake")
 execute_process(
   COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${PREFIX}/${PYTHON_DESTINATION}"
           "${PYTHON}" -c
