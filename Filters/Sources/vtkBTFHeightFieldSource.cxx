@@ -15,11 +15,16 @@
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <vtksys/SystemInformation.hxx>
+
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <map>
 #include <new>
 #include <sstream>
@@ -50,6 +55,70 @@ double SmoothStep(double t)
   t = std::min(std::max(t, 0.0), 1.0);
   return t * t * (3.0 - 2.0 * t);
 }
+
+// Sizes in 64-bit arithmetic that saturate at UINT64_MAX instead of wrapping.
+uint64_t Mul(uint64_t a, uint64_t b)
+{
+  return (a != 0 && b > UINT64_MAX / a) ? UINT64_MAX : a * b;
+}
+
+uint64_t Add(uint64_t a, uint64_t b)
+{
+  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
+std::string Bytes(uint64_t bytes)
+{
+  std::ostringstream o;
+  if (bytes == UINT64_MAX)
+  {
+    o << "more than 1.8e+19 bytes";
+  }
+  else
+  {
+    o << std::setprecision(3) << static_cast<double>(bytes) << " bytes";
+  }
+  return o.str();
+}
+
+// What the parts of a run will allocate, checked against the machine's
+// memory before anything is allocated.
+class MemoryBudget
+{
+public:
+  void Add(uint64_t bytes, const std::string& what)
+  {
+    this->Total = ::Add(this->Total, bytes);
+    if (bytes >= this->LargestBytes)
+    {
+      this->LargestBytes = bytes;
+      this->Largest = what;
+    }
+  }
+
+  // False, with a message naming the largest part, when the parts do not
+  // fit in the machine's physical memory (or overflow 64 bits).
+  bool Check(std::string& error) const
+  {
+    vtksys::SystemInformation info;
+    const long long kib = info.GetHostMemoryTotal();
+    const uint64_t limit = kib > 0 ? Mul(static_cast<uint64_t>(kib), 1024) : UINT64_MAX - 1;
+    if (this->Total < limit)
+    {
+      return true;
+    }
+    std::ostringstream msg;
+    msg << this->Largest << " needs " << Bytes(this->LargestBytes) << " (" << Bytes(this->Total)
+        << " in all), more than the " << Bytes(limit) << " of memory of this machine";
+    error = msg.str();
+    return false;
+  }
+
+private:
+  uint64_t Total = 0;
+  uint64_t LargestBytes = 0;
+  std::string Largest;
+};
 
 void SetRGB(double rgb[3], double r, double g, double b)
 {
@@ -325,7 +394,9 @@ struct HeightField
     }
   }
 
-  void Finish()
+  // The slopes, range and march steps of the heights H; false, with a
+  // message naming HeightScale, when a slope is beyond the float range.
+  bool Finish(double heightScale, std::string& error)
   {
     const int nx = this->Grid.NX, ny = this->Grid.NY;
     this->GX.resize(this->H.size());
@@ -335,11 +406,26 @@ struct HeightField
       const int jm = (j + ny - 1) % ny, jp = (j + 1) % ny;
       for (int i = 0; i < nx; ++i)
       {
+        const size_t id = static_cast<size_t>(j) * nx + i;
         const int im = (i + nx - 1) % nx, ip = (i + 1) % nx;
-        this->GX[j * nx + i] =
-          static_cast<float>((this->H[j * nx + ip] - this->H[j * nx + im]) / (2.0 * this->Grid.DX));
-        this->GY[j * nx + i] =
-          static_cast<float>((this->H[jp * nx + i] - this->H[jm * nx + i]) / (2.0 * this->Grid.DY));
+        // The differences in float, as stored.
+        const double gx =
+          (this->H[static_cast<size_t>(j) * nx + ip] - this->H[static_cast<size_t>(j) * nx + im]) /
+          (2.0 * this->Grid.DX);
+        const double gy =
+          (this->H[static_cast<size_t>(jp) * nx + i] - this->H[static_cast<size_t>(jm) * nx + i]) /
+          (2.0 * this->Grid.DY);
+        if (!(std::max(std::abs(gx), std::abs(gy)) <= FLT_MAX))
+        {
+          std::ostringstream msg;
+          msg << "HeightScale " << heightScale << " makes the slope at height node (" << i << ", "
+              << j << ") " << std::max(std::abs(gx), std::abs(gy))
+              << ", beyond the float range of the height grid";
+          error = msg.str();
+          return false;
+        }
+        this->GX[id] = static_cast<float>(gx);
+        this->GY[id] = static_cast<float>(gy);
       }
     }
     const auto range = std::minmax_element(this->H.begin(), this->H.end());
@@ -347,6 +433,7 @@ struct HeightField
     this->HMax = *range.second;
     this->Step = 0.5 * std::min(this->Grid.DX, this->Grid.DY);
     this->MaxTravel = 8.0 * std::max(this->Grid.PX, this->Grid.PY);
+    return true;
   }
 };
 
@@ -378,7 +465,9 @@ void TracePrimary(const HeightField& f, double x0, double y0, const double v[3],
       dt = std::min(tEnd, f.Step / vxy);
     }
     double tLo = 0.0, tHi = -1.0;
-    for (long n = 1;; ++n)
+    // The loop ends at tEnd; the count bounds it as well.
+    const long steps = static_cast<long>(std::ceil(tEnd / dt)) + 2;
+    for (long n = 1; n <= steps; ++n)
     {
       const double tn = std::min(n * dt, tEnd);
       g = top - tn * v[2] - f.Height(x0 - tn * v[0], y0 - tn * v[1]);
@@ -452,7 +541,9 @@ void ComputeVisibility(const HeightField& f, const double l[3], int j0, int j1, 
       const double dMax = std::min((f.HMax - z0) / rise, f.MaxTravel);
       const double x0 = (i + 0.5) * grid.DX, y0 = (j + 0.5) * grid.DY;
       float visible = 1.0f;
-      for (long n = 1;; ++n)
+      // The loop ends past dMax; the count bounds it as well.
+      const long steps = static_cast<long>(dMax / f.Step) + 2;
+      for (long n = 1; n <= steps; ++n)
       {
         const double d = n * f.Step;
         if (d > dMax)
@@ -541,9 +632,11 @@ void Unique(
 class vtkBTFHeightFieldSource::Internals
 {
 public:
-  // Build the height field for the current parameters; false with a message
-  // on invalid input.
-  static bool BuildField(vtkBTFHeightFieldSource* self, HeightField& f, std::string& error)
+  // The texture size, HeightScale and the node grid's dimensions (nx, ny:
+  // the height image's, 0 without one, or TextureSize x Oversampling);
+  // false with a message when one is out of range.
+  static bool CheckField(
+    vtkBTFHeightFieldSource* self, uint64_t& nx, uint64_t& ny, std::string& error)
   {
     const int X = self->TextureSize[0], Y = self->TextureSize[1];
     std::ostringstream msg;
@@ -553,6 +646,128 @@ public:
       error = msg.str();
       return false;
     }
+    if (!std::isfinite(self->HeightScale))
+    {
+      msg << "HeightScale is " << self->HeightScale << ", expected a finite value";
+      error = msg.str();
+      return false;
+    }
+    nx = ny = 0;
+    if (self->Pattern == User)
+    {
+      if (self->HeightImage)
+      {
+        int dims[3];
+        self->HeightImage->GetDimensions(dims);
+        nx = static_cast<uint64_t>(std::max(dims[0], 0));
+        ny = static_cast<uint64_t>(std::max(dims[1], 0));
+      }
+      return true;
+    }
+    nx = Mul(static_cast<uint64_t>(X), static_cast<uint64_t>(self->Oversampling));
+    ny = Mul(static_cast<uint64_t>(Y), static_cast<uint64_t>(self->Oversampling));
+    if (nx > VTK_INT_MAX || ny > VTK_INT_MAX)
+    {
+      msg << "TextureSize " << X << " x " << Y << " with Oversampling " << self->Oversampling
+          << " makes a height grid of " << nx << " x " << ny << " nodes, more than " << VTK_INT_MAX
+          << " along a side";
+      error = msg.str();
+      return false;
+    }
+    return true;
+  }
+
+  // The height grid's share of the memory: heights and slopes, and the
+  // User albedo.
+  static void AddFieldMemory(
+    vtkBTFHeightFieldSource* self, uint64_t nx, uint64_t ny, MemoryBudget& budget)
+  {
+    std::ostringstream what;
+    what << "the height grid of " << nx << " x " << ny << " nodes (";
+    if (self->Pattern == User)
+    {
+      what << "the height image";
+    }
+    else
+    {
+      what << "TextureSize " << self->TextureSize[0] << " x " << self->TextureSize[1]
+           << ", Oversampling " << self->Oversampling;
+    }
+    what << ")";
+    budget.Add(Mul(Mul(nx, ny), 3 * sizeof(float)), what.str());
+    if (self->Pattern == User && self->AlbedoImage)
+    {
+      int dims[3];
+      self->AlbedoImage->GetDimensions(dims);
+      budget.Add(Mul(Mul(static_cast<uint64_t>(std::max(dims[0], 0)),
+                       static_cast<uint64_t>(std::max(dims[1], 0))),
+                   3 * sizeof(float)),
+        "the albedo image's copy");
+    }
+  }
+
+  // The shading parameters: finite, and a peak value within the float
+  // range of the sample.
+  static bool CheckShading(vtkBTFHeightFieldSource* self, std::string& error)
+  {
+    std::ostringstream msg;
+    for (auto named : { std::make_pair(self->SpecularAlbedo, "SpecularAlbedo"),
+           std::make_pair(self->SpecularExponent, "SpecularExponent") })
+    {
+      if (!std::isfinite(named.first))
+      {
+        msg << named.second << " is " << named.first << ", expected a finite value";
+        error = msg.str();
+        return false;
+      }
+    }
+    const double ks = self->SpecularAlbedo, e = self->SpecularExponent;
+    const double peak = ks * (e + 8.0) / (8.0 * Pi);
+    if (!(peak + 1.0 / Pi <= FLT_MAX))
+    {
+      msg << "SpecularAlbedo " << ks << " with SpecularExponent " << e
+          << " makes the specular peak ks (e + 8) / (8 pi) " << peak
+          << ", beyond the float range of the sample";
+      error = msg.str();
+      return false;
+    }
+    return true;
+  }
+
+  // The number of images of the current directions: the lists' length, or
+  // the grid's product (saturating at UINT64_MAX).
+  static uint64_t CountImages(vtkBTFHeightFieldSource* self)
+  {
+    if (self->ViewDirections && self->LightDirections)
+    {
+      return static_cast<uint64_t>(
+        std::max<vtkIdType>(self->ViewDirections->GetNumberOfTuples(), 0));
+    }
+    uint64_t m = 1;
+    for (int n : self->AngularResolution)
+    {
+      m = Mul(m, static_cast<uint64_t>(std::max(n, 0)));
+    }
+    return m;
+  }
+
+  // GenerateHeightField's work, and RequestData's: false with a message on
+  // invalid input (an aborted run succeeds with an empty output).
+  static bool FillHeightField(
+    vtkBTFHeightFieldSource* self, vtkImageData* image, std::string& error);
+  static bool Execute(vtkBTFHeightFieldSource* self, vtkImageData* output, std::string& error);
+
+  // Build the height field for the current parameters; false with a message
+  // on invalid input.
+  static bool BuildField(vtkBTFHeightFieldSource* self, HeightField& f, std::string& error)
+  {
+    uint64_t nx = 0, ny = 0;
+    if (!CheckField(self, nx, ny, error))
+    {
+      return false;
+    }
+    const int X = self->TextureSize[0], Y = self->TextureSize[1];
+    std::ostringstream msg;
     f.Grid.PX = X;
     f.Grid.PY = Y;
     if (self->Pattern != User)
@@ -576,8 +791,21 @@ public:
             }
           }
         });
-      f.Finish();
-      return true;
+      for (size_t k = 0; k < f.H.size(); ++k)
+      {
+        if (!std::isfinite(f.H[k]))
+        {
+          const int i = static_cast<int>(k % f.Grid.NX), j = static_cast<int>(k / f.Grid.NX);
+          msg << "HeightScale " << self->HeightScale << " makes the height at node (" << i << ", "
+              << j << ") "
+              << self->HeightScale *
+              f.Analytic.Evaluate((i + 0.5) * f.Grid.DX, (j + 0.5) * f.Grid.DY, nullptr)
+              << " texels, beyond the float range of the height grid";
+          error = msg.str();
+          return false;
+        }
+      }
+      return f.Finish(self->HeightScale, error);
     }
 
     f.User = true;
@@ -607,9 +835,19 @@ public:
         error = msg.str();
         return false;
       }
+      if (!(std::abs(self->HeightScale * h) <= FLT_MAX))
+      {
+        msg << "HeightScale " << self->HeightScale << " makes the height of pixel " << k << " "
+            << self->HeightScale * h << " texels, beyond the float range of the height grid";
+        error = msg.str();
+        return false;
+      }
       f.H[k] = static_cast<float>(self->HeightScale * h);
     }
-    f.Finish();
+    if (!f.Finish(self->HeightScale, error))
+    {
+      return false;
+    }
 
     if (self->AlbedoImage)
     {
@@ -781,11 +1019,44 @@ bool vtkBTFHeightFieldSource::GenerateHeightField(vtkImageData* image)
     vtkErrorMacro("GenerateHeightField: no image given");
     return false;
   }
-  HeightField f;
+  uint64_t nx = 0, ny = 0;
   std::string error;
-  if (!Internals::BuildField(this, f, error))
+  MemoryBudget budget;
+  if (Internals::CheckField(this, nx, ny, error))
+  {
+    Internals::AddFieldMemory(this, nx, ny, budget);
+    budget.Add(Mul(Mul(nx, ny), 4 * sizeof(float)), "the height field image");
+  }
+  if (!error.empty() || !budget.Check(error))
   {
     vtkErrorMacro(<< error);
+    return false;
+  }
+  try
+  {
+    if (Internals::FillHeightField(this, image, error))
+    {
+      return true;
+    }
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  catch (const std::bad_alloc&)
+  {
+    image->Initialize();
+    vtkErrorMacro(
+      "ran out of memory making the height field image of " << nx << " x " << ny << " nodes");
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::FillHeightField(
+  vtkBTFHeightFieldSource* self, vtkImageData* image, std::string& error)
+{
+  HeightField f;
+  if (!BuildField(self, f, error))
+  {
     return false;
   }
   image->Initialize();
@@ -819,19 +1090,11 @@ bool vtkBTFHeightFieldSource::GenerateHeightField(vtkImageData* image)
 int vtkBTFHeightFieldSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkIdType m = 1;
-  if (this->ViewDirections && this->LightDirections)
-  {
-    m = this->ViewDirections->GetNumberOfTuples();
-  }
-  else
-  {
-    m = static_cast<vtkIdType>(this->AngularResolution[0]) * this->AngularResolution[1] *
-      this->AngularResolution[2] * this->AngularResolution[3];
-  }
+  // Out-of-range counts are reported by RequestData.
+  const uint64_t m = Internals::CountImages(this);
   vtkBTFSample::SetOutputInformation(outputVector->GetInformationObject(0),
     std::max(this->TextureSize[0], 1), std::max(this->TextureSize[1], 1),
-    std::max<vtkIdType>(m, 1));
+    m >= 1 && m <= VTK_INT_MAX ? static_cast<vtkIdType>(m) : 1);
   return 1;
 }
 
@@ -842,59 +1105,139 @@ int vtkBTFHeightFieldSource::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
   this->NumberOfEvaluations = 0.0;
+  std::string error;
+  bool ok = false;
+  try
+  {
+    ok = Internals::Execute(this, output, error);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::ostringstream msg;
+    msg << "ran out of memory generating a sample of TextureSize " << this->TextureSize[0] << " x "
+        << this->TextureSize[1] << " with " << Internals::CountImages(this)
+        << " images and RaysPerTexel " << this->RaysPerTexel;
+    error = msg.str();
+  }
+  if (!ok)
+  {
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
 
-  const int X = this->TextureSize[0], Y = this->TextureSize[1];
-  const int R = this->RaysPerTexel;
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::Execute(
+  vtkBTFHeightFieldSource* self, vtkImageData* output, std::string& error)
+{
+  const int X = self->TextureSize[0], Y = self->TextureSize[1];
+  const int R = self->RaysPerTexel;
+  std::ostringstream msg;
+  uint64_t nx = 0, ny = 0;
+  if (!CheckField(self, nx, ny, error) || !CheckShading(self, error))
+  {
+    return false;
+  }
   if (R < 1)
   {
-    vtkErrorMacro("RaysPerTexel is " << R << ", expected at least 1");
-    return 0;
+    msg << "RaysPerTexel is " << R << ", expected at least 1";
+    error = msg.str();
+    return false;
   }
 
   // The (view, light) pair of each image, from the explicit lists or from
   // the grid's directions (stored in `directions`, then in the output).
-  vtkNew<vtkBTFAngularGrid> grid;
-  vtkNew<vtkImageData> directions;
-  const bool explicitList = this->ViewDirections || this->LightDirections;
-  vtkDataArray* viewArray = nullptr;
-  vtkDataArray* lightArray = nullptr;
+  const bool explicitList = self->ViewDirections || self->LightDirections;
+  const int* n = self->AngularResolution;
+  std::ostringstream from;
   if (explicitList)
   {
-    if (!this->ViewDirections || !this->LightDirections)
+    if (!self->ViewDirections || !self->LightDirections)
     {
-      vtkErrorMacro("an explicit direction list needs both ViewDirections and LightDirections");
-      return 0;
+      error = "an explicit direction list needs both ViewDirections and LightDirections";
+      return false;
     }
-    for (auto named : { std::make_pair(this->ViewDirections.Get(), "ViewDirections"),
-           std::make_pair(this->LightDirections.Get(), "LightDirections") })
+    for (auto named : { std::make_pair(self->ViewDirections.Get(), "ViewDirections"),
+           std::make_pair(self->LightDirections.Get(), "LightDirections") })
     {
       const std::string problem = vtkBTFSample::CheckDirections(named.first, named.second, -1);
       if (!problem.empty())
       {
-        vtkErrorMacro(<< problem);
-        return 0;
+        error = problem;
+        return false;
       }
     }
-    if (this->LightDirections->GetNumberOfTuples() != this->ViewDirections->GetNumberOfTuples())
+    if (self->LightDirections->GetNumberOfTuples() != self->ViewDirections->GetNumberOfTuples())
     {
-      vtkErrorMacro("ViewDirections has " << this->ViewDirections->GetNumberOfTuples()
-                                          << " directions but LightDirections has "
-                                          << this->LightDirections->GetNumberOfTuples());
-      return 0;
+      msg << "ViewDirections has " << self->ViewDirections->GetNumberOfTuples()
+          << " directions but LightDirections has " << self->LightDirections->GetNumberOfTuples();
+      error = msg.str();
+      return false;
     }
-    viewArray = this->ViewDirections;
-    lightArray = this->LightDirections;
+    from << "the direction lists";
   }
   else
   {
-    const int* n = this->AngularResolution;
     if (n[0] < 1 || n[1] < 1 || n[2] < 1 || n[3] < 1)
     {
-      vtkErrorMacro("the angular resolution " << n[0] << " x " << n[1] << " x " << n[2] << " x "
-                                              << n[3] << " has a dimension below 1");
-      return 0;
+      msg << "the angular resolution " << n[0] << " x " << n[1] << " x " << n[2] << " x " << n[3]
+          << " has a dimension below 1";
+      error = msg.str();
+      return false;
     }
-    grid->SetResolution(this->AngularResolution);
+    from << "AngularResolution " << n[0] << " x " << n[1] << " x " << n[2] << " x " << n[3];
+  }
+  const uint64_t images = CountImages(self);
+  if (images > VTK_INT_MAX)
+  {
+    msg << from.str() << " gives " << std::setprecision(6) << static_cast<double>(images)
+        << (images == UINT64_MAX ? " or more" : "") << " images, more than the " << VTK_INT_MAX
+        << " a sample holds";
+    error = msg.str();
+    return false;
+  }
+
+  // Everything below fits in memory, or nothing is allocated.
+  {
+    MemoryBudget budget;
+    std::ostringstream what;
+    what << "the sample of TextureSize " << X << " x " << Y << " with " << images
+         << " images (3 floats a texel)";
+    budget.Add(Mul(Mul(Mul(X, Y), images), 3 * sizeof(float)), what.str());
+    what.str("");
+    what << "the " << images << " (view, light) pairs of " << from.str();
+    // Directions (and their copy in the output), indices and pairings.
+    budget.Add(
+      Mul(images, 4 * 3 * sizeof(double) + 2 * sizeof(int) + sizeof(vtkIdType) + 8), what.str());
+    AddFieldMemory(self, nx, ny, budget);
+    // At least one visibility map, at most the 256 MB batch or one map.
+    const uint64_t lightCount = explicitList ? images : Mul(n[2], n[3]);
+    const uint64_t map = Mul(Mul(nx, ny), sizeof(float));
+    what.str("");
+    what << "the visibility maps of " << nx << " x " << ny << " nodes";
+    budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
+    // The ray placements, and each thread's row of hits.
+    what.str("");
+    what << "RaysPerTexel " << R << " over TextureSize " << X << " x " << Y;
+    budget.Add(Add(Mul(Mul(Mul(X, Y), R), 2 * sizeof(double)),
+                 Mul(Mul(Mul(X, R), sizeof(Hit)),
+                   static_cast<uint64_t>(vtkSMPTools::GetEstimatedNumberOfThreads()))),
+      what.str());
+    if (!budget.Check(error))
+    {
+      return false;
+    }
+  }
+
+  vtkNew<vtkBTFAngularGrid> grid;
+  vtkNew<vtkImageData> directions;
+  vtkDataArray* viewArray = self->ViewDirections;
+  vtkDataArray* lightArray = self->LightDirections;
+  if (!explicitList)
+  {
+    grid->SetResolution(self->AngularResolution);
     grid->StoreIn(directions);
     viewArray = directions->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS());
     lightArray = directions->GetFieldData()->GetArray(vtkBTFSample::LIGHT_DIRECTIONS());
@@ -911,32 +1254,25 @@ int vtkBTFHeightFieldSource::RequestData(
   {
     pairs[viewIndex[k]].emplace_back(k, lightIndex[k]);
   }
-  if (m > VTK_INT_MAX)
-  {
-    vtkErrorMacro("too many images: " << m);
-    return 0;
-  }
 
   HeightField field;
-  std::string error;
-  if (!Internals::BuildField(this, field, error))
+  if (!BuildField(self, field, error))
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return false;
   }
 
   if (!vtkBTFSample::Allocate(output, X, Y, static_cast<int>(m)))
   {
-    vtkErrorMacro("cannot allocate a sample of " << X << " x " << Y << " x " << m << " texels");
-    output->Initialize();
-    return 0;
+    msg << "cannot allocate a sample of " << X << " x " << Y << " x " << m << " texels";
+    error = msg.str();
+    return false;
   }
   output->GetPointData()->SetActiveScalars(vtkBTFSample::BTF_ARRAY());
   if (explicitList)
   {
     vtkNew<vtkDoubleArray> v, l;
-    v->DeepCopy(this->ViewDirections);
-    l->DeepCopy(this->LightDirections);
+    v->DeepCopy(self->ViewDirections);
+    l->DeepCopy(self->LightDirections);
     v->SetName(vtkBTFSample::VIEW_DIRECTIONS());
     l->SetName(vtkBTFSample::LIGHT_DIRECTIONS());
     output->GetFieldData()->AddArray(v);
@@ -955,9 +1291,9 @@ int vtkBTFHeightFieldSource::RequestData(
     for (int r = 0; r < R; ++r)
     {
       double* p = &jitter[2 * (t * R + r)];
-      if (this->Jitter)
+      if (self->Jitter)
       {
-        const uint64_t h = Mix(Mix((static_cast<uint64_t>(this->Seed) << 32) ^ t) + r);
+        const uint64_t h = Mix(Mix((static_cast<uint64_t>(self->Seed) << 32) ^ t) + r);
         p[0] = (h >> 11) * 0x1.0p-53;
         p[1] = (Mix(h) >> 11) * 0x1.0p-53;
       }
@@ -973,7 +1309,7 @@ int vtkBTFHeightFieldSource::RequestData(
   // Visibility maps are made for batches of lights that fit in 256 MB.
   const size_t batch =
     std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
-  const double ks = this->SpecularAlbedo, e = this->SpecularExponent;
+  const double ks = self->SpecularAlbedo, e = self->SpecularExponent;
   const double specularNorm = ks * (e + 8.0) / (8.0 * Pi);
   // Below this n.h the lobe is under 1e-9 of its peak: skip the pow.
   const double lobeCutoff = e > 0.0 ? std::pow(1e-9, 1.0 / e) : 0.0;
@@ -983,22 +1319,13 @@ int vtkBTFHeightFieldSource::RequestData(
   const double total =
     static_cast<double>(lights.size()) * nodes + static_cast<double>(m) * texels * R;
   double done = 0.0;
-  this->UpdateProgress(0.0);
+  self->UpdateProgress(0.0);
 
   std::vector<float> maps;
   for (size_t l0 = 0; l0 < lights.size(); l0 += batch)
   {
     const size_t l1 = std::min(lights.size(), l0 + batch);
-    try
-    {
-      maps.resize((l1 - l0) * nodes);
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("cannot allocate the visibility maps");
-      output->Initialize();
-      return 0;
-    }
+    maps.resize((l1 - l0) * nodes);
     for (size_t li = l0; li < l1; ++li)
     {
       float* vis = maps.data() + (li - l0) * nodes;
@@ -1006,11 +1333,11 @@ int vtkBTFHeightFieldSource::RequestData(
       vtkSMPTools::For(
         0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
       done += nodes;
-      this->UpdateProgress(done / total);
-      if (this->GetAbortExecute())
+      self->UpdateProgress(done / total);
+      if (self->GetAbortExecute())
       {
         output->Initialize();
-        return 1;
+        return true;
       }
     }
 
@@ -1032,10 +1359,21 @@ int vtkBTFHeightFieldSource::RequestData(
       const double* v = views[vi].data();
       if (v[2] > 0.0)
       {
+        // A thread that cannot allocate its hits says so after the loop.
+        std::atomic<bool> outOfMemory(false);
         vtkSMPTools::For(0, Y,
           [&](int j0, int j1)
           {
-            std::vector<Hit> hits(static_cast<size_t>(X) * R);
+            std::vector<Hit> hits;
+            try
+            {
+              hits.resize(static_cast<size_t>(X) * R);
+            }
+            catch (const std::bad_alloc&)
+            {
+              outOfMemory = true;
+              return;
+            }
             for (int j = j0; j < j1; ++j)
             {
               for (int i = 0; i < X; ++i)
@@ -1096,19 +1434,23 @@ int vtkBTFHeightFieldSource::RequestData(
               }
             }
           });
+        if (outOfMemory)
+        {
+          throw std::bad_alloc();
+        }
       }
       done += static_cast<double>(todo.size()) * texels * R;
-      this->UpdateProgress(done / total);
-      if (this->GetAbortExecute())
+      self->UpdateProgress(done / total);
+      if (self->GetAbortExecute())
       {
         output->Initialize();
-        return 1;
+        return true;
       }
     }
   }
-  this->NumberOfEvaluations = static_cast<double>(m) * texels * R;
-  this->UpdateProgress(1.0);
-  return 1;
+  self->NumberOfEvaluations = static_cast<double>(m) * texels * R;
+  self->UpdateProgress(1.0);
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -78,6 +78,14 @@
  * texel below 1, direction arrays missing one of the two, of other shapes or
  * lengths, non-unit or below the horizon, a User pattern without a height
  * image, non-finite heights or albedos) make RequestData fail with an error.
+ * So do HeightScale, SpecularAlbedo or SpecularExponent not finite (the
+ * setters clamp below at 0 only), a height or slope after HeightScale or a
+ * specular peak ks (e + 8) / (8 pi) beyond the float range, more than
+ * VTK_INT_MAX images or height nodes along a side, and sizes that need more
+ * than the machine's physical memory: every size is checked in 64-bit
+ * arithmetic before anything is allocated, and the message names the
+ * parameter and the size. Running out of memory anyway is an error too,
+ * never an abort.
  *
  * The work runs on vtkSMPTools over the node rows of each light's
  * visibility map, then over the texel rows of each view; progress is
@@ -93,6 +101,8 @@
 #include "vtkBTFSourcesModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 #include "vtkSmartPointer.h" // For the image and direction members
+
+#include <limits> // For the setters' upper bounds
 
 class vtkDataArray;
 class vtkImageData;
@@ -213,7 +223,7 @@ public:
   /**
    * Specular albedo ks of the normalized Blinn-Phong lobe. Default 0.1.
    */
-  vtkSetClampMacro(SpecularAlbedo, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(SpecularAlbedo, double, 0.0, std::numeric_limits<double>::infinity());
   vtkGetMacro(SpecularAlbedo, double);
   ///@}
 
@@ -221,7 +231,7 @@ public:
   /**
    * Specular exponent e. Default 32.
    */
-  vtkSetClampMacro(SpecularExponent, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(SpecularExponent, double, 0.0, std::numeric_limits<double>::infinity());
   vtkGetMacro(SpecularExponent, double);
   ///@}
 
@@ -229,7 +239,7 @@ public:
   /**
    * Factor on every height (the relief). Default 1.
    */
-  vtkSetClampMacro(HeightScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(HeightScale, double, 0.0, std::numeric_limits<double>::infinity());
   vtkGetMacro(HeightScale, double);
   ///@}
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 namespace
 {
@@ -152,6 +153,90 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
       s->SetAlbedoImage(btftest::MakeImage(2, 2, 2, [](int, int, int) { return 0.5; }));
     });
 
+  // Sizes beyond what a sample or the machine holds, found from outside
+  // (they overflowed 32 or 64 bits, or aborted on std::bad_alloc).
+  ok &= ExpectFailure("a texture of (2^31 - 1)^2 texels", "TextureSize 2147483647 x 2147483647",
+    [](vtkBTFHeightFieldSource* s) { s->SetTextureSize(VTK_INT_MAX, VTK_INT_MAX); });
+  ok &= ExpectFailure("a texture of 100000^2 texels", "the sample of TextureSize 100000 x 100000",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetTextureSize(100000, 100000);
+      s->SetAngularResolution(8, 8, 8, 8);
+    });
+  ok &= ExpectFailure("an angular resolution of 65536^4",
+    "AngularResolution 65536 x 65536 x 65536 x 65536 gives 1.84467e+19 or more images",
+    [](vtkBTFHeightFieldSource* s) { s->SetAngularResolution(65536, 65536, 65536, 65536); });
+  ok &= ExpectFailure("an angular resolution of 1000^4",
+    "AngularResolution 1000 x 1000 x 1000 x 1000 gives 1e+12 images",
+    [](vtkBTFHeightFieldSource* s) { s->SetAngularResolution(1000, 1000, 1000, 1000); });
+  ok &= ExpectFailure("RaysPerTexel near INT_MAX", "RaysPerTexel 2147483646 over TextureSize 16",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetTextureSize(16, 16);
+      s->SetRaysPerTexel(VTK_INT_MAX - 1);
+    });
+  // Values that must be finite: NaN passes vtkSetClampMacro, and made the
+  // shadow rays of a tilted light march forever.
+  ok &= ExpectFailure("HeightScale NaN", "HeightScale is nan",
+    [&](vtkBTFHeightFieldSource* s)
+    {
+      s->SetAngularResolution(2, 2, 2, 2);
+      s->SetHeightScale(nan);
+    });
+  ok &= ExpectFailure("HeightScale 1e300", "HeightScale 1e+300 makes the height at node",
+    [](vtkBTFHeightFieldSource* s) { s->SetHeightScale(1e300); });
+  ok &= ExpectFailure("HeightScale infinity", "HeightScale is inf",
+    [](vtkBTFHeightFieldSource* s) { s->SetHeightScale(std::numeric_limits<double>::infinity()); });
+  ok &= ExpectFailure("a User height that HeightScale takes beyond float",
+    "HeightScale 1e+38 makes the height of pixel 5",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightScale(1e38);
+      s->SetHeightImage(btftest::MakeImage(
+        4, 4, 1, [](int x, int y, int) { return x == 1 && y == 1 ? 5.0 : 1.0; }));
+    });
+  ok &= ExpectFailure("a User slope beyond float", "makes the slope at height node",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetPatternToUser();
+      s->SetHeightImage(
+        btftest::MakeImage(4, 4, 1, [](int x, int, int) { return x == 1 ? 3e38 : -3e38; }));
+    });
+  ok &= ExpectFailure("SpecularAlbedo 1e300",
+    "SpecularAlbedo 1e+300 with SpecularExponent 32 makes the specular peak",
+    [](vtkBTFHeightFieldSource* s) { s->SetSpecularAlbedo(1e300); });
+  ok &= ExpectFailure("SpecularAlbedo NaN", "SpecularAlbedo is nan",
+    [&](vtkBTFHeightFieldSource* s) { s->SetSpecularAlbedo(nan); });
+  ok &= ExpectFailure("SpecularExponent NaN", "SpecularExponent is nan",
+    [&](vtkBTFHeightFieldSource* s) { s->SetSpecularExponent(nan); });
+
+  // Large values that stay within range give a finite sample.
+  for (const auto& extreme :
+    std::vector<std::function<void(vtkBTFHeightFieldSource*)>>{ [](vtkBTFHeightFieldSource* s)
+      { s->SetHeightScale(1e30); },
+      [](vtkBTFHeightFieldSource* s)
+      {
+        s->SetSpecularAlbedo(1e-300);
+        s->SetSpecularExponent(1e300);
+      } })
+  {
+    auto source = Small();
+    source->SetAngularResolution(2, 2, 2, 2);
+    extreme(source);
+    bool finite = btftest::Run(source);
+    vtkDataArray* btf = source->GetOutput()->GetPointData()->GetArray("BTF");
+    for (vtkIdType k = 0; finite && k < 3 * btf->GetNumberOfTuples(); ++k)
+    {
+      finite = std::isfinite(btf->GetComponent(k / 3, k % 3));
+    }
+    if (!finite)
+    {
+      std::cerr << "large valid parameters gave a failure or a non-finite value\n";
+      ok = false;
+    }
+  }
+
   // Fixed, it runs.
   auto source = Small();
   source->SetPatternToUser();
@@ -168,6 +253,14 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
   if (source->GenerateHeightField(field) || catcher->Count != 1)
   {
     std::cerr << "GenerateHeightField accepted a User pattern without an image\n";
+    ok = false;
+  }
+  source->SetPatternToTube();
+  source->SetHeightScale(nan);
+  if (source->GenerateHeightField(field) || catcher->Count != 2 ||
+    catcher->Message.find("HeightScale is nan") == std::string::npos)
+  {
+    std::cerr << "GenerateHeightField accepted HeightScale NaN\n";
     ok = false;
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
