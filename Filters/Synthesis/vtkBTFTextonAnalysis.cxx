@@ -1,0 +1,750 @@
+#include "vtkBTFTextonAnalysis.h"
+
+#include "vtkBTFFilterBank.h"
+#include "vtkBTFModel.h"
+#include "vtkBTFModelAlgorithm.h"
+#include "vtkBTFSample.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <flann/flann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFTextonAnalysis);
+
+namespace
+{
+// Squared Euclidean distance, accumulated in double in a fixed order.
+template <typename T>
+double SquaredDistance(const float* a, const T* b, int dim)
+{
+  double s[4] = { 0.0, 0.0, 0.0, 0.0 };
+  int d = 0;
+  for (; d + 4 <= dim; d += 4)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      const double t = static_cast<double>(a[d + j]) - static_cast<double>(b[d + j]);
+      s[j] += t * t;
+    }
+  }
+  for (; d < dim; ++d)
+  {
+    const double t = static_cast<double>(a[d]) - static_cast<double>(b[d]);
+    s[0] += t * t;
+  }
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+// A uniform double in [0, 1) from 53 bits of the generator.
+double Uniform(std::mt19937_64& rng)
+{
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// The nearest centre through a FLANN index over the centres.
+class CenterSearch
+{
+public:
+  CenterSearch(int method, int checks, int trees, int branching)
+    : Method(method)
+    , Trees(trees)
+    , Branching(branching)
+    , Params(checks)
+  {
+    this->Params.cores = 1;
+  }
+
+  // Index k centres of dim values (float copies of them, kept until the
+  // next Build); FLANN's std::rand is seeded first.
+  void Build(const std::vector<double>& centers, int k, int dim, unsigned int seed)
+  {
+    this->Index.reset();
+    this->Centers.assign(centers.begin(), centers.end());
+    flann::Matrix<float> dataset(this->Centers.data(), k, dim);
+    flann::seed_random(seed);
+    if (this->Method == vtkBTFTextonAnalysis::Linear)
+    {
+      this->Index.reset(new flann::Index<flann::L2<float>>(dataset, flann::LinearIndexParams()));
+    }
+    else if (this->Method == vtkBTFTextonAnalysis::KDTreeForest)
+    {
+      this->Index.reset(
+        new flann::Index<flann::L2<float>>(dataset, flann::KDTreeIndexParams(this->Trees)));
+    }
+    else
+    {
+      this->Index.reset(new flann::Index<flann::L2<float>>(
+        dataset, flann::KMeansIndexParams(this->Branching, 11, flann::FLANN_CENTERS_KMEANSPP)));
+    }
+    this->Index->buildIndex();
+  }
+
+  // Nearest centres of points [begin, end) (dim values each).
+  void Find(const float* points, vtkIdType begin, vtkIdType end, int dim, int* labels) const
+  {
+    const size_t count = static_cast<size_t>(end - begin);
+    flann::Matrix<float> queries(const_cast<float*>(points + begin * dim), count, dim);
+    std::vector<size_t> indices(count);
+    std::vector<float> distances(count);
+    flann::Matrix<size_t> indexMatrix(indices.data(), count, 1);
+    flann::Matrix<float> distanceMatrix(distances.data(), count, 1);
+    this->Index->knnSearch(queries, indexMatrix, distanceMatrix, 1, this->Params);
+    for (size_t i = 0; i < count; ++i)
+    {
+      labels[begin + i] = static_cast<int>(indices[i]);
+    }
+  }
+
+private:
+  int Method;
+  int Trees;
+  int Branching;
+  flann::SearchParams Params;
+  std::vector<float> Centers;
+  std::unique_ptr<flann::Index<flann::L2<float>>> Index;
+};
+
+// Farthest-point sampling of count images in (view, light) space.
+std::vector<vtkIdType> SelectImages(vtkDataArray* views, vtkDataArray* lights, int count)
+{
+  const vtkIdType m = views->GetNumberOfTuples();
+  std::vector<double> directions(6 * m);
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    views->GetTuple(k, &directions[6 * k]);
+    lights->GetTuple(k, &directions[6 * k + 3]);
+  }
+  std::vector<vtkIdType> chosen;
+  vtkIdType first = 0;
+  for (vtkIdType k = 1; k < m; ++k)
+  {
+    if (directions[6 * k + 2] + directions[6 * k + 5] >
+      directions[6 * first + 2] + directions[6 * first + 5])
+    {
+      first = k;
+    }
+  }
+  std::vector<double> nearest(m, VTK_DOUBLE_MAX);
+  vtkIdType next = first;
+  while (static_cast<int>(chosen.size()) < count)
+  {
+    chosen.push_back(next);
+    vtkIdType farthest = -1;
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      double d = 0.0;
+      for (int j = 0; j < 6; ++j)
+      {
+        const double t = directions[6 * k + j] - directions[6 * next + j];
+        d += t * t;
+      }
+      nearest[k] = std::min(nearest[k], d);
+      if (farthest < 0 || nearest[k] > nearest[farthest])
+      {
+        farthest = k;
+      }
+    }
+    next = farthest;
+  }
+  return chosen;
+}
+
+template <typename T>
+vtkSmartPointer<T> NamedArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<T>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBTFTextonAnalysis::vtkBTFTextonAnalysis() = default;
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // A sample announces its extent; a model's size is known with its data,
+  // and RequestData sets the extent.
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int extent[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    extent[4] = extent[5] = 0;
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  }
+  else
+  {
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  }
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_INT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!inInfo)
+  {
+    return 1;
+  }
+  if (this->NumberOfTerms > 0)
+  {
+    inInfo->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), this->NumberOfTerms);
+  }
+  else
+  {
+    inInfo->Remove(vtkBTFModelAlgorithm::REQUESTED_TERMS());
+  }
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::ClusterPoints(
+  vtkFloatArray* points, vtkIntArray* labels, vtkDoubleArray* centers)
+{
+  bool aborted = false;
+  return this->Cluster(points, labels, centers, 0.0, aborted);
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* labelsArray,
+  vtkDoubleArray* centersArray, double progressBegin, bool& aborted)
+{
+  aborted = false;
+  this->Converged = false;
+  if (!pointsArray || !labelsArray || !centersArray)
+  {
+    vtkErrorMacro(<< "clustering needs a points, a labels and a centres array");
+    return -1;
+  }
+  const vtkIdType n = pointsArray->GetNumberOfTuples();
+  const int dim = pointsArray->GetNumberOfComponents();
+  const int k = this->NumberOfTextons;
+  if (n < 1)
+  {
+    vtkErrorMacro(<< "there are no points to cluster");
+    return -1;
+  }
+  if (k < 1 || k > n)
+  {
+    vtkErrorMacro(<< "NumberOfTextons must be between 1 and the number of texels (" << n
+                  << "), not " << k);
+    return -1;
+  }
+  if (this->MaximumIterations < 0 || this->Checks < 1 || this->Trees < 1 || this->Branching < 2)
+  {
+    vtkErrorMacro(<< "invalid K-means parameters: MaximumIterations " << this->MaximumIterations
+                  << " (at least 0), Checks " << this->Checks << " (at least 1), Trees "
+                  << this->Trees << " (at least 1), Branching " << this->Branching
+                  << " (at least 2)");
+    return -1;
+  }
+  const float* points = pointsArray->GetPointer(0);
+  for (vtkIdType i = 0; i < n * dim; ++i)
+  {
+    if (!std::isfinite(points[i]))
+    {
+      vtkErrorMacro(<< "point " << i / dim << " has a non-finite value (component " << i % dim
+                    << ")");
+      return -1;
+    }
+  }
+  const double progressSpan = 1.0 - progressBegin;
+  auto progress = [&](double done)
+  {
+    this->UpdateProgress(progressBegin + progressSpan * done);
+    aborted = this->GetAbortExecute() != 0;
+    return !aborted;
+  };
+
+  // k-means++ seeding.
+  std::mt19937_64 rng(this->Seed);
+  std::vector<vtkIdType> seeds;
+  std::vector<double> nearest(n, VTK_DOUBLE_MAX);
+  vtkIdType seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
+  for (int j = 0;; ++j)
+  {
+    seeds.push_back(seed);
+    const float* c = points + seed * dim;
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          nearest[i] = std::min(nearest[i], SquaredDistance(points + i * dim, c, dim));
+        }
+      });
+    if (j + 1 == k)
+    {
+      break;
+    }
+    if (j % 8 == 0 && !progress(0.1 * j / k))
+    {
+      return -1;
+    }
+    double total = 0.0;
+    for (double d : nearest)
+    {
+      total += d;
+    }
+    if (total > 0.0)
+    {
+      const double r = Uniform(rng) * total;
+      double sum = 0.0;
+      seed = -1;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (nearest[i] > 0.0)
+        {
+          seed = i;
+          sum += nearest[i];
+          if (r < sum)
+          {
+            break;
+          }
+        }
+      }
+    }
+    else
+    {
+      // Every point sits on a centre: any point will do.
+      seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
+    }
+  }
+  std::vector<double> centers(static_cast<size_t>(k) * dim);
+  for (int j = 0; j < k; ++j)
+  {
+    std::copy(points + seeds[j] * dim, points + (seeds[j] + 1) * dim,
+      centers.begin() + static_cast<size_t>(j) * dim);
+  }
+
+  // Lloyd iterations.
+  CenterSearch search(this->SearchMethod, this->Checks, this->Trees, this->Branching);
+  std::vector<int> labels(n, -1), assigned(n);
+  auto assign = [&](int iteration)
+  {
+    search.Build(centers, k, dim, this->Seed + static_cast<unsigned int>(iteration));
+    vtkSMPTools::For(0, n, 256,
+      [&](vtkIdType begin, vtkIdType end)
+      { search.Find(points, begin, end, dim, assigned.data()); });
+    vtkIdType changed = 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      changed += assigned[i] != labels[i];
+    }
+    labels.swap(assigned);
+    return changed;
+  };
+  try
+  {
+    assign(0);
+    int iterations = 0;
+    std::vector<vtkIdType> counts(k);
+    while (iterations < this->MaximumIterations)
+    {
+      // Centres to the means of their points, each dimension summed in
+      // point order whatever the threads.
+      std::fill(counts.begin(), counts.end(), 0);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        ++counts[labels[i]];
+      }
+      vtkSMPTools::For(0, dim,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (int j = 0; j < k; ++j)
+          {
+            std::fill(centers.begin() + j * dim + begin, centers.begin() + j * dim + end, 0.0);
+          }
+          for (vtkIdType i = 0; i < n; ++i)
+          {
+            double* c = centers.data() + static_cast<size_t>(labels[i]) * dim;
+            const float* p = points + i * dim;
+            for (vtkIdType d = begin; d < end; ++d)
+            {
+              c[d] += p[d];
+            }
+          }
+          for (int j = 0; j < k; ++j)
+          {
+            if (counts[j] > 0)
+            {
+              for (vtkIdType d = begin; d < end; ++d)
+              {
+                centers[j * dim + d] /= static_cast<double>(counts[j]);
+              }
+            }
+          }
+        });
+      // Empty clusters: re-seeded at the farthest points.
+      std::vector<double> distance;
+      std::vector<bool> taken;
+      for (int j = 0; j < k; ++j)
+      {
+        if (counts[j] > 0)
+        {
+          continue;
+        }
+        if (distance.empty())
+        {
+          distance.resize(n);
+          taken.assign(n, false);
+          vtkSMPTools::For(0, n,
+            [&](vtkIdType begin, vtkIdType end)
+            {
+              for (vtkIdType i = begin; i < end; ++i)
+              {
+                distance[i] = SquaredDistance(
+                  points + i * dim, centers.data() + static_cast<size_t>(labels[i]) * dim, dim);
+              }
+            });
+        }
+        vtkIdType farthest = -1;
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          if (!taken[i] && (farthest < 0 || distance[i] > distance[farthest]))
+          {
+            farthest = i;
+          }
+        }
+        taken[farthest] = true;
+        std::copy(points + farthest * dim, points + (farthest + 1) * dim,
+          centers.begin() + static_cast<size_t>(j) * dim);
+      }
+      ++iterations;
+      if (!progress(0.1 + 0.9 * iterations / this->MaximumIterations))
+      {
+        return -1;
+      }
+      if (assign(iterations) == 0)
+      {
+        this->Converged = true;
+        break;
+      }
+    }
+
+    labelsArray->SetNumberOfComponents(1);
+    labelsArray->SetNumberOfTuples(n);
+    std::copy(labels.begin(), labels.end(), labelsArray->GetPointer(0));
+    centersArray->SetNumberOfComponents(dim);
+    centersArray->SetNumberOfTuples(k);
+    std::copy(centers.begin(), centers.end(), centersArray->GetPointer(0));
+    return iterations;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "FLANN failed: " << e.what());
+    return -1;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFTextonAnalysis::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  auto* model = vtkBTFModel::SafeDownCast(input);
+  auto* sample = vtkImageData::SafeDownCast(input);
+  if (!model && !sample)
+  {
+    vtkErrorMacro(<< "the input must be a BTF model (vtkBTFModel) or a BTF sample (vtkImageData), "
+                  << "not " << (input ? input->GetClassName() : "nothing"));
+    return 0;
+  }
+  if (this->NumberOfTextons < 1)
+  {
+    vtkErrorMacro(<< "NumberOfTextons must be at least 1, not " << this->NumberOfTextons);
+    return 0;
+  }
+
+  // The image stack: its size and a way to read image s.
+  int width = 0, height = 0, images = 0;
+  double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { 1.0, 1.0, 1.0 };
+  std::vector<vtkIdType> selected;
+  const float* data = nullptr;
+  std::vector<const float*> maps;
+  int terms = 0, stride = 0;
+  if (model)
+  {
+    if (model->GetNumberOfChannels() < 1 || model->GetNumberOfTerms() < 1)
+    {
+      vtkErrorMacro(<< "the input model is empty");
+      return 0;
+    }
+    if (this->NumberOfTerms < 0 || this->NumberOfTerms > model->GetNumberOfTerms())
+    {
+      vtkErrorMacro(<< "NumberOfTerms is " << this->NumberOfTerms << " but the model has "
+                    << model->GetNumberOfTerms() << " terms per channel");
+      return 0;
+    }
+    width = model->GetWidth();
+    height = model->GetHeight();
+    terms = this->NumberOfTerms > 0 ? this->NumberOfTerms : model->GetNumberOfTerms();
+    stride = model->GetNumberOfTerms();
+    for (int c = 0; c < model->GetNumberOfChannels(); ++c)
+    {
+      maps.push_back(model->GetGeometryMaps(c)->GetPointer(0));
+    }
+    images = terms * model->GetNumberOfChannels();
+  }
+  else
+  {
+    const std::string problem = vtkBTFSample::Validate(sample);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< "invalid BTF sample: " << problem);
+      return 0;
+    }
+    const int* dims = sample->GetDimensions();
+    width = dims[0];
+    height = dims[1];
+    if (this->NumberOfSelectedImages < 1 || this->NumberOfSelectedImages > dims[2])
+    {
+      vtkErrorMacro(<< "NumberOfSelectedImages must be between 1 and the sample's " << dims[2]
+                    << " images, not " << this->NumberOfSelectedImages);
+      return 0;
+    }
+    vtkFieldData* fd = sample->GetFieldData();
+    selected = SelectImages(fd->GetArray(vtkBTFSample::VIEW_DIRECTIONS()),
+      fd->GetArray(vtkBTFSample::LIGHT_DIRECTIONS()), this->NumberOfSelectedImages);
+    data = vtkBTFSample::GetBTFArray(sample)->GetPointer(0);
+    images = 3 * this->NumberOfSelectedImages;
+    sample->GetOrigin(origin);
+    sample->GetSpacing(spacing);
+    origin[2] = 0.0;
+  }
+  const vtkIdType texels = static_cast<vtkIdType>(width) * height;
+  if (this->NumberOfTextons > texels)
+  {
+    vtkErrorMacro(<< "NumberOfTextons (" << this->NumberOfTextons
+                  << ") exceeds the number of texels (" << texels << ")");
+    return 0;
+  }
+  auto readImage = [&](int s, double* out)
+  {
+    if (model)
+    {
+      const float* g = maps[s / terms];
+      const int i = s % terms;
+      for (vtkIdType t = 0; t < texels; ++t)
+      {
+        out[t] = g[t * stride + i];
+      }
+    }
+    else
+    {
+      const float* image = data + 3 * texels * selected[s / 3];
+      const int c = s % 3;
+      for (vtkIdType t = 0; t < texels; ++t)
+      {
+        out[t] = image[3 * t + c];
+      }
+    }
+  };
+
+  // Appearance vectors: the stack through the filter bank.
+  const int filters = vtkBTFFilterBank::GetNumberOfFilters();
+  const vtkIdType dim = static_cast<vtkIdType>(filters) * images;
+  if (dim > VTK_INT_MAX || static_cast<double>(dim) * texels > static_cast<double>(VTK_ID_MAX))
+  {
+    vtkErrorMacro(<< "the appearance vectors (" << texels << " x " << dim
+                  << " values) are too large");
+    return 0;
+  }
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetNumberOfComponents(static_cast<int>(dim));
+  if (!vectors->Allocate(texels * dim))
+  {
+    vtkErrorMacro(<< "cannot allocate the appearance vectors (" << texels << " x " << dim
+                  << " floats)");
+    return 0;
+  }
+  vectors->SetNumberOfTuples(texels);
+  float* v = vectors->GetPointer(0);
+  const vtkBTFFilterBank::Plan plan(width, height);
+  const double filterShare = 0.25;
+  const int batch = 16;
+  for (int first = 0; first < images; first += batch)
+  {
+    vtkSMPTools::For(first, std::min(images, first + batch),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<double> image(texels);
+        for (vtkIdType s = begin; s < end; ++s)
+        {
+          readImage(static_cast<int>(s), image.data());
+          plan.Filter(image.data(), v + filters * s, dim);
+        }
+      });
+    this->UpdateProgress(filterShare * std::min(images, first + batch) / images);
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+  }
+
+  // Textons.
+  vtkNew<vtkIntArray> labels;
+  labels->SetName(TEXTON_LABELS());
+  auto centers = NamedArray<vtkDoubleArray>(TEXTON_CENTERS(), 1, 0);
+  bool aborted = false;
+  const int iterations = this->Cluster(vectors, labels, centers, filterShare, aborted);
+  if (aborted)
+  {
+    return 1;
+  }
+  if (iterations < 0)
+  {
+    return 0;
+  }
+  const int k = this->NumberOfTextons;
+  const double* t = centers->GetPointer(0);
+
+  // M, the counts and the quantization error.
+  auto dots = NamedArray<vtkDoubleArray>(TEXTON_DOT_PRODUCTS(), k, k);
+  for (int a = 0; a < k; ++a)
+  {
+    for (int b = a; b < k; ++b)
+    {
+      double sum = 0.0;
+      for (vtkIdType d = 0; d < dim; ++d)
+      {
+        sum += t[a * dim + d] * t[b * dim + d];
+      }
+      dots->SetComponent(a, b, sum);
+      dots->SetComponent(b, a, sum);
+    }
+  }
+  auto counts = NamedArray<vtkIdTypeArray>(TEXTON_COUNTS(), 1, k);
+  counts->FillValue(0);
+  const int* l = labels->GetPointer(0);
+  for (vtkIdType p = 0; p < texels; ++p)
+  {
+    counts->SetValue(l[p], counts->GetValue(l[p]) + 1);
+  }
+  std::vector<double> mean(dim, 0.0);
+  vtkSMPTools::For(0, dim,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = 0; p < texels; ++p)
+      {
+        for (vtkIdType d = begin; d < end; ++d)
+        {
+          mean[d] += v[p * dim + d];
+        }
+      }
+      for (vtkIdType d = begin; d < end; ++d)
+      {
+        mean[d] /= static_cast<double>(texels);
+      }
+    });
+  std::vector<double> error(texels), spread(texels);
+  vtkSMPTools::For(0, texels,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        const float* vp = v + p * dim;
+        error[p] = SquaredDistance(vp, t + l[p] * dim, static_cast<int>(dim));
+        spread[p] = SquaredDistance(vp, mean.data(), static_cast<int>(dim));
+      }
+    });
+  double errorSum = 0.0, spreadSum = 0.0;
+  for (vtkIdType p = 0; p < texels; ++p)
+  {
+    errorSum += error[p];
+    spreadSum += spread[p];
+  }
+  const double quantization = errorSum / texels;
+  const double relative = spreadSum > 0.0 ? errorSum / spreadSum : 0.0;
+
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetOrigin(origin);
+  output->SetSpacing(spacing);
+  output->GetPointData()->SetScalars(labels);
+  vtkFieldData* fd = output->GetFieldData();
+  fd->AddArray(centers);
+  fd->AddArray(dots);
+  fd->AddArray(counts);
+  auto scalar = [fd](auto array, const char* name, double value)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(1);
+    array->SetTuple1(0, value);
+    fd->AddArray(array);
+  };
+  scalar(vtkSmartPointer<vtkDoubleArray>::New(), QUANTIZATION_ERROR(), quantization);
+  scalar(vtkSmartPointer<vtkDoubleArray>::New(), RELATIVE_QUANTIZATION_ERROR(), relative);
+  scalar(vtkSmartPointer<vtkIntArray>::New(), KMEANS_ITERATIONS(), iterations);
+  scalar(vtkSmartPointer<vtkIntArray>::New(), KMEANS_CONVERGED(), this->Converged ? 1 : 0);
+  if (sample)
+  {
+    auto selection = NamedArray<vtkIdTypeArray>(SELECTED_IMAGES(), 1, 0);
+    for (vtkIdType s : selected)
+    {
+      selection->InsertNextValue(s);
+    }
+    fd->AddArray(selection);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFTextonAnalysis::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfTextons: " << this->NumberOfTextons << "\n";
+  os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
+  os << indent << "NumberOfSelectedImages: " << this->NumberOfSelectedImages << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "SearchMethod: "
+     << (this->SearchMethod == KMeansTree
+            ? "KMeansTree"
+            : (this->SearchMethod == KDTreeForest ? "KDTreeForest" : "Linear"))
+     << "\n";
+  os << indent << "Checks: " << this->Checks << "\n";
+  os << indent << "Trees: " << this->Trees << "\n";
+  os << indent << "Branching: " << this->Branching << "\n";
+  os << indent << "Converged: " << this->Converged << "\n";
+}
