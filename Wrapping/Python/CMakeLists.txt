@@ -1,5 +1,6 @@
 # The pure-Python part of the vtkbtf package: __init__.py imports every
-# wrapped module, the rest is the command line and its figures.
+# wrapped module, the rest is the command line, its figures and the numpy
+# helpers.
 set(vtkbtf_python_libraries)
 foreach (module IN LISTS vtkbtf_modules)
   _vtk_module_get_module_property("${module}"
@@ -9,6 +10,8 @@ foreach (module IN LISTS vtkbtf_modules)
 endforeach ()
 list(JOIN vtkbtf_python_libraries "\", \"" vtkbtf_python_libraries_string)
 
+# The VTK the compiled modules link to: __init__.py refuses another one.
+set(vtkbtf_vtkmodules_dir "${VTK_PREFIX_PATH}/${VTK_PYTHONPATH}/vtkmodules")
 configure_file(
   "${CMAKE_CURRENT_SOURCE_DIR}/vtkbtf/__init__.py.in"
   "${vtkbtf_python_build_dir}/vtkbtf/__init__.py"
@@ -16,6 +19,7 @@ configure_file(
 
 set(vtkbtf_python_files
   __main__.py
+  arrays.py
   evaluation.py
   plots.py
   rendering.py
@@ -34,5 +38,8 @@ install(
 
 if (BUILD_TESTING)
   set(_vtk_build_test "vtkbtf")
-  vtkbtf_add_python_tests(Testing/test_command_line.py)
+  vtkbtf_add_python_tests(
+    Testing/test_command_line.py
+    Testing/test_arrays.py
+    Testing/test_import_check.py)
 endif ()
