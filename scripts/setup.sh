@@ -9,7 +9,7 @@ BUILD="${VTKBTF_BUILD_DIR:-$ROOT/build}"
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libvtk9-dev python3-vtk9 python3-numpy python3-pytest
+  libvtk9-dev python3-vtk9 python3-numpy python3-pytest python3-tqdm
   libcgal-dev libcgal-demo libeigen3-dev libopenblas-dev
   libopenmesh-dev libflann-dev
   libopenexr-dev libopenimageio-dev openimageio-tools

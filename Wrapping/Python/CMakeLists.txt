@@ -1,6 +1,6 @@
 # The pure-Python part of the vtkbtf package: __init__.py imports every
 # wrapped module, the rest is the command line, its figures and the numpy
-# helpers.
+# helpers; bin/vtkbtf runs the command line.
 set(vtkbtf_python_libraries)
 foreach (module IN LISTS vtkbtf_modules)
   _vtk_module_get_module_property("${module}"
@@ -20,8 +20,13 @@ configure_file(
 set(vtkbtf_python_files
   __main__.py
   arrays.py
+  cli.py
+  commands.py
   evaluation.py
+  main_job.py
+  meshes.py
   plots.py
+  progress.py
   rendering.py
   sheets.py)
 foreach (file IN LISTS vtkbtf_python_files)
@@ -36,10 +41,29 @@ install(
   FILES "${vtkbtf_python_build_dir}/vtkbtf/__init__.py" ${vtkbtf_python_installed}
   DESTINATION "${vtkbtf_python_destination}/vtkbtf")
 
+# bin/vtkbtf: the package sits at the same place relative to bin/ in the
+# build tree and in an install prefix.
+file(RELATIVE_PATH vtkbtf_script_to_package
+  "/${CMAKE_INSTALL_BINDIR}" "/${vtkbtf_python_destination}")
+configure_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/vtkbtf.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/script/vtkbtf"
+  @ONLY)
+file(COPY "${CMAKE_CURRENT_BINARY_DIR}/script/vtkbtf"
+  DESTINATION "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                   WORLD_READ WORLD_EXECUTE)
+install(
+  PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/script/vtkbtf"
+  DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
 if (BUILD_TESTING)
   set(_vtk_build_test "vtkbtf")
   vtkbtf_add_python_tests(
     Testing/test_command_line.py
+    Testing/test_cli.py
     Testing/test_arrays.py
     Testing/test_import_check.py)
+  set_property(TEST vtkbtfPython-test_cli vtkbtfPython-test_import_check APPEND PROPERTY
+    ENVIRONMENT "VTKBTF_SCRIPT=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkbtf")
 endif ()

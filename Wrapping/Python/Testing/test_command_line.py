@@ -1,5 +1,5 @@
-"""The main job's command line on a tiny sample: the files it writes and
-what its report says."""
+"""The main job's command line on a tiny sample: the files it writes (named
+after the arguments) and what its report says."""
 
 import json
 import os
@@ -19,7 +19,7 @@ def png_size(path):
 def test_main_job_on_a_tiny_sample(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "vtkbtf", "main", "--output", str(tmp_path), "--size", "16",
-         "--grid", "4", "--rays", "1", "--patterns", "hole", "tube"],
+         "--grid", "4", "--rays", "1", "--patterns", "hole", "tube", "--factorize", "tube"],
         capture_output=True, text=True, env=os.environ, timeout=300)
     assert result.returncode == 0, result.stderr
     assert "Table 1 (R channel)" in result.stdout
@@ -32,7 +32,9 @@ def test_main_job_on_a_tiny_sample(tmp_path):
         width, height = png_size(tmp_path / entry["sheet"])
         assert (width, height) == (views * 16 + (views + 1) * 2, lights * 16 + (lights + 1) * 2)
         assert entry["max"] > entry["mean"] > 0.0
-    table = report["factorization"]["table1"]["G"]
+    factorization = report["factorization"]
+    assert factorization["sample"] == "tube" and factorization["terms"] == 40
+    table = factorization["table1"]["G"]
     e = [row["e_percent"] for row in table]
     assert all(a >= b for a, b in zip(e, e[1:])) and 0.0 <= e[-1] < e[0] < 100.0
     lambdas = [row["lambda"] for row in table]
@@ -40,11 +42,13 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     psnr = report["factorization"]["renderings_psnr"]
     # More terms, closer to the full sample.
     assert psnr["overhead_N40_psnr_db"] > psnr["overhead_N5_psnr_db"] > psnr["overhead_N1_psnr_db"]
-    for name in ("hole_factors.png", "hole_renderings.png"):
+    for name in ("tube_factors.png", "tube_renderings.png"):
         assert (tmp_path / name).stat().st_size > 1000
+    assert not (tmp_path / "hole_factors.png").exists()
     # The GPU renderings: hole (the only default --render sample generated
     # here) on the patch and the torus, three lights; and the N strip.
     real_time = report["real_time"]
+    assert real_time["terms"] == 12
     width, height = png_size(tmp_path / real_time["lights_sheet"])
     assert (width, height) == (3 * 300 + 4 * 4, 2 * (300 + 8) + 4)
     width, height = png_size(tmp_path / real_time["progressive_strip"])

@@ -13,6 +13,9 @@ from vtkmodules.vtkCommonCore import vtkVersion
 import vtkbtf
 
 PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(vtkbtf.__file__)))
+# bin/vtkbtf of the build tree (ctest says where; lib/python3/dist-packages
+# is three levels below the build tree otherwise).
+SCRIPT = os.environ.get("VTKBTF_SCRIPT") or os.path.join(PACKAGE_DIR, "..", "..", "..", "bin", "vtkbtf")
 
 
 def fake_vtk(folder, version):
@@ -64,3 +67,13 @@ def test_the_check_runs_before_the_compiled_modules(tmp_path):
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "['vtkmodules.vtkCommonCore']"
 
+
+def test_the_command_says_it_in_one_line(tmp_path):
+    fake_vtk(tmp_path, "9.3.1")
+    env = dict(os.environ, PYTHONPATH=str(tmp_path))
+    result = subprocess.run([SCRIPT, "--version"], capture_output=True, text=True, env=env,
+                            timeout=60)
+    assert result.returncode == 1
+    assert result.stderr.startswith("vtkbtf: error: vtkbtf was built against VTK")
+    assert "VTK 9.3.1" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1

@@ -2,11 +2,9 @@
 models on the tiled quadric patch and on a torus under several lights, and
 a progressive strip (paper Figs. 13-17)."""
 
-import math
-
 import numpy as np
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricEllipsoid, vtkParametricTorus
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderer
@@ -23,16 +21,13 @@ LIGHTS = ((-0.6, 0.5, 1.0), (0.7, -0.6, 0.8), (1.0, 0.15, 0.3))
 PROGRESSIVE_TERMS = (1, 2, 5, 10)
 
 
-def torus(tiling=(8.0, 4.0), resolution=96):
-    """A torus with BTF frames; the BTF repeats tiling[0] times around the
-    ring and tiling[1] times around the tube."""
-    function = vtkParametricTorus()
-    function.SetRingRadius(1.0)
-    function.SetCrossSectionRadius(0.4)
+def parametric_surface(function, tiling, resolution=(96, 48)):
+    """A vtkParametricFunction's surface with BTF frames; the BTF repeats
+    tiling[0] times along u and tiling[1] times along v."""
     source = vtkParametricFunctionSource()
     source.SetParametricFunction(function)
-    source.SetUResolution(resolution)
-    source.SetVResolution(resolution // 2)
+    source.SetUResolution(resolution[0])
+    source.SetVResolution(resolution[1])
     source.GenerateTextureCoordinatesOn()
     frames = vtkbtf.vtkBTFSurfaceFrames()
     frames.SetInputConnection(source.GetOutputPort())
@@ -46,47 +41,105 @@ def torus(tiling=(8.0, 4.0), resolution=96):
     return surface
 
 
+def torus(tiling=(8.0, 4.0), resolution=96):
+    """A torus with BTF frames; the BTF repeats tiling[0] times around the
+    ring and tiling[1] times around the tube."""
+    function = vtkParametricTorus()
+    function.SetRingRadius(1.0)
+    function.SetCrossSectionRadius(0.4)
+    return parametric_surface(function, tiling, (resolution, resolution // 2))
+
+
+def sphere(tiling=(8.0, 4.0), resolution=96):
+    """A unit sphere with BTF frames; the BTF repeats tiling[0] times around
+    the equator and tiling[1] times from pole to pole."""
+    function = vtkParametricEllipsoid()
+    function.SetXRadius(1.0)
+    function.SetYRadius(1.0)
+    function.SetZRadius(1.0)
+    return parametric_surface(function, tiling, (resolution, resolution // 2))
+
+
 SURFACES = {
     # name: (surface factory, camera position, focal point)
     "patch": (lambda: evaluation.quadric_patch(tiling=2.0), (0.9, -3.6, 4.2), (0.0, 0.0, 0.25)),
     "torus": (torus, (0.0, -3.4, 2.6), (0.0, 0.0, 0.0)),
+    "sphere": (sphere, (0.0, -3.8, 2.2), (0.0, 0.0, 0.0)),
 }
 
+# The surfaces of the main job's light sheet.
+SHEET_SURFACES = ("patch", "torus")
 
-def render(model, surface, eye, focal, light_direction, terms, size=300, exposure=3.0):
-    """One frame: (size, size, 3) uint8 sRGB, row 0 at the bottom."""
+
+def render_frame(model, surface, eye, focal, lights, terms, size=(300, 300), exposure=3.0,
+                 view_up=(0.0, 0.0, 1.0), view_angle=30.0, background=(0.12, 0.12, 0.15),
+                 tiling=(1.0, 1.0), light_intensity=1.0):
+    """One frame of the model on the surface through vtkBTFPolyDataMapper:
+    directional scene lights toward each of `lights` (world directions),
+    the camera at eye looking at focal (eye None: from the front and above,
+    fitted to the surface's bounds). Returns ((H, W, 3) uint8
+    sRGB with row 0 at the bottom, the terms rendered); raises RuntimeError
+    with the mapper's message when it drew nothing."""
     mapper = vtkbtf.vtkBTFPolyDataMapper()
     mapper.SetInputData(surface)
     mapper.SetModelData(model)
     mapper.SetNumberOfTerms(terms)
     mapper.SetExposure(exposure)
     mapper.SetEncodeSRGB(True)
+    mapper.SetTilingFactor(*tiling)
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
     renderer.AutomaticLightCreationOff()
-    light = vtkLight()
-    light.SetLightTypeToSceneLight()
-    light.SetPosition(*light_direction)
-    light.SetFocalPoint(0.0, 0.0, 0.0)
-    renderer.AddLight(light)
+    for direction in lights:
+        light = vtkLight()
+        light.SetLightTypeToSceneLight()
+        light.SetPosition(*direction)
+        light.SetFocalPoint(0.0, 0.0, 0.0)
+        light.SetIntensity(light_intensity)
+        renderer.AddLight(light)
     renderer.AddActor(actor)
-    renderer.SetBackground(0.12, 0.12, 0.15)
+    renderer.SetBackground(*background)
     camera = renderer.GetActiveCamera()
-    camera.SetPosition(*eye)
-    camera.SetFocalPoint(*focal)
-    camera.SetViewUp(0.0, 0.0, 1.0)
-    camera.SetViewAngle(30.0)
+    camera.SetViewUp(*view_up)
+    camera.SetViewAngle(view_angle)
+    if eye is None:
+        # From the front and above: for view up +z, from -y (the built-in
+        # surfaces' views); for +y, from +z.
+        up = np.asarray(view_up, dtype=float) / np.linalg.norm(view_up)
+        front = np.cross((1.0, 0.0, 0.0), up)
+        if np.linalg.norm(front) < 1e-6:
+            front = np.cross(up, (0.0, 1.0, 0.0))
+        centre = np.asarray(surface.GetCenter() if focal is None else focal, dtype=float)
+        camera.SetFocalPoint(*centre)
+        camera.SetPosition(*(centre + front / np.linalg.norm(front) + 0.8 * up))
+        renderer.ResetCamera(surface.GetBounds())
+    else:
+        camera.SetPosition(*eye)
+        camera.SetFocalPoint(*(surface.GetCenter() if focal is None else focal))
     renderer.ResetCameraClippingRange()
+    width, height = size
     window = evaluation.new_window()
-    window.SetSize(size, size)
+    window.SetSize(width, height)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
     window.Render()
+    problem = mapper.GetLastError()
+    rendered = min(terms, mapper.GetNumberOfUploadedTerms())
     pixels = vtkUnsignedCharArray()
-    window.GetPixelData(0, 0, size - 1, size - 1, 0, pixels, 0)
-    image = numpy_support.vtk_to_numpy(pixels).reshape(size, size, 3).copy()
+    window.GetPixelData(0, 0, width - 1, height - 1, 0, pixels, 0)
+    image = numpy_support.vtk_to_numpy(pixels).reshape(height, width, 3).copy()
     window.Finalize()
+    if problem:
+        raise RuntimeError(problem)
+    return image, rendered
+
+
+def render(model, surface, eye, focal, light_direction, terms, size=300, exposure=3.0):
+    """One square frame under one light: (size, size, 3) uint8 sRGB, row 0
+    at the bottom."""
+    image, _ = render_frame(model, surface, eye, focal, [light_direction], terms, (size, size),
+                            exposure)
     return image
 
 
@@ -94,7 +147,8 @@ def light_sheet(models, terms=12, size=300):
     """Rows: (pattern, surface); columns: the three lights."""
     rows = []
     for pattern, model in models.items():
-        for name, (make, eye, focal) in SURFACES.items():
+        for name in SHEET_SURFACES:
+            make, eye, focal = SURFACES[name]
             surface = make()
             rows.append([render(model, surface, eye, focal, light, terms, size) for light in LIGHTS])
     return rows

@@ -12,12 +12,7 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGWriter
 
-
-def sample_images(sample):
-    """The sample's BTF as a numpy array of shape (M, Y, X, 3), no copy."""
-    x, y, m = sample.GetDimensions()
-    btf = numpy_support.vtk_to_numpy(sample.GetPointData().GetArray("BTF"))
-    return btf.reshape(m, y, x, 3)
+from vtkbtf.arrays import geometry_maps, grid_resolution, pafs as pafs_of, sample_array
 
 
 def direction_angles(direction):
@@ -105,7 +100,7 @@ def figure1_sheet(sample, grid):
     n_sv, n_tv, n_sl, n_tl = grid.GetResolution()
     views, lights = figure1_cells(min(n_sv, n_tv, n_sl, n_tl))
     rows = [[grid.GetImageIndex(v[0], v[1], l[0], l[1]) for v in views] for l in lights]
-    images = sample_images(sample)
+    images = sample_array(sample)
     rgb, scale = assemble_sheet(images, rows, views)
     view_dirs = sample.GetFieldData().GetArray("ViewDirections")
     light_dirs = sample.GetFieldData().GetArray("LightDirections")
@@ -143,10 +138,10 @@ def grey_to_rgb(grey, scale):
 def factors_sheet(model, channel, count=5, gap=4):
     """Fig. 1 of the paper: the `count` most significant PAFs (top row) and
     geometry maps (bottom row) of one channel, each scaled to its range."""
-    grid = [int(v) for v in numpy_support.vtk_to_numpy(model.GetFieldData().GetArray("AngularGrid"))]
-    width, height, n = model.GetWidth(), model.GetHeight(), model.GetNumberOfTerms()
-    maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(channel)).reshape(height, width, n)
-    pafs = numpy_support.vtk_to_numpy(model.GetPAFs(channel)).reshape(-1, n)
+    grid = grid_resolution(model)
+    width, n = model.GetWidth(), model.GetNumberOfTerms()
+    maps = geometry_maps(model)[channel]
+    pafs = pafs_of(model, flat=True)[channel]
     count = min(count, n)
     map_tiles = [grey_to_rgb(signed_to_grey(maps[:, :, i]), 1) for i in range(count)]
     mosaic_side = paf_mosaic(pafs[:, 0], grid).shape

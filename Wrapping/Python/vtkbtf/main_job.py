@@ -1,0 +1,181 @@
+"""The main job (`vtkbtf main`): generate the built-in samples, their Fig.
+1-style sheets, Table 1 and the factorization figures of one sample, the
+real-time renderings of some, and report.json."""
+
+import json
+import os
+import time
+
+import vtkbtf
+from vtkbtf import commands, evaluation, sheets
+from vtkbtf.progress import StageError
+
+# Terms of the factorization figures: Table 1 and the software renderings
+# of Fig. 9 (clamped to the terms the sample's rank allows).
+FIGURE_TERMS = 40
+RENDERING_TERMS = (1, 5, 12, 40)
+
+
+def say(text):
+    print(text, flush=True)
+
+
+def print_table1(model, channel_names):
+    """The paper's Table 1 for each channel: lambda_i, lambda_i^2 and the
+    relative residual e_i = sum_{j>i} lambda_j^2 / sum lambda^2 in percent."""
+    energy = model.GetFieldData().GetArray("TotalEnergy")
+    tables = {}
+    for c, name in enumerate(channel_names):
+        sigma = [model.GetSpectrum(c).GetValue(i) for i in range(model.GetSpectrum(c).GetNumberOfTuples())]
+        total = energy.GetValue(c)
+        rows = []
+        kept = 0.0
+        for i, s in enumerate(sigma[:10]):
+            kept += s * s
+            rows.append({"i": i + 1, "lambda": s, "lambda2": s * s,
+                         "e_percent": 100.0 * max(0.0, total - kept) / total})
+        tables[name] = rows
+        say(f"Table 1 ({name} channel): i, lambda_i, lambda_i^2, e_i (%)")
+        for row in rows:
+            say(f"  {row['i']:2d}  {row['lambda']:12.4f}  {row['lambda2']:14.4f}  {row['e_percent']:8.3f}")
+    return tables
+
+
+def factorization_figures(pattern, sample, output, monitor):
+    """Factorize the sample (randomized SVD, 40 terms), print Table 1, and
+    write the Fig. 1 sheet of factors and the Fig. 9-style renderings."""
+    report = {"sample": pattern}
+    per_channel = vtkbtf.vtkBTFFactorize()
+    per_channel.SetInputData(sample)
+    per_channel.SetNumberOfTerms(FIGURE_TERMS)
+    start = time.perf_counter()
+    model = monitor.update(per_channel, f"factorizing {pattern}", f"{pattern}: factorizing")
+    report["seconds_randomized"] = round(time.perf_counter() - start, 3)
+    terms = model.GetNumberOfTerms()
+    report["terms"] = terms
+    report["table1"] = print_table1(model, ("R", "G", "B"))
+    # Fig. 1: the luminance-like first channel of the decorrelated model.
+    decorrelated = vtkbtf.vtkBTFFactorize()
+    decorrelated.SetInputData(sample)
+    decorrelated.SetColorModeToDecorrelated()
+    decorrelated.SetNumberOfTerms(5)
+    factors = sheets.factors_sheet(
+        monitor.update(decorrelated, f"factorizing {pattern} (decorrelated)",
+                       f"{pattern}: factorizing (decorrelated)"), 0, 5)
+    path = os.path.join(output, f"{pattern}_factors.png")
+    sheets.write_png(factors, path)
+    report["factors_sheet"] = os.path.basename(path)
+    # Fig. 9: the full sample beside N = 1, 5, 12, 40 on the tiled patch.
+    counts = sorted({min(n, terms) for n in RENDERING_TERMS})
+    surface = evaluation.quadric_patch(tiling=2.0)
+    rows = []
+    errors = {}
+    for setting in evaluation.SETTINGS[:2]:
+        panels = [evaluation.show_textured(surface, sample, setting, size=(300, 300))]
+        reference, mask = evaluation.software_render(sample, surface, setting)
+        for n in counts:
+            panels.append(evaluation.show_textured(surface, model, setting, n, size=(300, 300)))
+            image, _ = evaluation.software_render(model, surface, setting, n)
+            errors[f"{setting[0]}_N{n}_psnr_db"] = round(evaluation.psnr(reference, image, mask), 2)
+        rows.append(sheets.strip(panels))
+    path = os.path.join(output, f"{pattern}_renderings.png")
+    sheets.write_png(sheets.stack(rows), path)
+    report["renderings"] = os.path.basename(path)
+    report["renderings_terms"] = counts
+    report["renderings_layout"] = "columns: full sample, " + ", ".join(
+        f"N = {n}" for n in counts) + "; rows: " + ", ".join(s[0] for s in evaluation.SETTINGS[:2])
+    report["renderings_psnr"] = errors
+    say(f"{pattern}: factorized with {terms} terms; software renderings of the patch, PSNR against "
+        "the full sample: " + ", ".join(f"{k} {v}" for k, v in errors.items()))
+    return report
+
+
+def real_time_model(pattern, sample, terms, monitor):
+    """The model the GPU renderings use (randomized SVD, per channel), with
+    the terms of the renderings and of the progressive strip."""
+    from vtkbtf.rendering import PROGRESSIVE_TERMS
+
+    factorize = vtkbtf.vtkBTFFactorize()
+    factorize.SetInputData(sample)
+    factorize.SetNumberOfTerms(max(terms, *PROGRESSIVE_TERMS))
+    model = vtkbtf.vtkBTFModel()
+    model.DeepCopy(monitor.update(factorize, f"factorizing {pattern}",
+                                  f"{pattern}: factorizing for the GPU"))
+    return model
+
+
+def real_time_figures(models, output, terms):
+    """vtkBTFPolyDataMapper renderings: each model on the patch and the torus
+    under three lights, and a progressive N = 1, 2, 5, 10 strip."""
+    from vtkbtf import rendering
+
+    # The mapper sums at most the terms a model holds.
+    used = min([terms] + [model.GetNumberOfTerms() for model in models.values()])
+    start = time.perf_counter()
+    rows = rendering.light_sheet(models, used)
+    path = os.path.join(output, "real_time_lights.png")
+    sheets.write_png(sheets.stack([sheets.strip(row) for row in rows]), path)
+    last = list(models)[-1]
+    strip = rendering.progressive_strip(models[last])
+    strip_path = os.path.join(output, f"real_time_progressive_{last}.png")
+    sheets.write_png(sheets.strip(strip), strip_path)
+    seconds = time.perf_counter() - start
+    say(f"real-time renderings ({used} terms): {path}, {strip_path} in {seconds:.1f} s")
+    return {
+        "lights_sheet": os.path.basename(path),
+        "lights_layout": "rows: " + ", ".join(f"{p} on {s}" for p in models
+                                              for s in rendering.SHEET_SURFACES)
+        + "; columns: light directions " + ", ".join(str(l) for l in rendering.LIGHTS),
+        "progressive_strip": os.path.basename(strip_path),
+        "progressive_terms": list(rendering.PROGRESSIVE_TERMS),
+        "terms": used,
+        "seconds": round(seconds, 2),
+    }
+
+
+def run(args, monitor):
+    os.makedirs(args.output, exist_ok=True)
+    report = {"samples": []}
+    models = {}
+    for pattern in args.patterns:
+        source = commands.height_field_source(pattern, args.size, args.grid, args.rays, args.seed)
+        start = time.perf_counter()
+        sample = monitor.update(source, f"generating {pattern}", f"{pattern}: ray tracing")
+        seconds = time.perf_counter() - start
+        problem = vtkbtf.vtkBTFSample.Validate(sample)
+        if problem:
+            raise StageError(f"{pattern}: invalid sample: {problem}")
+        grid = vtkbtf.vtkBTFAngularGrid()
+        grid.ReadFrom(sample)
+        rgb, description = sheets.figure1_sheet(sample, grid)
+        path = os.path.join(args.output, f"{pattern}_sheet.png")
+        sheets.write_png(rgb, path)
+        values = vtkbtf.sample_array(sample)
+        entry = {
+            "pattern": pattern,
+            "texels": [args.size, args.size],
+            "angular_grid": list(grid.GetResolution()),
+            "images": int(sample.GetDimensions()[2]),
+            "rays_per_texel": args.rays,
+            "seed": args.seed,
+            "seconds": round(seconds, 3),
+            "min": float(values.min()),
+            "max": float(values.max()),
+            "mean": float(values.mean()),
+            "sheet": os.path.basename(path),
+        }
+        entry.update(description)
+        report["samples"].append(entry)
+        say(f"{pattern}: {entry['images']} images of {args.size}x{args.size} in "
+            f"{seconds:.1f} s, mean {entry['mean']:.4f}, max {entry['max']:.4f} -> {path}")
+        if pattern == args.factorize:
+            report["factorization"] = factorization_figures(pattern, sample, args.output, monitor)
+        if pattern in args.render:
+            models[pattern] = real_time_model(pattern, sample, args.terms, monitor)
+        del sample, values, source
+    if models:
+        report["real_time"] = real_time_figures(models, args.output, args.terms)
+    path = os.path.join(args.output, "report.json")
+    with open(path, "w") as stream:
+        json.dump(report, stream, indent=2)
+    say(f"report: {path}")
