@@ -27,6 +27,7 @@ set(vtkbtf_python_files
   meshes.py
   plots.py
   progress.py
+  pyvista.py
   rendering.py
   sheets.py)
 foreach (file IN LISTS vtkbtf_python_files)
@@ -63,7 +64,11 @@ if (BUILD_TESTING)
     Testing/test_command_line.py
     Testing/test_cli.py
     Testing/test_arrays.py
-    Testing/test_import_check.py)
+    Testing/test_import_check.py
+    Testing/test_pyvista.py)
   set_property(TEST vtkbtfPython-test_cli vtkbtfPython-test_import_check APPEND PROPERTY
     ENVIRONMENT "VTKBTF_SCRIPT=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkbtf")
+  # Without pyvista (never a dependency) pytest skips the whole file and
+  # exits with 5: ctest reports the test as skipped.
+  set_property(TEST vtkbtfPython-test_pyvista PROPERTY SKIP_RETURN_CODE 5)
 endif ()
