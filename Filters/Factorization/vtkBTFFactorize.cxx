@@ -10,7 +10,6 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
-#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
@@ -415,6 +414,13 @@ int vtkBTFFactorize::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFFactorize::TermsForRequest(int requested)
+{
+  return std::min(
+    requested, this->ResidualBudget > 0.0 ? this->MaximumNumberOfTerms : this->NumberOfTerms);
 }
 
 //------------------------------------------------------------------------------

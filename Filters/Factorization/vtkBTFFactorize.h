@@ -29,7 +29,8 @@
  * sum lambda_i^2 (paper Table 1) is at most the budget in every channel. A
  * downstream consumer may ask for fewer terms through
  * vtkBTFModelAlgorithm::REQUESTED_TERMS() in its update request; then only
- * those are computed. N above the rank
+ * those are computed, and changing the request re-executes the
+ * factorization but nothing upstream of it. N above the rank
  * min(texels, images) is clamped with a warning; terms whose singular value
  * is numerically zero (below 1e-13 lambda_1, or for Gram below
  * sqrt(M * 1e-16) lambda_1) are stored as exact zeros.
@@ -135,6 +136,12 @@ public:
    */
   vtkGetMacro(ComputedTerms, int);
   vtkGetMacro(RelativeResidual, double);
+
+  /**
+   * The terms computed for a request: the smaller of `requested` and
+   * NumberOfTerms (MaximumNumberOfTerms with a ResidualBudget).
+   */
+  int TermsForRequest(int requested) override;
 
 protected:
   vtkBTFFactorize();

@@ -10,7 +10,6 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
-#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -311,20 +310,6 @@ int vtkBTFModelWriter::Write()
   this->Modified();
   this->Update();
   return this->Succeeded ? 1 : 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkBTFModelWriter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  // The file holds every term, whatever another consumer of the same
-  // producer asked for. Removing the key would not do: a model produced for
-  // a smaller request would then count as up to date.
-  if (vtkInformation* inInfo = inputVector[0]->GetInformationObject(0))
-  {
-    inInfo->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), VTK_INT_MAX);
-  }
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -28,8 +28,8 @@
  * FileName only when complete, so a failed write leaves no file (and an
  * older file of that name untouched). Other field data arrays of the model
  * are not stored. The bytes written depend only on the model. The writer
- * asks its input for every term (REQUESTED_TERMS set to VTK_INT_MAX, see
- * vtkBTFModelAlgorithm), whatever another consumer asked for.
+ * makes no terms request (vtkBTFModelAlgorithm::REQUESTED_TERMS), so its
+ * input gives every term, whatever another consumer asked for before.
  *
  * @sa vtkBTFModelReader vtkBTFModel
  */
@@ -77,8 +77,6 @@ protected:
   vtkBTFModelWriter();
   ~vtkBTFModelWriter() override;
 
-  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

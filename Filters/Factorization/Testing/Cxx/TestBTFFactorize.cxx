@@ -10,7 +10,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationIntegerRequestKey.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -446,7 +446,9 @@ int TestBTFFactorize(int, char*[])
   }
 
   // 9. Demand-driven: a consumer asking for 2 terms gets 2 computed; asking
-  //    again re-executes only when the request changes.
+  //    again re-executes only when the request changes; the request stays
+  //    out of the sample's information and ends with the consumer's update,
+  //    so that a plain Update() computes NumberOfTerms.
   {
     vtkNew<vtkBTFFactorize> factorize;
     factorize->SetInputData(known);
@@ -458,10 +460,18 @@ int TestBTFFactorize(int, char*[])
     consumer->Terms = 4;
     consumer->Modified();
     consumer->Update();
-    if (first != 2 || factorize->GetComputedTerms() != 4 || consumer->Received != 4)
+    if (first != 2 || factorize->GetComputedTerms() != 4 || consumer->Received != 4 ||
+      factorize->GetInputInformation(0, 0)->Has(vtkBTFModelAlgorithm::REQUESTED_TERMS()))
     {
       std::cerr << "a consumer asking for 2 then 4 terms got " << first << " then "
                 << factorize->GetComputedTerms() << "\n";
+      ok = false;
+    }
+    factorize->Update();
+    if (factorize->GetOutput()->GetNumberOfTerms() != 20)
+    {
+      std::cerr << "a plain Update() after a request for 4 terms gave "
+                << factorize->GetOutput()->GetNumberOfTerms() << ", not 20\n";
       ok = false;
     }
   }

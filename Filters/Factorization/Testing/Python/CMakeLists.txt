@@ -1,3 +1,4 @@
 vtkbtf_add_python_tests(
   test_factorize.py
-  test_reparameterize.py)
+  test_reparameterize.py
+  test_requested_terms.py)

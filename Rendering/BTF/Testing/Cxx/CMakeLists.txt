@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBTFPolyDataMapperColorModels.cxx
+  TestBTFPolyDataMapperRequestedTerms.cxx
   TestBTFSoftwareRenderer.cxx)
 # The GPU mapper: image tests against Testing/Data/Baseline (the display
 # comes from the test command, see scripts/test.sh).
