@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -43,6 +44,13 @@ namespace
 {
 using Matrix = Eigen::MatrixXd;
 using Vector = Eigen::VectorXd;
+
+// Reports the fraction of a computation done, in [0, 1]; throws Aborted
+// when an observer aborted the execution.
+using Progress = std::function<void(double)>;
+struct Aborted
+{
+};
 
 // The channels of the sample as texels x images matrices A_c: entry (x, k)
 // of A_c is sum_j Weight[c][j] * BTF[k][x][j]. Blocks of images are read for
@@ -128,13 +136,16 @@ int ToInt(vtkIdType value, const char* what)
   return static_cast<int>(value);
 }
 
-Factors ExactSVD(const SampleMatrices& a, int c, int terms)
+Factors ExactSVD(const SampleMatrices& a, int c, int terms, const Progress& progress)
 {
   Matrix dense = a.Dense(c);
   const double energy = dense.squaredNorm();
   const int m = ToInt(a.Texels, "the number of texels");
   const int n = ToInt(a.Images, "the number of images");
   const int k = std::min(m, n);
+  // Operation counts: the copy m n, dgesdd about 4 m n k + 8 k^3.
+  const double copy = static_cast<double>(m) * n;
+  progress(copy / (copy + 4.0 * copy * k + 8.0 * std::pow(static_cast<double>(k), 3)));
   Vector sigma(k);
   Matrix u(m, k), vt(k, n);
   std::vector<int> iwork(8 * static_cast<size_t>(k));
@@ -155,16 +166,31 @@ Factors ExactSVD(const SampleMatrices& a, int c, int terms)
   f.U = u.leftCols(terms);
   f.V = vt.topRows(terms).transpose();
   f.Energy = energy;
+  progress(1.0);
   return f;
 }
 
-Factors GramSVD(const SampleMatrices& a, int c, int terms)
+Factors GramSVD(const SampleMatrices& a, int c, int terms, const Progress& progress)
 {
   Matrix dense = a.Dense(c);
   const double energy = dense.squaredNorm();
   const int n = ToInt(a.Images, "the number of images");
+  // Operation counts: the copy T n, the Gram matrix T n^2 (in blocks of
+  // texels, reported each), dsyevd about 9 n^3, G = A V 2 T n N.
+  const double texels = static_cast<double>(a.Texels), images = n;
+  const double total = texels * images + texels * images * images + 9.0 * images * images * images +
+    2.0 * texels * images * terms;
+  double done = texels * images;
+  progress(done / total);
   Matrix gram = Matrix::Zero(n, n);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(dense.transpose());
+  const vtkIdType rows = std::max<vtkIdType>(1, (a.Texels + 7) / 8);
+  for (vtkIdType x0 = 0; x0 < a.Texels; x0 += rows)
+  {
+    const vtkIdType count = std::min(rows, a.Texels - x0);
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(dense.middleRows(x0, count).transpose());
+    done += static_cast<double>(count) * images * images;
+    progress(done / total);
+  }
   Vector eigenvalues(n);
   int info = 0, lwork = -1, liwork = -1, iquery = 0;
   double query = 0.0;
@@ -180,6 +206,7 @@ Factors GramSVD(const SampleMatrices& a, int c, int terms)
   {
     throw std::runtime_error("LAPACK dsyevd failed (info " + std::to_string(info) + ")");
   }
+  progress((done + 9.0 * images * images * images) / total);
   // dsyevd sorts ascending; the spectrum is the square root, descending.
   const int k = std::min<int>(n, ToInt(a.Texels, "the number of texels"));
   Factors f;
@@ -201,6 +228,7 @@ Factors GramSVD(const SampleMatrices& a, int c, int terms)
       f.U.col(i) = av.col(i) / f.Sigma[i];
     }
   }
+  progress(1.0);
   return f;
 }
 
@@ -240,7 +268,7 @@ Matrix Orthonormalize(Matrix y)
 // Each basis is orthonormalized in double, and B = Q^T A, whose SVD gives the
 // factors, and the energies are accumulated in double.
 std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int oversampling,
-  int iterations, vtkIdType blockSize, unsigned int seed)
+  int iterations, vtkIdType blockSize, unsigned int seed, const Progress& progress)
 {
   using MatrixF = Eigen::MatrixXf;
   const vtkIdType k =
@@ -259,6 +287,15 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
     }
   }
   std::vector<MatrixF> blocks(3);
+  // Each pass over A (the range finder's, two per power iteration, and the
+  // final one) reads every image once: progress is the images read.
+  const double total = (2.0 + 2.0 * iterations) * a.Images;
+  double done = 0.0;
+  auto read = [&](vtkIdType count)
+  {
+    done += count;
+    progress(done / total);
+  };
   // Y_c = A_c Z_c and Z_c = A_c^T Q_c, each block of A read once.
   auto multiply = [&](const std::vector<MatrixF>& z)
   {
@@ -271,6 +308,7 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
       {
         y[c].noalias() += blocks[c] * z[c].middleRows(k0, count);
       }
+      read(count);
     }
     return y;
   };
@@ -285,6 +323,7 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
       {
         z[c].middleRows(k0, count).noalias() = blocks[c].transpose() * q[c];
       }
+      read(count);
     }
     return z;
   };
@@ -318,6 +357,7 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
       bt[c].middleRows(k0, count).noalias() = exact[c].transpose() * basis[c];
       factors[c].Energy += exact[c].squaredNorm();
     }
+    read(count);
   }
   for (int c = 0; c < 3; ++c)
   {
@@ -493,6 +533,16 @@ int vtkBTFFactorize::RequestData(
     DecorrelatingTransform(data, texels * images, transform);
   }
 
+  // Progress: the passes over the sample (randomized) or each channel's
+  // steps (exact, Gram); an abort leaves an empty model.
+  auto progress = [this](double done)
+  {
+    this->UpdateProgress(done);
+    if (this->GetAbortExecute())
+    {
+      throw Aborted();
+    }
+  };
   std::vector<Factors> factors(3);
   try
   {
@@ -506,22 +556,23 @@ int vtkBTFFactorize::RequestData(
     }
     if (this->Method == Randomized)
     {
-      factors = RandomizedSVD(
-        a, wanted, this->Oversampling, this->PowerIterations, this->BlockSize, this->Seed);
+      factors = RandomizedSVD(a, wanted, this->Oversampling, this->PowerIterations, this->BlockSize,
+        this->Seed, progress);
     }
     for (int c = 0; c < 3 && this->Method != Randomized; ++c)
     {
-      factors[c] = this->Method == Exact ? ExactSVD(a, c, wanted) : GramSVD(a, c, wanted);
-      this->UpdateProgress((c + 1) / 3.0);
-      if (this->AbortExecute)
-      {
-        return 0;
-      }
+      auto channel = [&](double done) { progress((c + done) / 3.0); };
+      factors[c] =
+        this->Method == Exact ? ExactSVD(a, c, wanted, channel) : GramSVD(a, c, wanted, channel);
     }
     for (Factors& f : factors)
     {
       FixSigns(f);
     }
+  }
+  catch (const Aborted&)
+  {
+    return 1;
   }
   catch (const std::exception& e)
   {

@@ -42,6 +42,13 @@
  *
  * Values are accumulated in double precision. NaN or Inf in the sample is
  * rejected with the texel, image and channel named.
+ *
+ * Progress (ProgressEvent) is reported after each block of images of every
+ * pass over the sample (randomized: the range finder, two per power
+ * iteration, the final one), or per channel after the copy, the Gram matrix
+ * (in eighths of the texels) and the decomposition (exact, Gram), weighted by
+ * operation counts. AbortExecute, set by a progress observer, stops the
+ * execution at the next report with an empty model.
  */
 
 #ifndef vtkBTFFactorize_h

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 vtkStandardNewMacro(vtkBTFQuantize);
 
@@ -23,27 +25,59 @@ FloatMap Terms(vtkFloatArray* array)
   return FloatMap(array->GetPointer(0), array->GetNumberOfTuples(), array->GetNumberOfComponents());
 }
 
-// ||G P^T - H Q^T||_F^2 and ||G P^T||_F^2 from N x N Gram matrices.
-void DifferenceEnergy(
-  const FloatMap& g, const FloatMap& p, const FloatMap& h, const FloatMap& q, double energy[2])
+// Reports the fraction of a computation done, in [0, 1]; throws Aborted
+// when an observer aborted the execution.
+using Progress = std::function<void(double)>;
+struct Aborted
 {
-  const Eigen::MatrixXd gd = g.cast<double>(), pd = p.cast<double>();
-  const Eigen::MatrixXd hd = h.cast<double>(), qd = q.cast<double>();
-  const double gp = ((gd.transpose() * gd) * (pd.transpose() * pd)).trace();
-  const double cross = ((gd.transpose() * hd) * (qd.transpose() * pd)).trace();
-  const double hq = ((hd.transpose() * hd) * (qd.transpose() * qd)).trace();
+};
+
+// ||G P^T - H Q^T||_F^2 and ||G P^T||_F^2 from N x N Gram matrices, each
+// accumulated over eighths of the rows (progress: the rows of G and P done).
+void DifferenceEnergy(const FloatMap& g, const FloatMap& p, const FloatMap& h, const FloatMap& q,
+  double energy[2], const Progress& progress)
+{
+  const Eigen::Index n = g.cols();
+  const double rows = static_cast<double>(g.rows() + p.rows());
+  double done = 0.0;
+  // a^T a, a^T b and b^T b.
+  auto grams = [&](const FloatMap& a, const FloatMap& b)
+  {
+    std::vector<Eigen::MatrixXd> sums(3, Eigen::MatrixXd::Zero(n, n));
+    const Eigen::Index block = std::max<Eigen::Index>(1, (a.rows() + 7) / 8);
+    for (Eigen::Index r0 = 0; r0 < a.rows(); r0 += block)
+    {
+      const Eigen::Index count = std::min(block, a.rows() - r0);
+      const Eigen::MatrixXd ad = a.middleRows(r0, count).cast<double>();
+      const Eigen::MatrixXd bd = b.middleRows(r0, count).cast<double>();
+      sums[0].noalias() += ad.transpose() * ad;
+      sums[1].noalias() += ad.transpose() * bd;
+      sums[2].noalias() += bd.transpose() * bd;
+      done += count;
+      progress(done / rows);
+    }
+    return sums;
+  };
+  const auto gh = grams(g, h), pq = grams(p, q);
+  const double gp = (gh[0] * pq[0]).trace();
+  const double cross = (gh[1] * pq[1].transpose()).trace();
+  const double hq = (gh[2] * pq[2]).trace();
   energy[0] = std::max(0.0, gp - 2.0 * cross + hq);
   energy[1] = gp;
 }
 
-void RoundToHalf(vtkFloatArray* array)
+// Term i of g and p rounded to half floats.
+void RoundToHalf(FloatMap& g, FloatMap& p, int i)
 {
-  float* values = array->GetPointer(0);
-  const vtkIdType count = array->GetNumberOfValues();
-  for (vtkIdType i = 0; i < count; ++i)
+  auto round = [](auto column)
   {
-    values[i] = static_cast<float>(Eigen::half(values[i]));
-  }
+    for (Eigen::Index r = 0; r < column.rows(); ++r)
+    {
+      column(r) = static_cast<float>(Eigen::half(column(r)));
+    }
+  };
+  round(g.col(i));
+  round(p.col(i));
 }
 
 // Balance term i of g and p to equal mean squares, then round each to
@@ -102,31 +136,50 @@ int vtkBTFQuantize::RequestData(
   output->SetQuantization(this->Quantization);
   double difference = 0.0, total = 0.0;
   const int n = input->GetNumberOfTerms();
-  for (int c = 0; c < output->GetNumberOfChannels(); ++c)
+  const int channels = output->GetNumberOfChannels();
+  // Progress after each term and each block of rows of the error, weighted
+  // by operation counts per row: a term is O(1), the error's Gram matrices
+  // 3 N^2. An abort leaves an empty model.
+  const double work = n + 3.0 * n * n;
+  auto progress = [&](int c, double done)
   {
-    vtkFloatArray* maps = output->GetGeometryMaps(c);
-    vtkFloatArray* pafs = output->GetPAFs(c);
-    if (this->Quantization == vtkBTFModel::Float16)
+    this->UpdateProgress((c * work + done) / (channels * work));
+    if (this->GetAbortExecute())
     {
-      RoundToHalf(maps);
-      RoundToHalf(pafs);
+      throw Aborted();
     }
-    else if (this->Quantization == vtkBTFModel::Int8)
+  };
+  try
+  {
+    for (int c = 0; c < channels; ++c)
     {
-      FloatMap g = Terms(maps), p = Terms(pafs);
+      FloatMap g = Terms(output->GetGeometryMaps(c)), p = Terms(output->GetPAFs(c));
       for (int i = 0; i < n; ++i)
       {
-        double gScale, pScale;
-        QuantizeTerm(g, p, i, gScale, pScale);
-        output->GetGeometryScales(c)->SetValue(i, gScale);
-        output->GetPAFScales(c)->SetValue(i, pScale);
+        if (this->Quantization == vtkBTFModel::Float16)
+        {
+          RoundToHalf(g, p, i);
+        }
+        else if (this->Quantization == vtkBTFModel::Int8)
+        {
+          double gScale, pScale;
+          QuantizeTerm(g, p, i, gScale, pScale);
+          output->GetGeometryScales(c)->SetValue(i, gScale);
+          output->GetPAFScales(c)->SetValue(i, pScale);
+        }
+        progress(c, i + 1.0);
       }
+      double energy[2];
+      DifferenceEnergy(Terms(input->GetGeometryMaps(c)), Terms(input->GetPAFs(c)), g, p, energy,
+        [&](double rows) { progress(c, n + rows * 3.0 * n * n); });
+      difference += energy[0];
+      total += energy[1];
     }
-    double energy[2];
-    DifferenceEnergy(
-      Terms(input->GetGeometryMaps(c)), Terms(input->GetPAFs(c)), Terms(maps), Terms(pafs), energy);
-    difference += energy[0];
-    total += energy[1];
+  }
+  catch (const Aborted&)
+  {
+    output->Initialize();
+    return 1;
   }
   const double count = static_cast<double>(output->GetNumberOfChannels()) * output->GetWidth() *
     output->GetHeight() * output->GetNumberOfImages();

@@ -18,6 +18,10 @@
  * the difference between the reconstructions of the input and output
  * models (computed exactly from N x N Gram matrices, without forming the
  * BTF).
+ *
+ * Progress is reported after each term and each eighth of the rows of the
+ * error's Gram matrices, per channel; AbortExecute, set by a progress
+ * observer, stops at the next report with an empty model.
  */
 
 #ifndef vtkBTFQuantize_h

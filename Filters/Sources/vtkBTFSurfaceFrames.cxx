@@ -16,6 +16,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -165,6 +166,18 @@ int vtkBTFSurfaceFrames::RequestData(
       }
     }
   }
+  // Progress by the points and triangles that each step goes through
+  // (vtkPolyDataNormals when needed, vtkPolyDataTangents, then each
+  // sixteenth of the loops below); an abort leaves the output empty.
+  const vtkIdType nt = triangles->GetNumberOfCells();
+  const double normalsWork = bad > 0 ? static_cast<double>(np + nt) : 0.0;
+  const double total = normalsWork + (np + nt) + nt + 2.0 * np;
+  auto chunk = [](vtkIdType n) { return std::max<vtkIdType>(1, n / 16); };
+  auto report = [&](double done)
+  {
+    this->UpdateProgress(done / total);
+    return !this->GetAbortExecute();
+  };
   if (bad > 0)
   {
     vtkNew<vtkPolyData> bare;
@@ -201,6 +214,10 @@ int vtkBTFSurfaceFrames::RequestData(
         normals->SetTuple3(i, 0.0, 0.0, 1.0);
       }
     }
+    if (!report(normalsWork))
+    {
+      return 1;
+    }
   }
 
   // Tangents of vtkPolyDataTangents.
@@ -218,6 +235,11 @@ int vtkBTFSurfaceFrames::RequestData(
   {
     vtkTangents = nullptr;
   }
+  double done = normalsWork + (np + nt);
+  if (!report(done))
+  {
+    return 1;
+  }
 
   // The same tangents, skipping degenerate triangles, for the points where
   // vtkPolyDataTangents fails.
@@ -226,8 +248,13 @@ int vtkBTFSurfaceFrames::RequestData(
   std::vector<double> alongT(3 * static_cast<size_t>(np), 0.0);
   {
     auto it = vtk::TakeSmartPointer(triangles->NewIterator());
+    vtkIdType cell = 0;
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
+      if (++cell % chunk(nt) == 0 && !report(done + cell))
+      {
+        return 1;
+      }
       vtkIdType npts;
       const vtkIdType* ids;
       it->GetCurrentCell(npts, ids);
@@ -283,8 +310,13 @@ int vtkBTFSurfaceFrames::RequestData(
   bitangents->SetName("Bitangents");
   bitangents->SetNumberOfComponents(3);
   bitangents->SetNumberOfTuples(np);
+  done += nt;
   for (vtkIdType i = 0; i < np; ++i)
   {
+    if ((i + 1) % chunk(np) == 0 && !report(done + i + 1))
+    {
+      return 1;
+    }
     double n[3], t[3] = { 0.0, 0.0, 0.0 };
     normals->GetTuple(i, n);
     if (vtkTangents)
@@ -318,8 +350,13 @@ int vtkBTFSurfaceFrames::RequestData(
   vtkSmartPointer<vtkDataArray> tiled = vtk::TakeSmartPointer(tcoords->NewInstance());
   tiled->DeepCopy(tcoords);
   tiled->SetName(tcoords->GetName() ? tcoords->GetName() : "TCoords");
+  done += np;
   for (vtkIdType i = 0; i < np; ++i)
   {
+    if ((i + 1) % chunk(np) == 0 && !report(done + i + 1))
+    {
+      return 1;
+    }
     for (int k = 0; k < tiled->GetNumberOfComponents(); ++k)
     {
       tiled->SetComponent(i, k, this->TilingFactor * tcoords->GetComponent(i, k));

@@ -25,6 +25,11 @@
  *   renderer that assumes B = N x T sees the texture mirrored;
  * - the texture coordinates multiplied by TilingFactor, so that the BTF
  *   repeats TilingFactor times across the [0, 1] parameter range.
+ *
+ * Progress is reported after vtkPolyDataNormals and vtkPolyDataTangents and
+ * after each sixteenth of the triangles and points of the frame and tiling
+ * loops; AbortExecute, set by a progress observer, stops at the next report
+ * with an empty output.
  */
 
 #ifndef vtkBTFSurfaceFrames_h

@@ -64,3 +64,36 @@ def test_quadric_frames():
 @pytest.mark.parametrize("function", [vtkParametricTorus, vtkParametricEllipsoid])
 def test_closed_surfaces_have_unit_frames(function):
     check_orthonormal(frames_of(function(), tiling=3.0))
+
+
+def test_progress_during_the_loops_and_abort():
+    """Reports after vtkPolyDataTangents and each sixteenth of the triangle,
+    frame and tiling loops, never going back, ending at 1; an abort from a
+    progress observer leaves an empty output."""
+    source = vtkParametricFunctionSource()
+    source.SetParametricFunction(vtkbtf.vtkBTFParametricQuadricPatch())
+    source.GenerateTextureCoordinatesOn()
+    frames = vtkbtf.vtkBTFSurfaceFrames()
+    frames.SetInputConnection(source.GetOutputPort())
+    values = []
+    abort_at = [None]
+
+    def observe(obj, event):
+        values.append(obj.GetProgress())
+        if abort_at[0] is not None and values[-1] >= abort_at[0]:
+            obj.SetAbortExecute(1)
+
+    frames.AddObserver("ProgressEvent", observe)
+    frames.Update()
+    inner = [v for v in values if 0.0 < v < 1.0]
+    assert all(b >= a for a, b in zip(values, values[1:])), values
+    assert values[0] == 0.0 and values[-1] == 1.0
+    assert len(inner) >= 1 + 3 * 16 - 1, values
+    assert frames.GetOutput().GetNumberOfPoints() == source.GetOutput().GetNumberOfPoints()
+
+    values.clear()
+    abort_at[0] = 0.6
+    frames.Modified()
+    frames.Update()
+    assert 0.6 <= values[-1] < 1.0
+    assert frames.GetOutput().GetNumberOfPoints() == 0
