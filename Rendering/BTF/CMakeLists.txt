@@ -1,4 +1,5 @@
 set(classes
+  vtkBTFOffscreenWindow
   vtkBTFPolyDataMapper
   vtkBTFSoftwareRenderer)
 
@@ -19,4 +20,12 @@ if (OpenGL_EGL_FOUND)
     vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::OpenGL)
   endif ()
   vtk_module_definitions(vtkbtf::RenderingBTF PUBLIC VTKBTF_HAVE_EGL=1)
+endif ()
+
+# vtkBTFOffscreenWindow checks that the X display opens before it hands out
+# VTK's X window (which crashes without one).
+find_package(X11 QUIET)
+if (TARGET X11::X11)
+  vtk_module_link(vtkbtf::RenderingBTF PRIVATE X11::X11)
+  vtk_module_definitions(vtkbtf::RenderingBTF PRIVATE VTKBTF_HAVE_X11=1)
 endif ()

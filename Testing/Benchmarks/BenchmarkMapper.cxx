@@ -14,16 +14,14 @@
 //
 // Usage: vtkBTFBenchmarkMapper [output folder] [--quick]
 // Writes <output folder>/mapper.json and mapper.png (default:
-// build/benchmarks). Renders without an X server through
-// vtkBTFEGLRenderWindow where libEGL was found, else through X (xvfb-run).
+// build/benchmarks). Renders in windows of vtkBTFOffscreenWindow: without
+// an X server where EGL works, else through X (xvfb-run).
 #include "vtkActor.h"
 #include "vtkAxis.h"
-#ifdef VTKBTF_HAVE_EGL
-#include "vtkBTFEGLRenderWindow.h"
-#endif
 #include "vtkBTFFactorize.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFOffscreenWindow.h"
 #include "vtkBTFPolyDataMapper.h"
 #include "vtkBTFQuantize.h"
 #include "vtkBTFSoftwareRenderer.h"
@@ -75,20 +73,6 @@ namespace
 {
 constexpr int Width = 800, Height = 600;
 constexpr double Tiling = 4.0;
-
-// Offscreen without an X server where vtkBTFEGLRenderWindow works.
-vtkSmartPointer<vtkRenderWindow> NewWindow()
-{
-#ifdef VTKBTF_HAVE_EGL
-  if (vtkBTFEGLRenderWindow::IsAvailable())
-  {
-    return vtkSmartPointer<vtkBTFEGLRenderWindow>::New();
-  }
-#endif
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->OffScreenRenderingOn();
-  return window;
-}
 
 std::string Quote(const std::string& s)
 {
@@ -296,7 +280,11 @@ int main(int argc, char* argv[])
             << model->GetNumberOfImages() << " images, " << model->GetNumberOfTerms() << " terms x "
             << model->GetNumberOfChannels() << " channels" << std::endl;
 
-  vtkSmartPointer<vtkRenderWindow> window = NewWindow();
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
+  if (!window)
+  {
+    return EXIT_FAILURE;
+  }
   window->SetSize(Width, Height);
   window->SetMultiSamples(0);
   vtkNew<vtkRenderer> renderer;
@@ -537,8 +525,8 @@ int main(int argc, char* argv[])
 
   // The plot.
   vtkNew<vtkContextView> view;
-  vtkSmartPointer<vtkRenderWindow> plotWindow = NewWindow();
-  view->SetRenderWindow(plotWindow);
+  view->SetRenderWindow(
+    vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow()));
   view->GetRenderWindow()->SetSize(1200, 480);
   view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartMatrix> matrix;

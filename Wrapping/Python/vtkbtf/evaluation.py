@@ -127,16 +127,11 @@ def residual(model, terms):
 
 
 def new_window():
-    """An offscreen render window: through a surfaceless EGL context (no X
-    server needed) where vtkBTFEGLRenderWindow works, else through X."""
-    from vtkmodules.vtkRenderingCore import vtkRenderWindow
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
-
-    egl = getattr(vtkbtf, "vtkBTFEGLRenderWindow", None)
-    if egl is not None and egl.IsAvailable():
-        return egl()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
+    """An offscreen render window of vtkBTFOffscreenWindow: EGL (no X server
+    needed) where it works, else VTK's X window offscreen."""
+    window = vtkbtf.vtkBTFOffscreenWindow.NewRenderWindow()
+    if window is None:
+        raise RuntimeError("no offscreen render window (vtkBTFOffscreenWindow said why)")
     return window
 
 

@@ -1,4 +1,4 @@
-"""PNG plots with VTK's charts (offscreen; the display comes from xvfb-run):
+"""PNG plots with VTK's charts (offscreen, in a window of evaluation.new_window):
 the spectrum of the samples (paper Fig. 8) and error against model size."""
 
 import math
@@ -12,6 +12,8 @@ from vtkmodules.vtkViewsContext2D import vtkContextView
 import vtkmodules.vtkRenderingContextOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
+from vtkbtf import evaluation
+
 COLOURS = ((31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
            (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
            (0, 0, 0), (255, 187, 120))
@@ -21,7 +23,7 @@ def line_chart(series, path, title, x_title, y_title, log_x=False, log_y=False,
                size=(720, 480)):
     """series: list of (name, xs, ys). Writes a PNG."""
     view = vtkContextView()
-    view.GetRenderWindow().SetOffScreenRendering(1)
+    view.SetRenderWindow(evaluation.new_window())
     view.GetRenderWindow().SetSize(*size)
     view.GetRenderer().SetBackground(1.0, 1.0, 1.0)
     chart = vtkChartXY()

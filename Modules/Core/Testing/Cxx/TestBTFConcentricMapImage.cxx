@@ -4,6 +4,7 @@
 #include "vtkActor.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
+#include "vtkBTFOffscreenWindow.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkNew.h"
@@ -13,7 +14,6 @@
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 
 namespace
@@ -84,18 +84,16 @@ int TestBTFConcentricMapImage(int argc, char* argv[])
   camera->SetViewUp(0.0, 0.0, 1.0);
   renderer->ResetCameraClippingRange();
 
-  vtkNew<vtkRenderWindow> window;
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
+  if (!window)
+  {
+    return EXIT_FAILURE;
+  }
   window->SetMultiSamples(0);
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
   window->Render();
 
   const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
   return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -6,12 +6,10 @@
 
 #include "vtkActor.h"
 #include "vtkBTFAngularGrid.h"
-#ifdef VTKBTF_HAVE_EGL
-#include "vtkBTFEGLRenderWindow.h"
-#endif
 #include "vtkBTFFactorize.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFOffscreenWindow.h"
 #include "vtkBTFParametricQuadricPatch.h"
 #include "vtkBTFPolyDataMapper.h"
 #include "vtkBTFSoftwareRenderer.h"
@@ -157,33 +155,24 @@ inline vtkSmartPointer<vtkPolyData> QuadricPatch(int resolution = 48, double til
   return Surface(patch, resolution, tiling);
 }
 
-// An offscreen window: without an X server (vtkBTFEGLRenderWindow) where
-// libEGL was found and Mesa makes a surfaceless context; else through X.
-inline vtkSmartPointer<vtkRenderWindow> NewWindow()
-{
-#ifdef VTKBTF_HAVE_EGL
-  if (vtkBTFEGLRenderWindow::IsAvailable())
-  {
-    return vtkSmartPointer<vtkBTFEGLRenderWindow>::New();
-  }
-#endif
-  return vtkSmartPointer<vtkRenderWindow>::New();
-}
-
 // A renderer with explicit lights (no automatic headlight) in an offscreen
-// window.
+// window (the test fails at once without one).
 struct Scene
 {
-  vtkSmartPointer<vtkRenderWindow> Window = NewWindow();
+  vtkSmartPointer<vtkRenderWindow> Window =
+    vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkBTFPolyDataMapper> Mapper;
 
   Scene(vtkPolyData* surface, vtkBTFModel* model, int size = 300)
   {
+    if (!this->Window)
+    {
+      std::exit(EXIT_FAILURE); // vtkBTFOffscreenWindow said why
+    }
     this->Window->SetSize(size, size);
     this->Window->SetMultiSamples(0);
-    this->Window->OffScreenRenderingOn();
     this->Window->AddRenderer(this->Renderer);
     this->Renderer->SetBackground(0, 0, 0);
     this->Renderer->AutomaticLightCreationOff();

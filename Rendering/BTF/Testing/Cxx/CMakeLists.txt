@@ -1,10 +1,10 @@
 vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestBTFOffscreenWindow.cxx
   TestBTFPolyDataMapperColorModels.cxx
   TestBTFPolyDataMapperRequestedTerms.cxx
   TestBTFSoftwareRenderer.cxx)
-# The GPU mapper: image tests against Testing/Data/Baseline (the display
-# comes from the test command, see scripts/test.sh).
+# Image tests against Testing/Data/Baseline.
 vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA
   TestBTFPolyDataMapper.cxx
@@ -17,13 +17,23 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFPolyDataMapperTorus.cxx
   TestBTFSoftwareRendererImage.cxx)
 vtk_test_cxx_executable(vtkBTFRenderingCxxTests tests)
-# With vtkBTFEGLRenderWindow the mapper tests need no X server: they run
-# with DISPLAY unset, so that a fallback to X would fail them.
+# Every window comes from vtkBTFOffscreenWindow: with vtkBTFEGLRenderWindow
+# the tests need no X server, so they run with DISPLAY unset (a fallback to
+# X would fail them).
 if (TARGET OpenGL::EGL)
-  foreach (name IN ITEMS
-      TestBTFPolyDataMapper TestBTFPolyDataMapperGrazing TestBTFPolyDataMapperInverseOmega
-      TestBTFPolyDataMapperLights TestBTFPolyDataMapperProgressive
-      TestBTFPolyDataMapperQuantized TestBTFPolyDataMapperSphere TestBTFPolyDataMapperTorus)
+  foreach (test IN LISTS tests)
+    get_filename_component(name "${test}" NAME_WE)
     set_property(TEST "${_vtk_build_test}Cxx-${name}" APPEND PROPERTY ENVIRONMENT "DISPLAY=")
   endforeach ()
 endif ()
+# The factory once more with EGL's vendors hidden from libglvnd: VTK's X
+# window where DISPLAY opens, else its error.
+add_test(NAME "${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  COMMAND vtkBTFRenderingCxxTests TestBTFOffscreenWindow)
+set_property(TEST "${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  PROPERTY ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-egl-vendor.json")
+get_test_property("${_vtk_build_test}Cxx-TestBTFOffscreenWindow" FAIL_REGULAR_EXPRESSION fail)
+set_tests_properties("${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  PROPERTIES
+    LABELS "${_vtk_build_test_labels}"
+    FAIL_REGULAR_EXPRESSION "${fail}")

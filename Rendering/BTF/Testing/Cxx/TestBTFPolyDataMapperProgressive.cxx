@@ -73,10 +73,9 @@ int TestBTFPolyDataMapperProgressive(int argc, char* argv[])
   }
 
   // The sheet: four viewports, one mapper.
-  vtkSmartPointer<vtkRenderWindow> window = btfmapper::NewWindow();
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
   window->SetSize(400, 400);
   window->SetMultiSamples(0);
-  window->OffScreenRenderingOn();
   TermsSetter setters[4];
   vtkNew<vtkCallbackCommand> callbacks[4];
   for (int i = 0; i < 4; ++i)

@@ -3,6 +3,7 @@
 // ordinary VTK texture mapping, against a baseline image.
 #include "vtkActor.h"
 #include "vtkBTFHeightFieldSource.h"
+#include "vtkBTFOffscreenWindow.h"
 #include "vtkBTFParametricQuadricPatch.h"
 #include "vtkBTFSoftwareRenderer.h"
 #include "vtkBTFSurfaceFrames.h"
@@ -15,7 +16,6 @@
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
 #include "vtkTransformTextureCoords.h"
@@ -79,18 +79,16 @@ int TestBTFSoftwareRendererImage(int argc, char* argv[])
   renderer->SetActiveCamera(camera);
   renderer->SetBackground(0.1, 0.1, 0.15);
   renderer->ResetCameraClippingRange();
-  vtkNew<vtkRenderWindow> window;
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
+  if (!window)
+  {
+    return EXIT_FAILURE;
+  }
   window->SetMultiSamples(0);
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
   window->Render();
 
   const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
   return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -5,8 +5,8 @@ The image is compared with the software renderer's texture of the same
 scene mapped on the same surface (nearest texels on both sides, 8-bit sRGB,
 over the pixels both cover); the number of terms changes between frames
 without a new texture upload; a surface without tangents draws nothing.
-Where libEGL was found the window is vtkBTFEGLRenderWindow and the test runs
-with DISPLAY unset."""
+The window comes from vtkBTFOffscreenWindow; where libEGL was found it is
+vtkBTFEGLRenderWindow and the test runs with DISPLAY unset."""
 
 import numpy as np
 from vtkmodules.util import numpy_support
@@ -17,7 +17,6 @@ from vtkmodules.vtkRenderingCore import (
     vtkActor,
     vtkLight,
     vtkPolyDataMapper,
-    vtkRenderWindow,
     vtkRenderer,
     vtkTexture,
 )
@@ -50,19 +49,11 @@ def make_pipeline():
     return factorize, frames
 
 
-def new_window():
-    """Without an X server where vtkBTFEGLRenderWindow works, else via X."""
-    egl = getattr(vtkbtf, "vtkBTFEGLRenderWindow", None)
-    if egl is not None and egl.IsAvailable():
-        return egl()
-    return vtkRenderWindow()
-
-
 def make_scene(mapper):
-    window = new_window()
+    window = vtkbtf.vtkBTFOffscreenWindow.NewRenderWindow()
+    assert window is not None, "no offscreen render window"
     window.SetSize(SIZE, SIZE)
     window.SetMultiSamples(0)
-    window.SetOffScreenRendering(1)
     renderer = vtkRenderer()
     renderer.AutomaticLightCreationOff()
     light = vtkLight()
@@ -254,3 +245,12 @@ def test_too_many_terms_for_one_pass_are_refused_then_capped():
     # 40 terms of 0.01 x 0.5 per channel, one white light at normal-ish
     # incidence, sRGB-encoded: sRGB(0.2) = 124.
     assert abs(np.median(image[covered]) - 124) <= 2
+
+
+def test_offscreen_window():
+    """The factory's window is offscreen and Python owns its one reference
+    (VTK_NEWINSTANCE: no leak)."""
+    window = vtkbtf.vtkBTFOffscreenWindow.NewRenderWindow()
+    assert window is not None
+    assert window.GetOffScreenRendering() == 1
+    assert window.GetReferenceCount() == 1
