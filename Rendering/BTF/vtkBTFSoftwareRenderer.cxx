@@ -48,6 +48,25 @@ double Interpolate3(const double* a, const double* b, const double* c, const dou
   return w[0] * a[i] + w[1] * b[i] + w[2] * c[i];
 }
 
+// Whether the triangle has no area in space: twice its area is below 1e-12
+// of its squared edges, or below `floor` (for three points that are one up
+// to rounding, whose edges are only rounding noise).
+bool ZeroArea(vtkPolyData* surface, const vtkIdType ids[3], double floor)
+{
+  double p[3][3], a[3], b[3], c[3];
+  for (int v = 0; v < 3; ++v)
+  {
+    surface->GetPoint(ids[v], p[v]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = p[1][k] - p[0][k];
+    b[k] = p[2][k] - p[0][k];
+  }
+  vtkMath::Cross(a, b, c);
+  return !(vtkMath::Norm(c) > 1e-12 * (vtkMath::Dot(a, a) + vtkMath::Dot(b, b)) + floor);
+}
+
 float LinearToSRGB(double linear)
 {
   linear = std::min(1.0, std::max(0.0, linear));
@@ -242,7 +261,9 @@ int vtkBTFSoftwareRenderer::RequestData(
     }
     samples.Covered.assign(static_cast<size_t>(size[0]) * size[1], 0);
     samples.Frames.assign(12 * samples.Covered.size(), 0.0);
-    auto rasterize = [&](const vtkIdType ids[3])
+    // Texels inside the triangle in tcoord space get its interpolated frame;
+    // with fillOnly, only those no triangle covered yet.
+    auto rasterize = [&](const vtkIdType ids[3], bool fillOnly)
     {
       double uv[3][2], p[3][3], nn[3][3], tt[3][3], bb[3][3] = {};
       for (int v = 0; v < 3; ++v)
@@ -288,6 +309,10 @@ int vtkBTFSoftwareRenderer::RequestData(
             continue;
           }
           const size_t texel = static_cast<size_t>(j) * size[0] + i;
+          if (fillOnly && samples.Covered[texel])
+          {
+            continue;
+          }
           double* frame = &samples.Frames[12 * texel];
           double normal[3], tangent[3];
           for (int c = 0; c < 3; ++c)
@@ -328,15 +353,30 @@ int vtkBTFSoftwareRenderer::RequestData(
       }
     };
     // Polygons are fanned into triangles (quads from vtkPlaneSource, say).
+    // A triangle of zero area holds no surface of its own, yet it may span
+    // texels that triangles of the surface cover: the seam strips that
+    // vtkParametricFunctionSource adds for JoinU / JoinV join the points at
+    // u = 1 to those at u = 0 (the same places), and so run across the whole
+    // texture in tcoord space. Such triangles come second, and give their
+    // frame only to texels no triangle of positive area covers (those of a
+    // collapsed triangle at a pole, say).
     vtkCellArray* polys = surface->GetPolys();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    const double diagonal = surface->GetLength();
+    const double floor = 1e-24 * diagonal * diagonal;
+    for (const bool zeroArea : { false, true })
     {
-      for (vtkIdType k = 1; k + 1 < n; ++k)
+      vtkIdType n;
+      const vtkIdType* ids;
+      for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
       {
-        const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
-        rasterize(triangle);
+        for (vtkIdType k = 1; k + 1 < n; ++k)
+        {
+          const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
+          if (ZeroArea(surface, triangle, floor) == zeroArea)
+          {
+            rasterize(triangle, zeroArea);
+          }
+        }
       }
     }
     samples.SurfaceTime = surface->GetMTime();

@@ -5,7 +5,8 @@
  *
  * Input 0 is a triangle surface with `TCoords`, `Normals` and `Tangents`
  * (vtkBTFSurfaceFrames makes them); its texture coordinates, in units of
- * BTF tiles (they span [0, tiling]), are injective over the surface. Input 1
+ * BTF tiles (they span [0, tiling]), are injective over its triangles of
+ * positive area (see below for those of zero area). Input 1
  * is the BTF: a sample on a regular Omega grid (vtkImageData with
  * `AngularGrid`) or a vtkBTFModel on such a grid.
  *
@@ -17,8 +18,15 @@
  * the tangent orthonormalized against N, and B = N x T, or T x N where the
  * surface's optional `Bitangents` array (vtkBTFSurfaceFrames) points the
  * other way (texture coordinates that run against the surface's
- * orientation). Each
- * frame, its value is sum over the lights of intensity * colour *
+ * orientation). Triangles of zero area in space come last and give their
+ * frame only to texels that no other triangle covers: the seam strips that
+ * vtkParametricFunctionSource adds for JoinU / JoinV (a default
+ * vtkParametricTorus) join the points at u = 1 to the same places at u = 0,
+ * so in tcoord space they run back across the whole texture, and drawn like
+ * the others they would overwrite most texels with frames on the seam;
+ * the collapsed triangles at a pole still fill the texels only they cover.
+ *
+ * Each frame, a texel's value is sum over the lights of intensity * colour *
  * f(x mod (X, Y), v_q, l_q) with v_q, l_q the directions to the camera and
  * the light in q's frame, f interpolated quadrilinearly over the angular
  * grid (or nearest) and, for a model, summed over NumberOfTerms terms.

@@ -1,5 +1,9 @@
 // vtkBTFSoftwareRenderer on a flat quad: texel values against the BTF
-// evaluated at the exact local view and light directions.
+// evaluated at the exact local view and light directions. On tori: joined
+// seams render as unjoined ones; an ellipsoid's collapsed pole triangles
+// still cover the texture.
+#include "BTFMapperTestUtilities.h"
+
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
 #include "vtkBTFFactorize.h"
@@ -13,13 +17,17 @@
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkParametricEllipsoid.h"
+#include "vtkParametricTorus.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <vector>
 
 namespace
 {
@@ -89,6 +97,49 @@ void TexelPoint(int i, int j, double q[3])
   q[0] = (i + 0.5) / Texels / Tiles;
   q[1] = (j + 0.5) / Texels / Tiles;
   q[2] = 0.0;
+}
+
+// The 8-bit texture (alpha: covered) and its radiance, for one surface.
+struct Texture
+{
+  std::vector<unsigned char> RGBA;
+  std::vector<float> Radiance;
+  double Covered() const
+  {
+    size_t count = 0;
+    for (size_t t = 3; t < this->RGBA.size(); t += 4)
+    {
+      count += this->RGBA[t] == 255 ? 1 : 0;
+    }
+    return 4.0 * count / this->RGBA.size();
+  }
+  double Lit() const
+  {
+    size_t count = 0;
+    for (size_t t = 0; t < this->Radiance.size(); t += 3)
+    {
+      count += this->Radiance[t] > 0.0f ? 1 : 0;
+    }
+    return 3.0 * count / this->Radiance.size();
+  }
+};
+
+Texture Render(vtkBTFSoftwareRenderer* renderer, vtkPolyData* surface)
+{
+  renderer->SetInputData(surface);
+  renderer->SetOutputScalarType(VTK_UNSIGNED_CHAR);
+  renderer->Update();
+  vtkImageData* image = renderer->GetOutput();
+  auto* rgba = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  auto* radiance = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Radiance"));
+  Texture texture;
+  if (rgba && radiance)
+  {
+    texture.RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+    texture.Radiance.assign(
+      radiance->GetPointer(0), radiance->GetPointer(0) + radiance->GetNumberOfValues());
+  }
+  return texture;
 }
 
 bool InsideCentres(const double sq[4])
@@ -311,5 +362,55 @@ int TestBTFSoftwareRenderer(int, char*[])
       }
     }
   }
+  renderer->InterpolateOn();
+
+  // 6. A default vtkParametricTorus (JoinU and JoinV on) renders as the same
+  //    torus with its seams unjoined: the same points and tcoords, plus
+  //    triangles of zero area joining u = 1 (v = 1) to u = 0 (v = 0), which
+  //    span the texture in tcoord space; drawn as the others, they left most
+  //    of it with the frames of the seam (lit 11% vs 40%).
+  camera->SetPosition(0.5, -3.6, 3.4);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetPosition(-0.6, -0.4, 1.0);
+  vtkNew<vtkParametricTorus> joined, unjoined;
+  unjoined->JoinUOff();
+  unjoined->JoinVOff();
+  const int rows = 8 * Texels; // 8 tiles each way
+  const Texture torus[2] = { Render(renderer, btfmapper::Surface(joined, 32, 8.0)),
+    Render(renderer, btfmapper::Surface(unjoined, 32, 8.0)) };
+  std::cout << "torus: joined " << 100.0 * torus[0].Covered() << "% covered, "
+            << 100.0 * torus[0].Lit() << "% lit; unjoined " << 100.0 * torus[1].Covered()
+            << "% covered, " << 100.0 * torus[1].Lit() << "% lit\n";
+  if (torus[0].RGBA.size() != static_cast<size_t>(4 * rows * rows) ||
+    torus[0].RGBA.size() != torus[1].RGBA.size() || torus[1].Covered() != 1.0 ||
+    !(torus[1].Lit() > 0.3))
+  {
+    std::cerr << "the unjoined torus does not give a covered, lit 8 x 8 tile texture\n";
+    ok = false;
+  }
+  else
+  {
+    size_t differ = 0;
+    for (size_t t = 0; t < torus[0].Radiance.size(); ++t)
+    {
+      differ += std::abs(torus[0].Radiance[t] - torus[1].Radiance[t]) > 1e-6f ? 1 : 0;
+    }
+    if (differ || torus[0].RGBA != torus[1].RGBA)
+    {
+      std::cerr << "the joined torus differs from the unjoined one in " << differ << " values\n";
+      ok = false;
+    }
+  }
+
+  // 7. An ellipsoid's pole rows collapse: half of their triangles have zero
+  //    area and are the only ones over some texels, which they still fill.
+  vtkNew<vtkParametricEllipsoid> ellipsoid;
+  const Texture pole = Render(renderer, btfmapper::Surface(ellipsoid, 32, 16.0));
+  if (pole.Covered() != 1.0)
+  {
+    std::cerr << "the ellipsoid covers " << 100.0 * pole.Covered() << "% of its texture\n";
+    ok = false;
+  }
+
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
