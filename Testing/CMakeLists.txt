@@ -23,3 +23,10 @@ add_test(NAME vtkbtf-install-cxx
           "-DGENERATOR=${CMAKE_GENERATOR}"
           "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/TestConsumer.cmake")
+
+# The README's Python examples run as written, and its links resolve.
+add_test(NAME vtkbtf-readme
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_readme.py")
+set_tests_properties(vtkbtf-readme PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${vtkbtf_python_build_dir}")
