@@ -33,6 +33,14 @@ def run(*args, env=None):
                           env=environment, timeout=120)
 
 
+def call(capsys, *args):
+    """The command line in this process, without progress: (exit status,
+    stdout, stderr)."""
+    status = cli.main([str(a) for a in args] + ["--progress", "off"], prog="vtkbtf")
+    captured = capsys.readouterr()
+    return status, captured.out, captured.err
+
+
 def ok(result):
     assert result.returncode == 0, result.stderr
     return result.stdout
@@ -108,11 +116,12 @@ def test_factorize_writes_the_quantized_factorization(files):
     assert np.array_equal(vtkbtf.pafs(model), vtkbtf.pafs(expected))
 
 
-def test_factorize_with_an_error_budget_takes_the_fewest_terms(files):
+def test_factorize_with_an_error_budget_takes_the_fewest_terms(files, capsys):
     folder, sample_path, _ = files
     path = folder / "budget.exr"
-    out = ok(run("factorize", sample_path, path, "--error-budget", "0.05", "--max-terms", "30",
-                 "--progress", "off"))
+    status, out, _ = call(capsys, "factorize", sample_path, path, "--error-budget", "0.05",
+                          "--max-terms", "30")
+    assert status == 0
     model = read_model(path)
     n = model.GetNumberOfTerms()
     assert f"{n} terms per channel" in out
@@ -128,7 +137,7 @@ def test_factorize_with_an_error_budget_takes_the_fewest_terms(files):
     assert 1 < n < 30 and worst(n) <= 0.05 < worst(n - 1)
 
 
-def test_factorize_reparameterizes_irregular_samples(tmp_path):
+def test_factorize_reparameterizes_irregular_samples(tmp_path, capsys):
     # An image folder: 2 lights x 2 views of 3 x 2 PNGs (irregular
     # directions, as every folder is read).
     rng = np.random.default_rng(5)
@@ -143,14 +152,51 @@ def test_factorize_reparameterizes_irregular_samples(tmp_path):
             writer.SetInputData(image)
             writer.Write()
     path = tmp_path / "model.exr"
-    out = ok(run("factorize", tmp_path, path, "--grid", "2", "--terms", "2", "--colour",
-                 "decorrelated", "--progress", "off"))
+    status, out, _ = call(capsys, "factorize", tmp_path, path, "--grid", "2", "--terms", "2",
+                          "--colour", "decorrelated")
+    assert status == 0
     assert "3 x 2 texels, 4 images, irregular directions" in out
     assert "reparameterized onto the grid 2 x 2 x 2 x 2" in out
     model = read_model(path)
     assert vtkbtf.grid_resolution(model) == (2, 2, 2, 2)
     assert (model.GetWidth(), model.GetHeight(), model.GetNumberOfTerms()) == (3, 2, 2)
     assert model.GetColorModel() == vtkbtf.vtkBTFModel.LinearTransform
+
+
+def test_ubo2014_files_and_image_folders(tmp_path, capsys):
+    # A tiny DFMF file from the UBO2014 reader's tests: 3 x 2 texels, 2
+    # views x 3 lights.
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "Modules", "IO",
+                                    "Testing", "Python"))
+    from test_ubo2014_reader import IMAGES, dfmf, factors
+
+    rng = np.random.default_rng(2)
+    path = tmp_path / "tiny.btf"
+    path.write_bytes(dfmf([("f4",) + factors(rng, np.float32, IMAGES, 2) for _ in range(3)]))
+    assert cli.main(["inspect", str(path), "--json", "--progress", "off"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["kind"] == "ubo2014" and info["texels"] == [3, 2]
+    assert (info["views"], info["lights_per_view"], info["images"]) == (2, 3, 6)
+    model = tmp_path / "model.exr"
+    assert cli.main(["factorize", str(path), str(model), "--grid", "2", "--terms", "2",
+                     "--progress", "off"]) == 0
+    assert "reparameterized onto the grid 2 x 2 x 2 x 2" in capsys.readouterr().out
+    assert vtkbtf.grid_resolution(read_model(model)) == (2, 2, 2, 2)
+    # An image folder: the images its names announce.
+    folder = tmp_path / "images"
+    folder.mkdir()
+    image = vtkImageData()
+    image.SetDimensions(4, 3, 1)
+    image.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.zeros((12, 3), np.uint8)))
+    for name in ("tl0_pl0_tv0_pv0.png", "tl30_pl0_tv0_pv0.png", "readme.txt"):
+        writer = vtkPNGWriter()
+        writer.SetFileName(str(folder / name))
+        writer.SetInputData(image)
+        writer.Write()
+    assert cli.main(["inspect", str(folder), "--json", "--progress", "off"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["kind"] == "folder" and info["texels"] == [4, 3]
+    assert info["images"] == 2 and info["ignored_files"] == 1
 
 
 def test_render_is_the_mapper_frame(files):
@@ -202,24 +248,26 @@ OFF = """OFF
 """
 
 
-def test_render_meshes(files, tmp_path):
+def test_render_meshes(files, tmp_path, capsys):
     _, _, model_path = files
     (tmp_path / "quads.obj").write_text(OBJ)
     (tmp_path / "quads.off").write_text(OFF)
     for mesh, extra in (("quads.obj", []), ("quads.off", ["--tcoords", "plane"])):
         path = tmp_path / (mesh + ".png")
-        ok(run("render", model_path, path, "--mesh", tmp_path / mesh, "--size", "40", "30",
-               "--light", "0", "0", "1", "--view-up", "0", "1", "0", "--progress", "off", *extra))
+        status, _, err = call(capsys, "render", model_path, path, "--mesh", tmp_path / mesh,
+                              "--size", "40", "30", "--light", "0", "0", "1", "--view-up", "0",
+                              "1", "0", *extra)
+        assert status == 0, err
         image = read_png(path)
         assert image.shape == (30, 40, 3)
         # The quads fill the middle of the frame.
         assert image[15, 20].max() > image[0, 0].max()
     # Without texture coordinates: one line, exit 1.
-    result = run("render", model_path, tmp_path / "no.png", "--mesh", tmp_path / "quads.off",
-                 "--progress", "off")
-    assert result.returncode == 1
-    assert result.stderr == (f"vtkbtf: error: {tmp_path / 'quads.off'}: the mesh has no texture "
-                             "coordinates; make some with --tcoords plane, sphere or cylinder\n")
+    status, _, err = call(capsys, "render", model_path, tmp_path / "no.png", "--mesh",
+                          tmp_path / "quads.off")
+    assert status == 1
+    assert err == (f"vtkbtf: error: {tmp_path / 'quads.off'}: the mesh has no texture "
+                   "coordinates; make some with --tcoords plane, sphere or cylinder\n")
     assert not (tmp_path / "no.png").exists()
 
 
@@ -251,7 +299,8 @@ def test_inspect(files, capsys):
     text = capsys.readouterr().out
     assert re.search(r"^  terms +5 per channel$", text, re.M)
     assert re.search(r"^  quantization +int8$", text, re.M)
-    info = json.loads(ok(run("inspect", sample_path, "--json")))
+    assert cli.main(["inspect", str(sample_path), "--json", "--progress", "off"]) == 0
+    info = json.loads(capsys.readouterr().out)
     values = vtkbtf.sample_array(read_sample(sample_path))
     assert info["kind"] == "sample" and info["pixel_type"] == "float32"
     assert info["values"]["max"] == float(values.max())
@@ -374,12 +423,10 @@ def test_bad_arguments_exit_2_with_one_line(files, capsys):
 
 def test_bad_arguments_from_the_shell(files):
     folder, sample, _ = files
-    for argv in (["generate", folder / "a.exr", "--size", "0"],
-                 ["factorize", folder / "missing.exr", folder / "m.exr"],
-                 ["render", sample, folder / "r.png"]):
-        result = run(*argv)
-        assert result.returncode == 2 and result.stdout == ""
-        assert len(result.stderr.splitlines()) == 1 and "Traceback" not in result.stderr
+    result = run("render", sample, folder / "r.png")
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr == (f"vtkbtf render: error: argument model: {sample}: is not a vtkbtf "
+                             "model file (see vtkbtf render --help)\n")
 
 
 def test_help_shows_defaults(capsys):

@@ -141,8 +141,8 @@ def factorize(args, monitor):
     size = writer.GetFileSize()
     raw = vtkbtf.vtkBTFModelWriter.GetRawSampleSize(model)
     say(f"{args.output}: {terms} terms x {model.GetNumberOfChannels()} channels, "
-        f"{args.quantization}, {size} bytes ({raw / size:.1f} times smaller than the "
-        f"{raw} bytes of the float32 sample)")
+        f"{args.quantization}, {size} bytes (the float32 sample: {raw} bytes, "
+        f"{raw / size:.1f} : 1)")
 
 
 def read_model(path, monitor):
@@ -334,7 +334,7 @@ def text_lines(info):
     raw = info.get("float32_bytes", info.get("float32_sample_bytes"))
     sizes.append(f"{raw} bytes as a float32 RGB sample")
     if "compression" in info:
-        sizes.append(f"{info['compression']:.1f} times smaller")
+        sizes.append(f"compression {info['compression']:.1f} : 1")
     row("size", ", ".join(sizes))
     return lines
 
