@@ -31,27 +31,49 @@ vtkStandardNewMacro(vtkBTFTextonAnalysis);
 
 namespace
 {
-// Squared Euclidean distance, accumulated in double in a fixed order.
-template <typename T>
-double SquaredDistance(const float* a, const T* b, int dim)
+// Squared Euclidean distance in a fixed order: the squares summed in 8 float
+// lanes (which the compiler vectorizes) over blocks of 256 values, the
+// block sums in double. Differences are taken in the wider of the two types.
+template <typename A, typename B>
+double SquaredDistance(const A* a, const B* b, size_t dim)
 {
-  double s[4] = { 0.0, 0.0, 0.0, 0.0 };
-  int d = 0;
-  for (; d + 4 <= dim; d += 4)
+  using Wide = decltype(A() - B());
+  double total = 0.0;
+  size_t d = 0;
+  while (d < dim)
   {
-    for (int j = 0; j < 4; ++j)
+    const size_t end = std::min(dim, d + 256);
+    float lanes[8] = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f };
+    for (; d + 8 <= end; d += 8)
     {
-      const double t = static_cast<double>(a[d + j]) - static_cast<double>(b[d + j]);
-      s[j] += t * t;
+      for (int j = 0; j < 8; ++j)
+      {
+        const float t =
+          static_cast<float>(static_cast<Wide>(a[d + j]) - static_cast<Wide>(b[d + j]));
+        lanes[j] += t * t;
+      }
     }
+    for (; d < end; ++d)
+    {
+      const float t = static_cast<float>(static_cast<Wide>(a[d]) - static_cast<Wide>(b[d]));
+      lanes[0] += t * t;
+    }
+    total += ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
+      ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
   }
-  for (; d < dim; ++d)
-  {
-    const double t = static_cast<double>(a[d]) - static_cast<double>(b[d]);
-    s[0] += t * t;
-  }
-  return (s[0] + s[1]) + (s[2] + s[3]);
+  return total;
 }
+
+// FLANN's L2 with the distance above (FLANN's own is a scalar loop).
+struct VectorizedL2 : public flann::L2<float>
+{
+  template <typename Iterator1, typename Iterator2>
+  ResultType operator()(Iterator1 a, Iterator2 b, size_t size, ResultType = -1) const
+  {
+    return static_cast<ResultType>(SquaredDistance(&a[0], &b[0], size));
+  }
+};
+using FlannIndex = flann::Index<VectorizedL2>;
 
 // A uniform double in [0, 1) from 53 bits of the generator.
 double Uniform(std::mt19937_64& rng)
@@ -82,16 +104,15 @@ public:
     flann::seed_random(seed);
     if (this->Method == vtkBTFTextonAnalysis::Linear)
     {
-      this->Index.reset(new flann::Index<flann::L2<float>>(dataset, flann::LinearIndexParams()));
+      this->Index.reset(new FlannIndex(dataset, flann::LinearIndexParams()));
     }
     else if (this->Method == vtkBTFTextonAnalysis::KDTreeForest)
     {
-      this->Index.reset(
-        new flann::Index<flann::L2<float>>(dataset, flann::KDTreeIndexParams(this->Trees)));
+      this->Index.reset(new FlannIndex(dataset, flann::KDTreeIndexParams(this->Trees)));
     }
     else
     {
-      this->Index.reset(new flann::Index<flann::L2<float>>(
+      this->Index.reset(new FlannIndex(
         dataset, flann::KMeansIndexParams(this->Branching, 11, flann::FLANN_CENTERS_KMEANSPP)));
     }
     this->Index->buildIndex();
@@ -119,7 +140,7 @@ private:
   int Branching;
   flann::SearchParams Params;
   std::vector<float> Centers;
-  std::unique_ptr<flann::Index<flann::L2<float>>> Index;
+  std::unique_ptr<FlannIndex> Index;
 };
 
 // Farthest-point sampling of count images in (view, light) space.

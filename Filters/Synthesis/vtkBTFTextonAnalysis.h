@@ -42,9 +42,11 @@
  * centre to the mean of its texels, until no label changes or
  * MaximumIterations updates were made. The labels are always those of a
  * final assignment to the final centres. A centre left without texels is
- * re-seeded at the texel farthest from its centre at the last assignment
- * (then the next farthest for the next empty one; ties: lowest index). The
- * assignment step searches the centres with FLANN (SearchMethod):
+ * re-seeded at the texel farthest from its own (updated) centre (then the
+ * next farthest for the next empty one; ties: lowest index). The
+ * assignment step searches the centres with FLANN (SearchMethod), whose
+ * indices here use the filter's vectorized squared distance (FLANN's own
+ * L2 is a scalar loop):
  * - KMeansTree (default): FLANN's hierarchical k-means tree (Branching,
  *   k-means++ centres), visiting Checks centres per texel;
  * - KDTreeForest: FLANN's randomized kd-trees (Trees of them), visiting
