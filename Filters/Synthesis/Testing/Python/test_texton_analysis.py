@@ -2,7 +2,8 @@
 ClusterPoints; on a 32 x 32, 4^4 height-field model, the outputs against
 appearance vectors that numpy computes itself (the kernels from
 vtkBTFFilterBank.GetKernel, wrapped onto the texture and convolved with
-numpy's FFT); the sample's image selection; determinism; an error."""
+numpy's FFT); the sample's image selection; determinism; an error;
+an abort."""
 
 import numpy as np
 import pytest
@@ -153,3 +154,22 @@ def test_too_many_textons(pipeline):
     analysis.GetExecutive().AddObserver("ErrorEvent", catch)
     assert analysis.GetExecutive().Update() == 0
     assert any("exceeds the number of texels (1024)" in m for m in messages)
+
+
+def test_abort(pipeline):
+    """An abort from a progress observer leaves an empty output."""
+    _, factorize = pipeline
+    analysis = Analysis()
+    analysis.SetInputConnection(factorize.GetOutputPort())
+    analysis.SetNumberOfTextons(16)
+    progress = []
+
+    def abort_in_kmeans(obj, event):
+        progress.append(obj.GetProgress())
+        if obj.GetProgress() > 0.3:
+            obj.SetAbortExecute(1)
+
+    analysis.AddObserver("ProgressEvent", abort_in_kmeans)
+    analysis.Update()
+    assert progress and max(progress) < 1.0
+    assert analysis.GetOutput().GetPointData().GetArray(Analysis.TEXTON_LABELS()) is None
