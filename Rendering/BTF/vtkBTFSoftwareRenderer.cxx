@@ -25,7 +25,9 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkBTFSoftwareRenderer);
@@ -417,11 +419,20 @@ int vtkBTFSoftwareRenderer::RequestData(
   const vtkIdType btfTexels = static_cast<vtkIdType>(texels[0]) * texels[1];
   const bool interpolate = this->Interpolate;
 
+  // Rows in parallel. After each row that the calling thread finishes, the
+  // progress is the fraction of all rows done (a count that only grows, and
+  // only that thread reports), and once AbortExecute is set the rows left
+  // are skipped and the output is empty. (A vtkSMPTools backend whose
+  // calling thread only waits, STDThread, reports just the executive's 0
+  // and 1.)
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> rowsDone(0);
+  std::atomic<bool> aborted(false);
   vtkSMPTools::For(0, height,
     [&](vtkIdType rowBegin, vtkIdType rowEnd)
     {
       std::vector<double> paf(static_cast<size_t>(std::max(terms, 1)));
-      for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+      for (vtkIdType j = rowBegin; j < rowEnd && !aborted; ++j)
       {
         for (int i = 0; i < width; ++i)
         {
@@ -521,8 +532,19 @@ int vtkBTFSoftwareRenderer::RequestData(
             out[3 * texel + c] = static_cast<float>(rgb[c]);
           }
         }
+        const int done = ++rowsDone;
+        if (std::this_thread::get_id() == caller)
+        {
+          this->UpdateProgress(static_cast<double>(done) / height);
+          aborted = this->GetAbortExecute() != 0;
+        }
       }
     });
+  if (this->GetAbortExecute())
+  {
+    output->Initialize();
+    return 1;
+  }
 
   output->GetPointData()->Initialize();
   if (this->OutputScalarType == VTK_UNSIGNED_CHAR)

@@ -42,6 +42,10 @@
  * The output's point data `Radiance` holds linear RGB (float); with
  * OutputScalarType VTK_UNSIGNED_CHAR the scalars are instead
  * sRGB(Exposure * radiance) as 8-bit RGBA, ready for vtkTexture.
+ *
+ * Progress (ProgressEvent) is reported row by row of texels, as the
+ * fraction of the rows done; a progress observer may set AbortExecute, and
+ * then the rows left are skipped and the output is empty.
  */
 
 #ifndef vtkBTFSoftwareRenderer_h

@@ -1,7 +1,7 @@
 // vtkBTFSoftwareRenderer on a flat quad: texel values against the BTF
 // evaluated at the exact local view and light directions. On tori: joined
 // seams render as unjoined ones; an ellipsoid's collapsed pole triangles
-// still cover the texture.
+// still cover the texture. Progress row by row, and AbortExecute.
 #include "BTFMapperTestUtilities.h"
 
 #include "vtkBTFAngularGrid.h"
@@ -10,7 +10,9 @@
 #include "vtkBTFModel.h"
 #include "vtkBTFSample.h"
 #include "vtkBTFSoftwareRenderer.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -22,11 +24,13 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
@@ -141,6 +145,25 @@ Texture Render(vtkBTFSoftwareRenderer* renderer, vtkPolyData* surface)
   }
   return texture;
 }
+
+// Progress events of one execution; sets AbortExecute once the progress
+// reaches AbortAt.
+struct ProgressLog
+{
+  std::vector<double> Values;
+  double AbortAt = 2.0;
+
+  static void Record(vtkObject* caller, unsigned long, void* client, void*)
+  {
+    auto* log = static_cast<ProgressLog*>(client);
+    auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+    log->Values.push_back(algorithm->GetProgress());
+    if (algorithm->GetProgress() >= log->AbortAt)
+    {
+      algorithm->AbortExecuteOn();
+    }
+  }
+};
 
 bool InsideCentres(const double sq[4])
 {
@@ -412,5 +435,73 @@ int TestBTFSoftwareRenderer(int, char*[])
     ok = false;
   }
 
+  // 8. Progress row by row. On one thread (the Sequential backend): exactly
+  //    0, 1/32, 2/32, ..., 1, the executive's 0 first and its 1 last; set
+  //    AbortExecute at 1/2: the events end there and the output is empty;
+  //    the next run is whole again. On the default backend's threads (only
+  //    the calling thread reports, the rows the others did included): a
+  //    growing sequence of multiples of 1/32 that ends at 1, the same texture.
+  auto surface = btfmapper::Surface(unjoined, 32, 8.0);
+  auto run = [&](double abortAt, ProgressLog& log)
+  {
+    log.AbortAt = abortAt;
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetCallback(ProgressLog::Record);
+    progress->SetClientData(&log);
+    const unsigned long tag = renderer->AddObserver(vtkCommand::ProgressEvent, progress);
+    renderer->Modified();
+    const Texture texture = Render(renderer, surface);
+    renderer->RemoveObserver(tag);
+    return texture;
+  };
+  const std::string backend = vtkSMPTools::GetBackend();
+  if (!vtkSMPTools::SetBackend("Sequential"))
+  {
+    std::cerr << "no Sequential vtkSMPTools backend\n";
+    return EXIT_FAILURE;
+  }
+  // The executive's 0, each row, and (not after an abort) the executive's 1.
+  std::vector<double> expectedWhole = { 0.0 }, expectedHalf;
+  for (int k = 1; k <= rows; ++k)
+  {
+    expectedWhole.push_back(static_cast<double>(k) / rows);
+  }
+  expectedHalf.assign(expectedWhole.begin(), expectedWhole.begin() + rows / 2 + 1);
+  expectedWhole.push_back(1.0);
+  ProgressLog whole, half;
+  const Texture wholeTexture = run(2.0, whole);
+  const Texture halfTexture = run(0.5, half);
+  vtkSMPTools::SetBackend(backend.c_str());
+  if (whole.Values != expectedWhole || wholeTexture.Radiance != torus[1].Radiance)
+  {
+    std::cerr << "one thread: " << whole.Values.size() << " progress events for " << rows
+              << " rows, or another texture\n";
+    ok = false;
+  }
+  if (half.Values != expectedHalf || !halfTexture.RGBA.empty() ||
+    renderer->GetOutput()->GetNumberOfPoints() != 0)
+  {
+    std::cerr << "abort at 1/2: " << half.Values.size() << " progress events (last "
+              << half.Values.back() << "), " << halfTexture.RGBA.size() / 4 << " texels out\n";
+    ok = false;
+  }
+  ProgressLog threads;
+  const Texture threadsTexture = run(2.0, threads);
+  bool rowsOnly = true;
+  for (size_t e = 0; e < threads.Values.size(); ++e)
+  {
+    const double v = threads.Values[e];
+    rowsOnly &=
+      std::abs(v * rows - std::round(v * rows)) < 1e-9 && (e == 0 || v >= threads.Values[e - 1]);
+  }
+  std::cout << "progress: one thread " << whole.Values.size() << " events, aborted at 1/2 after "
+            << half.Values.size() << "; " << vtkSMPTools::GetEstimatedNumberOfThreads()
+            << " threads (" << backend << ") " << threads.Values.size() << " events\n";
+  if (!rowsOnly || threads.Values.back() != 1.0 || threadsTexture.Radiance != torus[1].Radiance)
+  {
+    std::cerr << backend << ": progress is not a growing sequence of rows up to 1, or the "
+              << "texture differs\n";
+    ok = false;
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
