@@ -318,6 +318,18 @@ def test_progress_lines_in_a_pipe(files, tmp_path):
         assert any(re.fullmatch(re.escape(stage) + r": 100% \(\d+\.\d s\)", l) for l in lines), lines
 
 
+def test_a_closed_stdout_is_no_traceback(files):
+    # `vtkbtf inspect ... | head -1`: the reader closes the pipe early.
+    _, _, model_path = files
+    environment = dict(os.environ)
+    environment.pop("PYTHONPATH", None)
+    process = subprocess.Popen([SCRIPT, "inspect", str(model_path), "--progress", "off"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=environment)
+    process.stdout.close()
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 1 and err == b""
+
+
 def test_monitor_lines_follow_progress_events(monkeypatch, capsys):
     monkeypatch.setattr(progress, "LINE_INTERVAL", 0.0)
     monitor = progress.Monitor("lines", stream=sys.stdout)

@@ -396,4 +396,8 @@ def main(argv=None, prog="python3 -m vtkbtf"):
     except KeyboardInterrupt:
         sys.stderr.write(f"{prog}: interrupted\n")
         return 130
+    except BrokenPipeError:
+        # Whoever read stdout has gone (| head): say nothing more there.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     return 0
