@@ -3,6 +3,7 @@
 #   heightfield    the ray-traced height-field source (C++)
 #   factorization  the factorization trade-off (Python)
 #   mapper         the GPU mapper's frame rates (C++; rendering without X)
+#   synthesis      textons on geometry maps against the full sample (Python)
 # Each writes its JSON (and plots) into build/benchmarks/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +21,9 @@ case "$NAME" in
       "$ROOT/Testing/Benchmarks/benchmark_factorization.py" --output "$BUILD/benchmarks" "$@" ;;
   mapper)
     "$BUILD/bin/vtkBTFBenchmarkMapper" "$BUILD/benchmarks" "$@" ;;
+  synthesis)
+    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_textons.py" \
+      --output "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2
     exit 2 ;;
