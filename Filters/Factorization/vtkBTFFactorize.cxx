@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <new>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -127,6 +129,16 @@ struct Factors
   double Energy = 0.0; // ||A||_F^2
 };
 
+// Throws unless a LAPACK routine (or its workspace query) succeeded.
+void CheckInfo(const char* routine, int info)
+{
+  if (info != 0)
+  {
+    throw std::runtime_error(
+      std::string("LAPACK ") + routine + " failed (info " + std::to_string(info) + ")");
+  }
+}
+
 int ToInt(vtkIdType value, const char* what)
 {
   if (value > VTK_INT_MAX)
@@ -153,14 +165,12 @@ Factors ExactSVD(const SampleMatrices& a, int c, int terms, const Progress& prog
   double query = 0.0;
   dgesdd_("S", &m, &n, dense.data(), &m, sigma.data(), u.data(), &m, vt.data(), &k, &query, &lwork,
     iwork.data(), &info);
+  CheckInfo("dgesdd", info);
   lwork = static_cast<int>(query);
   std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
   dgesdd_("S", &m, &n, dense.data(), &m, sigma.data(), u.data(), &m, vt.data(), &k, work.data(),
     &lwork, iwork.data(), &info);
-  if (info != 0)
-  {
-    throw std::runtime_error("LAPACK dgesdd failed (info " + std::to_string(info) + ")");
-  }
+  CheckInfo("dgesdd", info);
   Factors f;
   f.Sigma = sigma;
   f.U = u.leftCols(terms);
@@ -196,16 +206,14 @@ Factors GramSVD(const SampleMatrices& a, int c, int terms, const Progress& progr
   double query = 0.0;
   dsyevd_(
     "V", "L", &n, gram.data(), &n, eigenvalues.data(), &query, &lwork, &iquery, &liwork, &info);
+  CheckInfo("dsyevd", info);
   lwork = static_cast<int>(query);
   liwork = iquery;
   std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
   std::vector<int> iwork(static_cast<size_t>(std::max(liwork, 1)));
   dsyevd_("V", "L", &n, gram.data(), &n, eigenvalues.data(), work.data(), &lwork, iwork.data(),
     &liwork, &info);
-  if (info != 0)
-  {
-    throw std::runtime_error("LAPACK dsyevd failed (info " + std::to_string(info) + ")");
-  }
+  CheckInfo("dsyevd", info);
   progress((done + 9.0 * images * images * images) / total);
   // dsyevd sorts ascending; the spectrum is the square root, descending.
   const int k = std::min<int>(n, ToInt(a.Texels, "the number of texels"));
@@ -245,18 +253,18 @@ Matrix Orthonormalize(Matrix y)
   int info = 0, lwork = -1;
   double query = 0.0;
   dgeqrf_(&m, &n, y.data(), &m, tau.data(), &query, &lwork, &info);
+  CheckInfo("dgeqrf", info);
   lwork = std::max(1, static_cast<int>(query));
   std::vector<double> work(static_cast<size_t>(lwork));
   dgeqrf_(&m, &n, y.data(), &m, tau.data(), work.data(), &lwork, &info);
+  CheckInfo("dgeqrf", info);
   lwork = -1;
   dorgqr_(&m, &n, &n, y.data(), &m, tau.data(), &query, &lwork, &info);
+  CheckInfo("dorgqr", info);
   lwork = std::max(1, static_cast<int>(query));
   work.resize(static_cast<size_t>(lwork));
   dorgqr_(&m, &n, &n, y.data(), &m, tau.data(), work.data(), &lwork, &info);
-  if (info != 0)
-  {
-    throw std::runtime_error("LAPACK dorgqr failed (info " + std::to_string(info) + ")");
-  }
+  CheckInfo("dorgqr", info);
   return y;
 }
 
@@ -362,6 +370,10 @@ std::vector<Factors> RandomizedSVD(const SampleMatrices& a, int terms, int overs
   for (int c = 0; c < 3; ++c)
   {
     Eigen::BDCSVD<Matrix> svd(bt[c], Eigen::ComputeThinU | Eigen::ComputeThinV);
+    if (svd.info() != Eigen::Success)
+    {
+      throw std::runtime_error("the SVD of the projected sample did not converge");
+    }
     factors[c].Sigma = svd.singularValues();
     factors[c].V = svd.matrixU().leftCols(terms);
     factors[c].U = basis[c] * svd.matrixV().leftCols(terms);
@@ -409,6 +421,77 @@ std::string FindNonFinite(const float* data, int width, int height, vtkIdType im
       msg << "the sample has a non-finite value (" << data[i] << ") at texel (" << texel % width
           << ", " << texel / width << "), image " << (i / 3) / texels << ", channel " << i % 3;
       return msg.str();
+    }
+  }
+  return std::string();
+}
+
+// The largest |value| of the sample (finite values; 0 if all are zero).
+double MaxAbs(const float* data, vtkIdType count)
+{
+  const vtkIdType chunk = 1 << 20;
+  const vtkIdType chunks = (count + chunk - 1) / chunk;
+  std::vector<float> largest(static_cast<size_t>(chunks), 0.0f);
+  vtkSMPTools::For(0, chunks,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const float* first = data + i * chunk;
+        const float* last = data + std::min(count, (i + 1) * chunk);
+        float m = 0.0f;
+        for (const float* v = first; v != last; ++v)
+        {
+          m = std::max(m, std::abs(*v));
+        }
+        largest[i] = m;
+      }
+    });
+  return chunks ? *std::max_element(largest.begin(), largest.end()) : 0.0;
+}
+
+// Undo the power-of-two scaling of the sample (by 2^-exponent) on the
+// singular values and the energy.
+void ScaleBack(Factors& f, int exponent)
+{
+  for (Eigen::Index i = 0; i < f.Sigma.size(); ++i)
+  {
+    f.Sigma[i] = std::ldexp(f.Sigma[i], exponent);
+  }
+  f.Energy = std::ldexp(f.Energy, 2 * exponent);
+}
+
+// A description of the first value of the factors that is not finite, or
+// of a geometry map value beyond float's range; empty if none.
+std::string CheckFactors(
+  const std::vector<Factors>& factors, int terms, double zero[3], int width, double sampleMax)
+{
+  std::ostringstream msg;
+  for (int c = 0; c < 3; ++c)
+  {
+    const Factors& f = factors[c];
+    if (!std::isfinite(f.Energy) || !f.Sigma.allFinite() || !f.U.leftCols(terms).allFinite() ||
+      !f.V.leftCols(terms).allFinite())
+    {
+      msg << "the factorization of channel " << c << " produced a value that is not finite";
+      return msg.str();
+    }
+    for (int i = 0; i < terms; ++i)
+    {
+      if (!(f.Sigma[i] > zero[c]))
+      {
+        continue;
+      }
+      Eigen::Index x = 0;
+      const double g = f.U.col(i).cwiseAbs().maxCoeff(&x) * f.Sigma[i];
+      if (!(g <= std::numeric_limits<float>::max()))
+      {
+        msg << "the geometry map of term " << i << " of channel " << c << " reaches " << g
+            << " at texel (" << x % width << ", " << x / width
+            << "), beyond the float range of the model; the sample's largest value is " << sampleMax
+            << ": scale the sample down";
+        return msg.str();
+      }
     }
   }
   return std::string();
@@ -543,6 +626,16 @@ int vtkBTFFactorize::RequestData(
       throw Aborted();
     }
   };
+  // The products run on the sample scaled by a power of two that brings its
+  // largest value into [0.5, 1), so that none overflows (values near
+  // FLT_MAX) or loses precision to subnormals; the singular values and
+  // energies are scaled back.
+  const double sampleMax = MaxAbs(data, 3 * texels * images);
+  int exponent = 0;
+  if (sampleMax > 0.0)
+  {
+    std::frexp(sampleMax, &exponent);
+  }
   std::vector<Factors> factors(3);
   try
   {
@@ -551,7 +644,7 @@ int vtkBTFFactorize::RequestData(
     {
       for (int j = 0; j < 3; ++j)
       {
-        a.Weight[c][j] = transform[3 * c + j];
+        a.Weight[c][j] = std::ldexp(transform[3 * c + j], -exponent);
       }
     }
     if (this->Method == Randomized)
@@ -567,12 +660,19 @@ int vtkBTFFactorize::RequestData(
     }
     for (Factors& f : factors)
     {
+      ScaleBack(f, exponent);
       FixSigns(f);
     }
   }
   catch (const Aborted&)
   {
     return 1;
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "not enough memory to factorize " << texels << " texels x " << images
+                  << " images into " << wanted << " terms");
+    return 0;
   }
   catch (const std::exception& e)
   {
@@ -597,6 +697,20 @@ int vtkBTFFactorize::RequestData(
     }
   }
 
+  // Below this, a singular value is rounding noise of the method: eps for
+  // a direct SVD, sqrt(eps) for the square root of a Gram eigenvalue.
+  const double noise = this->Method == Gram ? std::sqrt(images * 1e-16) : 1e-13;
+  double zero[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    zero[c] = noise * (factors[c].Sigma.size() ? factors[c].Sigma[0] : 0.0);
+  }
+  const std::string unrepresentable = CheckFactors(factors, terms, zero, dims[0], sampleMax);
+  if (!unrepresentable.empty())
+  {
+    vtkErrorMacro(<< unrepresentable);
+    return 0;
+  }
   if (!model->Allocate(dims[0], dims[1], images, terms, 3))
   {
     vtkErrorMacro(<< "cannot allocate a model of " << terms << " terms");
@@ -607,15 +721,11 @@ int vtkBTFFactorize::RequestData(
   for (int c = 0; c < 3; ++c)
   {
     const Factors& f = factors[c];
-    // Below this, a singular value is rounding noise of the method: eps for
-    // a direct SVD, sqrt(eps) for the square root of a Gram eigenvalue.
-    const double noise = this->Method == Gram ? std::sqrt(images * 1e-16) : 1e-13;
-    const double zero = noise * (f.Sigma.size() ? f.Sigma[0] : 0.0);
     float* g = model->GetGeometryMaps(c)->GetPointer(0);
     float* p = model->GetPAFs(c)->GetPointer(0);
     for (int i = 0; i < terms; ++i)
     {
-      const bool kept = f.Sigma[i] > zero;
+      const bool kept = f.Sigma[i] > zero[c];
       for (vtkIdType x = 0; x < texels; ++x)
       {
         g[x * terms + i] = kept ? static_cast<float>(f.U(x, i) * f.Sigma[i]) : 0.0f;

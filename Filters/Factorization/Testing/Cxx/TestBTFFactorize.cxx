@@ -20,6 +20,7 @@
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -472,6 +473,73 @@ int TestBTFFactorize(int, char*[])
     {
       std::cerr << "a plain Update() after a request for 4 terms gave "
                 << factorize->GetOutput()->GetNumberOfTerms() << ", not 20\n";
+      ok = false;
+    }
+  }
+
+  // 10. Values near FLT_MAX (found from outside: Inf geometry maps from the
+  //     exact and Gram methods, a NaN spectrum that changed between runs
+  //     from the randomized one). A spike of 3e38 among ones fits the model
+  //     (the spike is one term's geometry map value): every method
+  //     reconstructs it, finite, the same bytes over two runs. FLT_MAX
+  //     everywhere does not fit (a geometry map value is sqrt(32) FLT_MAX):
+  //     a clear error naming the largest value, and no model.
+  for (int method : { vtkBTFFactorize::Exact, vtkBTFFactorize::Gram, vtkBTFFactorize::Randomized })
+  {
+    const double spike = 3e38;
+    auto large = MakeSample(
+      width, height, grid, [&](int x, int k, int) { return x == 9 && k == 20 ? spike : 1.0; });
+    std::vector<float> first;
+    for (int run = 0; run < 2; ++run)
+    {
+      vtkNew<vtkBTFFactorize> factorize;
+      factorize->SetInputData(large);
+      factorize->SetMethod(method);
+      factorize->SetNumberOfTerms(2);
+      factorize->Update();
+      vtkBTFModel* model = factorize->GetOutput();
+      if (model->GetNumberOfTerms() != 2)
+      {
+        std::cerr << MethodName(method) << ": a spike of 3e38 gave no model\n";
+        ok = false;
+        break;
+      }
+      double rgb[3];
+      model->Evaluate(9 % width, 9 / width, 20, 2, rgb);
+      const double e = ReconstructionError(model, large, 2, false);
+      if (!(std::abs(rgb[1] - spike) < 1e-6 * spike) || !(e < 1e-6) ||
+        !std::isfinite(model->GetSpectrum(0)->GetValue(0)))
+      {
+        std::cerr << MethodName(method) << ": a spike of 3e38 reconstructed as " << rgb[1]
+                  << ", error " << e << "\n";
+        ok = false;
+      }
+      const float* g = model->GetGeometryMaps(0)->GetPointer(0);
+      const std::vector<float> maps(g, g + 24 * 2);
+      if (run == 1 && std::memcmp(maps.data(), first.data(), sizeof(float) * maps.size()) != 0)
+      {
+        std::cerr << MethodName(method) << ": a spike of 3e38 gave different runs\n";
+        ok = false;
+      }
+      first = maps;
+    }
+
+    auto saturated = MakeSample(
+      width, height, grid, [](int, int, int) { return std::numeric_limits<float>::max(); });
+    vtkNew<vtkBTFFactorize> factorize;
+    vtkNew<MessageCounter> errors;
+    factorize->AddObserver(vtkCommand::ErrorEvent, errors);
+    vtkNew<MessageCounter> pipelineErrors;
+    factorize->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
+    factorize->SetInputData(saturated);
+    factorize->SetMethod(method);
+    factorize->SetNumberOfTerms(2);
+    factorize->Update();
+    if (errors->Count != 1 || errors->Last.find("beyond the float range") == std::string::npos ||
+      errors->Last.find("largest value is 3.40282e+38") == std::string::npos ||
+      factorize->GetOutput()->GetNumberOfTerms() != 0)
+    {
+      std::cerr << MethodName(method) << ": FLT_MAX everywhere gave '" << errors->Last << "'\n";
       ok = false;
     }
   }
