@@ -1,5 +1,6 @@
 set(classes
   vtkBTFFilterBank
+  vtkBTFSurfaceSynthesis
   vtkBTFTextonAnalysis)
 
 vtk_module_add_module(vtkbtf::Synthesis

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkBTFSynthesisCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBTFFilterBank.cxx
+  TestBTFSurfaceSynthesis.cxx
   TestBTFTextonAnalysis.cxx)
 vtk_test_cxx_executable(vtkBTFSynthesisCxxTests tests)
 find_package(Eigen3 3.3 REQUIRED CONFIG)

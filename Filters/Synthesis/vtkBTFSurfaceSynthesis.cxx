@@ -1,0 +1,908 @@
+#include "vtkBTFSurfaceSynthesis.h"
+
+#include "vtkBTFModel.h"
+#include "vtkBTFModelAlgorithm.h"
+#include "vtkBTFTextonAnalysis.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <Eigen/Dense>
+#include <flann/flann.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFSurfaceSynthesis);
+
+namespace
+{
+using FlannIndex = flann::Index<flann::L2<float>>;
+
+// A uniform double in [0, 1) from 53 bits of the generator.
+double Uniform(std::mt19937_64& rng)
+{
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// 0..n-1 in a seeded order (Fisher-Yates on the generator's raw bits).
+std::vector<vtkIdType> Permutation(vtkIdType n, std::mt19937_64& rng)
+{
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  for (vtkIdType i = n - 1; i > 0; --i)
+  {
+    std::swap(order[i], order[static_cast<vtkIdType>(rng() % static_cast<uint64_t>(i + 1))]);
+  }
+  return order;
+}
+
+int WrapIndex(long long i, int n)
+{
+  const long long r = i % n;
+  return static_cast<int>(r < 0 ? r + n : r);
+}
+
+double WrapCoordinate(double x, int n)
+{
+  double r = std::fmod(x, static_cast<double>(n));
+  if (r < 0.0)
+  {
+    r += n;
+  }
+  return r >= n ? 0.0 : r;
+}
+
+// The periodic sample: texton labels, distances and embedding.
+struct Sample
+{
+  int Width = 0;
+  int Height = 0;
+  const int* Labels = nullptr;
+  int Textons = 0;
+  std::vector<double> Distance; // Textons x Textons, M_aa + M_bb - 2 M_ab
+  int EmbeddingSize = 0;
+  std::vector<float> Embedding; // Textons x EmbeddingSize, rows of U L^(1/2)
+  std::vector<float> MeanEmbedding;
+
+  int Texel(double x, double y) const
+  {
+    return WrapIndex(static_cast<long long>(std::floor(x + 0.5)), this->Width) +
+      this->Width * WrapIndex(static_cast<long long>(std::floor(y + 0.5)), this->Height);
+  }
+  int Label(double x, double y) const { return this->Labels[this->Texel(x, y)]; }
+  double Dist(int a, int b) const { return this->Distance[a * this->Textons + b]; }
+};
+
+// One level of the mesh hierarchy: its vertices (mesh ids), their
+// neighbours (level-local, compressed rows) and flattened offsets.
+struct Level
+{
+  std::vector<vtkIdType> Vertices;
+  std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> Neighbours;
+  std::vector<double> Offsets; // 2 per neighbour entry
+  double Spread = 1.0;         // 2^k, k levels above the finest
+  // The sample's grid neighbourhoods at this level and their index.
+  std::vector<std::pair<int, int>> Grid;
+  std::vector<float> Vectors;
+  std::unique_ptr<FlannIndex> Index;
+  std::vector<int> Similar; // texel x KCoherence
+};
+
+// The frame (T, B) of every vertex: T orthogonal to N, B = N x T.
+bool Frames(
+  vtkDataArray* normals, vtkDataArray* tangents, std::vector<double>& frames, vtkIdType& bad)
+{
+  const vtkIdType n = normals->GetNumberOfTuples();
+  frames.resize(6 * n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double nv[3], t[3];
+    normals->GetTuple(i, nv);
+    tangents->GetTuple(i, t);
+    if (vtkMath::Normalize(nv) < 1e-12)
+    {
+      bad = i;
+      return false;
+    }
+    const double d = vtkMath::Dot(t, nv);
+    for (int c = 0; c < 3; ++c)
+    {
+      t[c] -= d * nv[c];
+    }
+    if (!(vtkMath::Normalize(t) > 1e-8))
+    {
+      bad = i;
+      return false;
+    }
+    double b[3];
+    vtkMath::Cross(nv, t, b);
+    std::copy(t, t + 3, &frames[6 * i]);
+    std::copy(b, b + 3, &frames[6 * i + 3]);
+  }
+  return true;
+}
+
+void Offset(
+  const double* frames, vtkPoints* points, vtkIdType from, vtkIdType to, double scale, double o[2])
+{
+  double a[3], b[3], d[3];
+  points->GetPoint(from, a);
+  points->GetPoint(to, b);
+  vtkMath::Subtract(b, a, d);
+  o[0] = scale * vtkMath::Dot(d, frames + 6 * from);
+  o[1] = scale * vtkMath::Dot(d, frames + 6 * from + 3);
+}
+
+vtkSmartPointer<vtkStaticPointLocator> Locator(vtkPoints* all, const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(ids.size()));
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), all->GetPoint(ids[i]));
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  return locator;
+}
+
+// The neighbours of every vertex of a level within radius (3D).
+void Neighbourhoods(
+  Level& level, vtkPoints* points, const std::vector<double>& frames, double radius, double scale)
+{
+  auto locator = Locator(points, level.Vertices);
+  const vtkIdType n = static_cast<vtkIdType>(level.Vertices.size());
+  level.Start.assign(1, 0);
+  level.Neighbours.clear();
+  level.Offsets.clear();
+  vtkNew<vtkIdList> found;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType v = level.Vertices[i];
+    locator->FindPointsWithinRadius(radius, points->GetPoint(v), found);
+    std::vector<vtkIdType> ids(
+      found->GetPointer(0), found->GetPointer(0) + found->GetNumberOfIds());
+    std::sort(ids.begin(), ids.end());
+    for (vtkIdType j : ids)
+    {
+      if (j == i)
+      {
+        continue;
+      }
+      double o[2];
+      Offset(frames.data(), points, v, level.Vertices[j], scale, o);
+      level.Neighbours.push_back(j);
+      level.Offsets.push_back(o[0]);
+      level.Offsets.push_back(o[1]);
+    }
+    level.Start.push_back(static_cast<vtkIdType>(level.Neighbours.size()));
+  }
+}
+
+// The sample's grid neighbourhood vectors of a level, their FLANN index and
+// the k most similar texels of every texel.
+void SampleNeighbourhoods(
+  Level& level, const Sample& sample, double radius, int k, int checks, unsigned int seed)
+{
+  const int r = static_cast<int>(std::floor(radius));
+  level.Grid.clear();
+  for (int gy = -r; gy <= r; ++gy)
+  {
+    for (int gx = -r; gx <= r; ++gx)
+    {
+      if ((gx != 0 || gy != 0) && gx * gx + gy * gy <= radius * radius)
+      {
+        level.Grid.emplace_back(gx, gy);
+      }
+    }
+  }
+  const int texels = sample.Width * sample.Height;
+  const int e = sample.EmbeddingSize;
+  const size_t dim = level.Grid.size() * e;
+  level.Vectors.assign(static_cast<size_t>(texels) * dim, 0.0f);
+  for (int q = 0; q < texels; ++q)
+  {
+    const int x = q % sample.Width;
+    const int y = q / sample.Width;
+    for (size_t g = 0; g < level.Grid.size(); ++g)
+    {
+      const int label = sample.Label(
+        x + level.Spread * level.Grid[g].first, y + level.Spread * level.Grid[g].second);
+      std::copy(sample.Embedding.begin() + label * e, sample.Embedding.begin() + (label + 1) * e,
+        level.Vectors.begin() + q * dim + g * e);
+    }
+  }
+  flann::Matrix<float> dataset(level.Vectors.data(), texels, dim);
+  flann::seed_random(seed);
+  level.Index.reset(
+    new FlannIndex(dataset, flann::KMeansIndexParams(16, 11, flann::FLANN_CENTERS_KMEANSPP)));
+  level.Index->buildIndex();
+  level.Similar.assign(static_cast<size_t>(texels) * k, 0);
+  if (k == 0)
+  {
+    return;
+  }
+  const int want = std::min(k + 1, texels);
+  flann::SearchParams params(checks);
+  params.cores = 1;
+  std::vector<size_t> indices(want);
+  std::vector<float> distances(want);
+  for (int q = 0; q < texels; ++q)
+  {
+    flann::Matrix<float> query(level.Vectors.data() + q * dim, 1, dim);
+    flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
+    flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
+    const int got = level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, params);
+    int filled = 0;
+    for (int j = 0; j < got && filled < k; ++j)
+    {
+      if (static_cast<int>(indices[j]) != q)
+      {
+        level.Similar[static_cast<size_t>(q) * k + filled++] = static_cast<int>(indices[j]);
+      }
+    }
+    for (; filled < k; ++filled)
+    {
+      level.Similar[static_cast<size_t>(q) * k + filled] = q;
+    }
+  }
+}
+
+// The mean texton distance over the neighbours of local vertex i for the
+// sample coordinate (x, y); labels are the neighbours' current textons.
+double Cost(const Level& level, const Sample& sample, vtkIdType i, const std::vector<int>& labels,
+  double x, double y)
+{
+  const vtkIdType begin = level.Start[i];
+  const vtkIdType end = level.Start[i + 1];
+  if (begin == end)
+  {
+    return 0.0;
+  }
+  double sum = 0.0;
+  for (vtkIdType j = begin; j < end; ++j)
+  {
+    sum += sample.Dist(
+      labels[j - begin], sample.Label(x + level.Offsets[2 * j], y + level.Offsets[2 * j + 1]));
+  }
+  return sum / static_cast<double>(end - begin);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBTFSurfaceSynthesis::vtkBTFSurfaceSynthesis()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFSurfaceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "NumberOfPasses: " << this->NumberOfPasses << "\n";
+  os << indent << "KCoherence: " << this->KCoherence << "\n";
+  os << indent << "Checks: " << this->Checks << "\n";
+  os << indent << "FLANNNeighbours: " << this->FLANNNeighbours << "\n";
+  os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSurfaceSynthesis::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkBTFModel");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSurfaceSynthesis::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  for (int port = 1; port < 3; ++port)
+  {
+    vtkInformation* inInfo = inputVector[port]->GetInformationObject(0);
+    if (!inInfo)
+    {
+      continue;
+    }
+    if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+    if (port == 2)
+    {
+      if (this->NumberOfTerms > 0)
+      {
+        inInfo->Set(vtkBTFModelAlgorithm::REQUESTED_TERMS(), this->NumberOfTerms);
+      }
+      else
+      {
+        inInfo->Remove(vtkBTFModelAlgorithm::REQUESTED_TERMS());
+      }
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSurfaceSynthesis::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto started = std::chrono::steady_clock::now();
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* textons = vtkImageData::GetData(inputVector[1]);
+  vtkBTFModel* model = vtkBTFModel::GetData(inputVector[2]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!mesh || !textons || !model)
+  {
+    vtkErrorMacro(<< "needs a mesh (port 0), a texton analysis (port 1) and a model (port 2)");
+    return 0;
+  }
+
+  // Parameters.
+  if (!(this->Scale > 0.0) || !std::isfinite(this->Scale))
+  {
+    vtkErrorMacro(<< "Scale " << this->Scale << " must be positive and finite");
+    return 0;
+  }
+  if (!(this->NeighbourhoodRadius >= 1.0 && this->NeighbourhoodRadius <= 8.0))
+  {
+    vtkErrorMacro(<< "NeighbourhoodRadius " << this->NeighbourhoodRadius
+                  << " must be from 1 to 8 texels");
+    return 0;
+  }
+  if (this->NumberOfLevels < 3 || this->NumberOfLevels > 12)
+  {
+    vtkErrorMacro(<< "NumberOfLevels " << this->NumberOfLevels << " must be from 3 to 12");
+    return 0;
+  }
+  if (this->NumberOfPasses < 2 || this->NumberOfPasses > 64)
+  {
+    vtkErrorMacro(<< "NumberOfPasses " << this->NumberOfPasses << " must be from 2 to 64");
+    return 0;
+  }
+  if (this->KCoherence < 0 || this->KCoherence > 64 || this->FLANNNeighbours < 0 ||
+    this->FLANNNeighbours > 64 || this->Checks < 1)
+  {
+    vtkErrorMacro(<< "KCoherence " << this->KCoherence << " and FLANNNeighbours "
+                  << this->FLANNNeighbours << " must be from 0 to 64 and Checks " << this->Checks
+                  << " at least 1");
+    return 0;
+  }
+
+  // The model and the texton map.
+  const int width = model->GetWidth();
+  const int height = model->GetHeight();
+  const int modelTerms = model->GetNumberOfTerms();
+  const int channels = model->GetNumberOfChannels();
+  if (width < 1 || height < 1 || modelTerms < 1 || channels < 1)
+  {
+    vtkErrorMacro(<< "the input model is empty");
+    return 0;
+  }
+  if (this->NumberOfTerms > modelTerms)
+  {
+    vtkErrorMacro(<< "NumberOfTerms " << this->NumberOfTerms << " but the model has " << modelTerms
+                  << " terms");
+    return 0;
+  }
+  const int terms = this->NumberOfTerms > 0 ? this->NumberOfTerms : modelTerms;
+  int dims[3];
+  textons->GetDimensions(dims);
+  auto* labelArray = vtkIntArray::SafeDownCast(
+    textons->GetPointData()->GetArray(vtkBTFTextonAnalysis::TEXTON_LABELS()));
+  auto* dotArray = textons->GetFieldData()->GetArray(vtkBTFTextonAnalysis::TEXTON_DOT_PRODUCTS());
+  if (!labelArray || !dotArray)
+  {
+    vtkErrorMacro(<< "the texton input has no int point array "
+                  << vtkBTFTextonAnalysis::TEXTON_LABELS() << " or no field array "
+                  << vtkBTFTextonAnalysis::TEXTON_DOT_PRODUCTS());
+    return 0;
+  }
+  if (dims[0] != width || dims[1] != height || dims[2] != 1 ||
+    labelArray->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height)
+  {
+    vtkErrorMacro(<< "the texton map is " << dims[0] << " x " << dims[1] << " x " << dims[2]
+                  << " texels but the model is " << width << " x " << height);
+    return 0;
+  }
+  Sample sample;
+  sample.Width = width;
+  sample.Height = height;
+  sample.Labels = labelArray->GetPointer(0);
+  sample.Textons = static_cast<int>(dotArray->GetNumberOfTuples());
+  const int nt = sample.Textons;
+  if (nt < 1 || dotArray->GetNumberOfComponents() != nt)
+  {
+    vtkErrorMacro(<< "TextonDotProducts must be n x n, not " << dotArray->GetNumberOfTuples()
+                  << " x " << dotArray->GetNumberOfComponents());
+    return 0;
+  }
+  for (vtkIdType q = 0; q < labelArray->GetNumberOfTuples(); ++q)
+  {
+    if (sample.Labels[q] < 0 || sample.Labels[q] >= nt)
+    {
+      vtkErrorMacro(<< "texton label " << sample.Labels[q] << " at texel " << q << " is outside 0.."
+                    << nt - 1);
+      return 0;
+    }
+  }
+  Eigen::MatrixXd m(nt, nt);
+  for (int a = 0; a < nt; ++a)
+  {
+    for (int b = 0; b < nt; ++b)
+    {
+      m(a, b) = dotArray->GetComponent(a, b);
+    }
+  }
+  if (!m.allFinite())
+  {
+    vtkErrorMacro(<< "TextonDotProducts holds values that are not finite");
+    return 0;
+  }
+  m = 0.5 * (m + m.transpose()).eval();
+  sample.Distance.resize(static_cast<size_t>(nt) * nt);
+  for (int a = 0; a < nt; ++a)
+  {
+    for (int b = 0; b < nt; ++b)
+    {
+      sample.Distance[a * nt + b] = std::max(0.0, m(a, a) + m(b, b) - 2.0 * m(a, b));
+    }
+  }
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(m);
+    const Eigen::VectorXd values = eigen.eigenvalues().cwiseMax(0.0);
+    const double largest = values.maxCoeff();
+    std::vector<int> kept;
+    for (int j = nt - 1; j >= 0; --j)
+    {
+      if (values(j) > 1e-12 * largest && largest > 0.0)
+      {
+        kept.push_back(j);
+      }
+    }
+    sample.EmbeddingSize = std::max(1, static_cast<int>(kept.size()));
+    sample.Embedding.assign(static_cast<size_t>(nt) * sample.EmbeddingSize, 0.0f);
+    for (int a = 0; a < nt; ++a)
+    {
+      for (size_t d = 0; d < kept.size(); ++d)
+      {
+        sample.Embedding[a * sample.EmbeddingSize + d] =
+          static_cast<float>(eigen.eigenvectors()(a, kept[d]) * std::sqrt(values(kept[d])));
+      }
+    }
+    sample.MeanEmbedding.assign(sample.EmbeddingSize, 0.0f);
+    std::vector<double> mean(sample.EmbeddingSize, 0.0);
+    for (int q = 0; q < width * height; ++q)
+    {
+      for (int d = 0; d < sample.EmbeddingSize; ++d)
+      {
+        mean[d] += sample.Embedding[sample.Labels[q] * sample.EmbeddingSize + d];
+      }
+    }
+    for (int d = 0; d < sample.EmbeddingSize; ++d)
+    {
+      sample.MeanEmbedding[d] = static_cast<float>(mean[d] / (width * height));
+    }
+  }
+
+  // The mesh.
+  vtkPoints* points = mesh->GetPoints();
+  const vtkIdType nv = mesh->GetNumberOfPoints();
+  vtkCellArray* polys = mesh->GetPolys();
+  if (!points || nv < 1 || !polys || polys->GetNumberOfCells() < 1)
+  {
+    vtkErrorMacro(<< "the mesh has no points or no polygons");
+    return 0;
+  }
+  vtkDataArray* normals = mesh->GetPointData()->GetArray("Normals");
+  vtkDataArray* tangents = mesh->GetPointData()->GetArray("Tangents");
+  if (!normals || normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() != nv)
+  {
+    vtkErrorMacro(<< "the mesh has no point array Normals of 3 components");
+    return 0;
+  }
+  if (!tangents || tangents->GetNumberOfComponents() != 3 || tangents->GetNumberOfTuples() != nv)
+  {
+    vtkErrorMacro(<< "the mesh has no point array Tangents of 3 components (the orientation "
+                     "field, e.g. vtkBTFOrientationField or vtkPolyDataTangents)");
+    return 0;
+  }
+  std::vector<double> frames;
+  vtkIdType bad = -1;
+  if (!Frames(normals, tangents, frames, bad))
+  {
+    vtkErrorMacro(<< "vertex " << bad << " has a zero normal or a tangent along its normal");
+    return 0;
+  }
+  double edgeSum = 0.0;
+  vtkIdType edges = 0;
+  {
+    auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iter->GetCurrentCell(size, ids);
+      for (vtkIdType j = 0; j < size && size > 1; ++j)
+      {
+        double a[3], b[3];
+        points->GetPoint(ids[j], a);
+        points->GetPoint(ids[(j + 1) % size], b);
+        edgeSum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        ++edges;
+      }
+    }
+  }
+  const double meanEdge = edges > 0 ? edgeSum / edges : 0.0;
+  const double edgeTexels = meanEdge * this->Scale;
+  if (edgeTexels >= std::min(width, height))
+  {
+    vtkErrorMacro(<< "Scale " << this->Scale << " puts the whole " << width << " x " << height
+                  << " sample within one triangle (the mean edge is " << edgeTexels
+                  << " texels); raise Scale or retile the mesh more densely");
+    return 0;
+  }
+  if (edgeTexels > this->NeighbourhoodRadius)
+  {
+    vtkErrorMacro(<< "Scale " << this->Scale << " makes the mean edge " << edgeTexels
+                  << " texels, more than the NeighbourhoodRadius " << this->NeighbourhoodRadius
+                  << ": the neighbourhoods would be empty; raise Scale or retile more densely");
+    return 0;
+  }
+  if (edgeTexels < 0.5)
+  {
+    vtkErrorMacro(<< "Scale " << this->Scale << " makes the mean edge " << edgeTexels
+                  << " texels: less than a texel per triangle (at least 0.5 per edge); lower "
+                     "Scale or retile the mesh more coarsely");
+    return 0;
+  }
+
+  // The hierarchy, coarse (0) to fine (L - 1).
+  const int nl = this->NumberOfLevels;
+  std::mt19937_64 rng(this->Seed);
+  std::vector<Level> levels(nl);
+  levels[nl - 1].Vertices.resize(nv);
+  std::iota(levels[nl - 1].Vertices.begin(), levels[nl - 1].Vertices.end(), vtkIdType(0));
+  {
+    vtkNew<vtkStaticPointLocator> all;
+    all->SetDataSet(mesh);
+    all->BuildLocator();
+    std::vector<char> accepted(nv, 0);
+    vtkNew<vtkIdList> found;
+    for (int l = nl - 2; l >= 0; --l)
+    {
+      const double radius = meanEdge * std::ldexp(1.0, nl - 1 - l);
+      const std::vector<vtkIdType>& finer = levels[l + 1].Vertices;
+      std::fill(accepted.begin(), accepted.end(), 0);
+      for (vtkIdType i : Permutation(static_cast<vtkIdType>(finer.size()), rng))
+      {
+        const vtkIdType v = finer[i];
+        all->FindPointsWithinRadius(radius, points->GetPoint(v), found);
+        bool free = true;
+        for (vtkIdType j = 0; j < found->GetNumberOfIds() && free; ++j)
+        {
+          free = !accepted[found->GetId(j)];
+        }
+        if (free)
+        {
+          accepted[v] = 1;
+          levels[l].Vertices.push_back(v);
+        }
+      }
+      std::sort(levels[l].Vertices.begin(), levels[l].Vertices.end());
+    }
+  }
+  for (int l = 0; l < nl; ++l)
+  {
+    Level& level = levels[l];
+    level.Spread = std::ldexp(1.0, nl - 1 - l);
+    Neighbourhoods(
+      level, points, frames, this->NeighbourhoodRadius * level.Spread / this->Scale, this->Scale);
+    SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius, this->KCoherence, this->Checks,
+      this->Seed + static_cast<unsigned int>(l));
+    if (this->GetAbortExecute())
+    {
+      output->Initialize();
+      return 1;
+    }
+  }
+
+  // Synthesis.
+  std::vector<double> coordinates; // 2 per level vertex
+  {
+    const size_t n = levels[0].Vertices.size();
+    coordinates.resize(2 * n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      coordinates[2 * i] = WrapCoordinate(Uniform(rng) * width, width);
+      coordinates[2 * i + 1] = WrapCoordinate(Uniform(rng) * height, height);
+    }
+  }
+  const int k = this->KCoherence;
+  const int e = sample.EmbeddingSize;
+  flann::SearchParams params(this->Checks);
+  params.cores = 1;
+  std::vector<int> labels;
+  std::vector<double> candidates;
+  std::vector<float> query;
+  std::vector<size_t> indices(std::max(1, this->FLANNNeighbours));
+  std::vector<float> distances(indices.size());
+  const double workTotal = static_cast<double>(nl) * this->NumberOfPasses;
+  for (int l = 0; l < nl; ++l)
+  {
+    const Level& level = levels[l];
+    const vtkIdType n = static_cast<vtkIdType>(level.Vertices.size());
+    if (l > 0)
+    {
+      // Upsample from the nearest vertex of the coarser level.
+      const Level& coarse = levels[l - 1];
+      auto locator = Locator(points, coarse.Vertices);
+      std::vector<double> finer(2 * n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const vtkIdType v = level.Vertices[i];
+        const vtkIdType c = locator->FindClosestPoint(points->GetPoint(v));
+        double o[2];
+        Offset(frames.data(), points, coarse.Vertices[c], v, this->Scale, o);
+        finer[2 * i] = WrapCoordinate(coordinates[2 * c] + o[0], width);
+        finer[2 * i + 1] = WrapCoordinate(coordinates[2 * c + 1] + o[1], height);
+      }
+      coordinates.swap(finer);
+    }
+    const size_t dim = level.Grid.size() * e;
+    query.resize(dim);
+    for (int pass = 0; pass < this->NumberOfPasses; ++pass)
+    {
+      this->UpdateProgress((l * this->NumberOfPasses + pass) / workTotal);
+      const std::vector<vtkIdType> order = Permutation(n, rng);
+      for (vtkIdType step = 0; step < n; ++step)
+      {
+        if (step % 1024 == 0 && this->GetAbortExecute())
+        {
+          output->Initialize();
+          return 1;
+        }
+        const vtkIdType i = order[step];
+        const vtkIdType begin = level.Start[i];
+        const vtkIdType end = level.Start[i + 1];
+        if (begin == end)
+        {
+          continue;
+        }
+        labels.resize(end - begin);
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          const vtkIdType nb = level.Neighbours[j];
+          labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
+        }
+        candidates.assign(coordinates.begin() + 2 * i, coordinates.begin() + 2 * i + 2);
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          const vtkIdType nb = level.Neighbours[j];
+          const double bx = coordinates[2 * nb] - level.Offsets[2 * j];
+          const double by = coordinates[2 * nb + 1] - level.Offsets[2 * j + 1];
+          candidates.push_back(bx);
+          candidates.push_back(by);
+          const double qx = std::floor(bx + 0.5);
+          const double qy = std::floor(by + 0.5);
+          const int q = sample.Texel(qx, qy);
+          for (int s = 0; s < k; ++s)
+          {
+            const int similar = level.Similar[static_cast<size_t>(q) * k + s];
+            candidates.push_back(similar % width + (bx - qx));
+            candidates.push_back(similar / width + (by - qy));
+          }
+        }
+        if (this->FLANNNeighbours > 0)
+        {
+          for (size_t g = 0; g < level.Grid.size(); ++g)
+          {
+            const double gx = level.Spread * level.Grid[g].first;
+            const double gy = level.Spread * level.Grid[g].second;
+            double best = 0.75 * level.Spread;
+            best *= best;
+            vtkIdType nearest = -1;
+            for (vtkIdType j = begin; j < end; ++j)
+            {
+              const double dx = level.Offsets[2 * j] - gx;
+              const double dy = level.Offsets[2 * j + 1] - gy;
+              if (dx * dx + dy * dy <= best)
+              {
+                best = dx * dx + dy * dy;
+                nearest = j;
+              }
+            }
+            const float* source = nearest >= 0
+              ? sample.Embedding.data() + labels[nearest - begin] * e
+              : sample.MeanEmbedding.data();
+            std::copy(source, source + e, query.begin() + g * e);
+          }
+          const int want = std::min(this->FLANNNeighbours, width * height);
+          flann::Matrix<float> queryMatrix(query.data(), 1, dim);
+          flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
+          flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
+          const int got =
+            level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
+          for (int s = 0; s < got; ++s)
+          {
+            candidates.push_back(static_cast<double>(indices[s] % width));
+            candidates.push_back(static_cast<double>(indices[s] / width));
+          }
+        }
+        size_t chosen = 0;
+        double bestCost = Cost(level, sample, i, labels, candidates[0], candidates[1]);
+        for (size_t c = 1; 2 * c < candidates.size(); ++c)
+        {
+          const double cost =
+            Cost(level, sample, i, labels, candidates[2 * c], candidates[2 * c + 1]);
+          if (cost < bestCost)
+          {
+            bestCost = cost;
+            chosen = c;
+          }
+        }
+        coordinates[2 * i] = WrapCoordinate(candidates[2 * chosen], width);
+        coordinates[2 * i + 1] = WrapCoordinate(candidates[2 * chosen + 1], height);
+      }
+    }
+  }
+
+  // Metrics on the finest level (all vertices, local = mesh ids).
+  const Level& finest = levels[nl - 1];
+  std::vector<double> costs(nv);
+  vtkIdType pairs = 0, coherent = 0;
+  for (vtkIdType i = 0; i < nv; ++i)
+  {
+    const vtkIdType begin = finest.Start[i];
+    const vtkIdType end = finest.Start[i + 1];
+    labels.resize(end - begin);
+    for (vtkIdType j = begin; j < end; ++j)
+    {
+      const vtkIdType nb = finest.Neighbours[j];
+      labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
+      double dx = coordinates[2 * nb] - coordinates[2 * i] - finest.Offsets[2 * j];
+      double dy = coordinates[2 * nb + 1] - coordinates[2 * i + 1] - finest.Offsets[2 * j + 1];
+      dx -= width * std::round(dx / width);
+      dy -= height * std::round(dy / height);
+      coherent += (std::abs(dx) <= 0.5 && std::abs(dy) <= 0.5) ? 1 : 0;
+      ++pairs;
+    }
+    costs[i] = Cost(finest, sample, i, labels, coordinates[2 * i], coordinates[2 * i + 1]);
+  }
+  const double meanCost = std::accumulate(costs.begin(), costs.end(), 0.0) / nv;
+  std::vector<double> sorted(costs);
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(nv))) - 1;
+  std::nth_element(sorted.begin(), sorted.begin() + rank, sorted.end());
+  const double p95 = sorted[rank];
+
+  // Outputs.
+  vtkNew<vtkDoubleArray> sampleCoordinates;
+  sampleCoordinates->SetName(SAMPLE_COORDINATES());
+  sampleCoordinates->SetNumberOfComponents(2);
+  sampleCoordinates->SetNumberOfTuples(nv);
+  std::copy(coordinates.begin(), coordinates.end(), sampleCoordinates->GetPointer(0));
+  vtkNew<vtkIntArray> textonLabels;
+  textonLabels->SetName(TEXTON_LABELS());
+  textonLabels->SetNumberOfTuples(nv);
+  vtkNew<vtkFloatArray> geometry;
+  geometry->SetName(GEOMETRY_MAPS());
+  geometry->SetNumberOfComponents(channels * terms);
+  geometry->SetNumberOfTuples(nv);
+  std::vector<const float*> maps(channels);
+  for (int c = 0; c < channels; ++c)
+  {
+    maps[c] = model->GetGeometryMaps(c)->GetPointer(0);
+  }
+  float* g = geometry->GetPointer(0);
+  for (vtkIdType i = 0; i < nv; ++i)
+  {
+    const double x = coordinates[2 * i];
+    const double y = coordinates[2 * i + 1];
+    textonLabels->SetValue(i, sample.Label(x, y));
+    const double fx = std::floor(x);
+    const double fy = std::floor(y);
+    const double wx = x - fx;
+    const double wy = y - fy;
+    const int x0 = WrapIndex(static_cast<long long>(fx), width);
+    const int y0 = WrapIndex(static_cast<long long>(fy), height);
+    const int x1 = (x0 + 1) % width;
+    const int y1 = (y0 + 1) % height;
+    const vtkIdType t00 = x0 + static_cast<vtkIdType>(width) * y0;
+    const vtkIdType t10 = x1 + static_cast<vtkIdType>(width) * y0;
+    const vtkIdType t01 = x0 + static_cast<vtkIdType>(width) * y1;
+    const vtkIdType t11 = x1 + static_cast<vtkIdType>(width) * y1;
+    for (int c = 0; c < channels; ++c)
+    {
+      for (int t = 0; t < terms; ++t)
+      {
+        const double value = (1.0 - wy) *
+            ((1.0 - wx) * maps[c][t00 * modelTerms + t] + wx * maps[c][t10 * modelTerms + t]) +
+          wy * ((1.0 - wx) * maps[c][t01 * modelTerms + t] + wx * maps[c][t11 * modelTerms + t]);
+        g[static_cast<size_t>(i) * channels * terms + c * terms + t] = static_cast<float>(value);
+      }
+    }
+  }
+  output->ShallowCopy(mesh);
+  output->GetPointData()->AddArray(sampleCoordinates);
+  output->GetPointData()->AddArray(textonLabels);
+  output->GetPointData()->AddArray(geometry);
+
+  auto addValue = [output](const char* name, double value)
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    output->GetFieldData()->AddArray(array);
+  };
+  addValue(NEIGHBOURHOOD_ERROR_MEAN(), meanCost);
+  addValue(NEIGHBOURHOOD_ERROR_P95(), p95);
+  addValue(COHERENCE(), pairs > 0 ? static_cast<double>(coherent) / pairs : 0.0);
+  vtkNew<vtkIdTypeArray> sizes;
+  sizes->SetName(LEVEL_SIZES());
+  sizes->SetNumberOfComponents(nl);
+  sizes->SetNumberOfTuples(1);
+  for (int l = 0; l < nl; ++l)
+  {
+    sizes->SetComponent(0, l, static_cast<double>(levels[l].Vertices.size()));
+  }
+  output->GetFieldData()->AddArray(sizes);
+  for (const char* name : { LEVELS(), PASSES() })
+  {
+    vtkNew<vtkIntArray> array;
+    array->SetName(name);
+    array->InsertNextValue(name == LEVELS() ? nl : this->NumberOfPasses);
+    output->GetFieldData()->AddArray(array);
+  }
+  addValue(
+    SECONDS(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  this->UpdateProgress(1.0);
+  return 1;
+}

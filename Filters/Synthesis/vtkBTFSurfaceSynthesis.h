@@ -1,0 +1,217 @@
+/**
+ * @class   vtkBTFSurfaceSynthesis
+ * @brief   A surface texton map and the geometry maps G' on a retiled mesh.
+ *
+ * Surface BTF synthesis (Liu et al. 2004, section 3.3): the sample's 3D
+ * texton map t_in is synthesized over the vertices of a densely retiled
+ * mesh as in Tong et al. 2002 (after Wei and Levoy 2001, Turk 2001, with
+ * k-coherence search), and every vertex then carries the geometry maps of
+ * the texel it copies, G'(x) = G(s(x)); the PAFs are untouched, so that
+ * f'(x, v, l) = G'(x)^T P(v, l).
+ *
+ * **Inputs.** Port 0: the mesh (vtkPolyData with polygons, point arrays
+ * `Normals` and `Tangents`, 3 components each, e.g. from
+ * vtkBTFOrientationField, vtkPolyDataTangents or vtkBTFSurfaceFrames);
+ * the bitangent is N x T after T is made orthogonal to N. Port 1: the
+ * output of vtkBTFTextonAnalysis (point array `TextonLabels`, field array
+ * `TextonDotProducts` M). Port 2: the BTF model, of the texton map's size,
+ * for its geometry maps; with NumberOfTerms > 0 the filter asks for just
+ * those terms (vtkBTFModelAlgorithm::REQUESTED_TERMS).
+ *
+ * **Sample space.** A sample coordinate s = (x, y) is a continuous texel
+ * position in [0, W) x [0, H), periodic (the sample tiles); texel (i, j)
+ * has its centre at s = (i, j). The texton of s is that of the nearest
+ * texel; G(s) is the bilinear interpolation of the four texels around s
+ * (periodic).
+ *
+ * **Texton distance.** dist(a, b) = M_aa + M_bb - 2 M_ab = |t_a - t_b|^2,
+ * from M alone (no appearance vectors). For the approximate search, the
+ * textons are embedded as the rows of U L^(1/2), with M = U L U^T (negative
+ * eigenvalues, from rounding, taken as 0), whose Euclidean distances are
+ * exactly these.
+ *
+ * **Flattened neighbourhoods.** The neighbours of a vertex v are the
+ * vertices of its level within a 3D distance of R / Scale (R the radius in
+ * texels at that level); neighbour n sits at the sample offset
+ * o_n = Scale ((x_n - x_v) . T_v, (x_n - x_v) . B_v), in texels.
+ * The cost of a sample coordinate p at v is the mean over its neighbours
+ * of dist(t_in(s_n), t_in(p + o_n)), s_n being the neighbour's current
+ * sample coordinate.
+ *
+ * **Hierarchy.** Level NumberOfLevels - 1 (the finest) holds all vertices;
+ * each coarser level is a Poisson-disk subset of the next finer one with
+ * radius h 2^k (h the mean edge length, k levels above the finest), chosen
+ * greedily in a seeded order. At k levels above the finest the
+ * neighbourhood radius is NeighbourhoodRadius 2^k texels, so that every
+ * level sees about the same number of neighbours, at larger scales. The
+ * coarsest level starts from uniformly random sample coordinates (Seed);
+ * each finer level starts from the nearest vertex c of the coarser one,
+ * s_v = s_c + o_v (v's offset in c's frame).
+ *
+ * **Passes.** NumberOfPasses passes per level visit the level's vertices
+ * one at a time in a seeded order (Gauss-Seidel: later vertices see the
+ * new assignments), and give each the best of these candidates:
+ * - its current coordinate;
+ * - k-coherence: for every neighbour n, the coherent coordinate
+ *   b = s_n - o_n and, with q the texel nearest b, q' + (b - q) for the
+ *   KCoherence texels q' most similar to q (precomputed per level, by
+ *   comparing the sample's own neighbourhoods of the level's grid:
+ *   the textons at the integer offsets g 2^k with |g| <= NeighbourhoodRadius);
+ * - FLANN: the texels whose grid neighbourhoods are nearest (a FLANN
+ *   k-means tree, Checks leaves visited, FLANNNeighbours results) to the
+ *   vertex's neighbourhood resampled on that grid (at each grid offset the
+ *   texton of the neighbour nearest to it, within 0.75 2^k texels, else
+ *   the mean embedding of the sample's textons).
+ * Ties keep the first candidate in this order. The result is deterministic:
+ * it depends on the inputs, the parameters and Seed only (FLANN's random
+ * numbers are seeded from Seed), not on the number of threads.
+ *
+ * **Output.** The mesh (points, cells and arrays shared) with point arrays
+ * - `SampleCoordinates` (double, 2 components): s(x) in texels;
+ * - `TextonLabels` (int): t_in(s(x));
+ * - `GeometryMaps` (float, C N components): G'(x), component c N + i being
+ *   term i of channel c (N = NumberOfTerms, or all of the model's);
+ * and field arrays (one tuple each)
+ * - `SynthesisNeighbourhoodErrorMean`, `SynthesisNeighbourhoodErrorP95`:
+ *   the mean and the 95th percentile (nearest rank) over the finest
+ *   level's vertices of their final cost;
+ * - `SynthesisCoherence`: the share of the finest level's neighbour pairs
+ *   (v, n) whose sample coordinates differ by the offset o_n within half a
+ *   texel (periodic);
+ * - `SynthesisLevelSizes` (vtkIdType, one component per level, coarse to
+ *   fine): the vertices of each level;
+ * - `SynthesisLevels`, `SynthesisPasses` (int), `SynthesisSeconds`.
+ */
+
+#ifndef vtkBTFSurfaceSynthesis_h
+#define vtkBTFSurfaceSynthesis_h
+
+#include "vtkBTFSynthesisModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKBTFSYNTHESIS_EXPORT vtkBTFSurfaceSynthesis : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBTFSurfaceSynthesis* New();
+  vtkTypeMacro(vtkBTFSurfaceSynthesis, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Names of the output's arrays (see the class description).
+   */
+  static const char* SAMPLE_COORDINATES() { return "SampleCoordinates"; }
+  static const char* TEXTON_LABELS() { return "TextonLabels"; }
+  static const char* GEOMETRY_MAPS() { return "GeometryMaps"; }
+  static const char* NEIGHBOURHOOD_ERROR_MEAN() { return "SynthesisNeighbourhoodErrorMean"; }
+  static const char* NEIGHBOURHOOD_ERROR_P95() { return "SynthesisNeighbourhoodErrorP95"; }
+  static const char* COHERENCE() { return "SynthesisCoherence"; }
+  static const char* LEVEL_SIZES() { return "SynthesisLevelSizes"; }
+  static const char* LEVELS() { return "SynthesisLevels"; }
+  static const char* PASSES() { return "SynthesisPasses"; }
+  static const char* SECONDS() { return "SynthesisSeconds"; }
+  ///@}
+
+  ///@{
+  /**
+   * Connections: the mesh (port 0), the texton analysis (port 1), the
+   * model (port 2).
+   */
+  void SetTextonConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetModelConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  ///@}
+
+  ///@{
+  /**
+   * Sample texels per unit length of the surface, positive. Default 1.
+   */
+  vtkSetMacro(Scale, double);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /**
+   * The neighbourhood radius at the finest level, in texels, from 1 to 8.
+   * Default 2.
+   */
+  vtkSetMacro(NeighbourhoodRadius, double);
+  vtkGetMacro(NeighbourhoodRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Levels of the mesh hierarchy, from 3 to 12. Default 3.
+   */
+  vtkSetMacro(NumberOfLevels, int);
+  vtkGetMacro(NumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Passes per level, from 2 to 64. Default 2.
+   */
+  vtkSetMacro(NumberOfPasses, int);
+  vtkGetMacro(NumberOfPasses, int);
+  ///@}
+
+  ///@{
+  /**
+   * k of the k-coherence search, from 0 to 64. Default 4.
+   */
+  vtkSetMacro(KCoherence, int);
+  vtkGetMacro(KCoherence, int);
+  ///@}
+
+  ///@{
+  /**
+   * FLANN's leaves visited per search (at least 1, default 32) and the
+   * results it gives per vertex (0 to 64, default 2; 0 skips the search).
+   */
+  vtkSetMacro(Checks, int);
+  vtkGetMacro(Checks, int);
+  vtkSetMacro(FLANNNeighbours, int);
+  vtkGetMacro(FLANNNeighbours, int);
+  ///@}
+
+  ///@{
+  /**
+   * Terms N of every channel in G'; 0 takes all of the model's. Default 0.
+   */
+  vtkSetMacro(NumberOfTerms, int);
+  vtkGetMacro(NumberOfTerms, int);
+  ///@}
+
+  ///@{
+  /**
+   * The seed of the initial assignment, the orders and FLANN. Default 1.
+   */
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+protected:
+  vtkBTFSurfaceSynthesis();
+  ~vtkBTFSurfaceSynthesis() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  double Scale = 1.0;
+  double NeighbourhoodRadius = 2.0;
+  int NumberOfLevels = 3;
+  int NumberOfPasses = 2;
+  int KCoherence = 4;
+  int Checks = 32;
+  int FLANNNeighbours = 2;
+  int NumberOfTerms = 0;
+  unsigned int Seed = 1;
+
+private:
+  vtkBTFSurfaceSynthesis(const vtkBTFSurfaceSynthesis&) = delete;
+  void operator=(const vtkBTFSurfaceSynthesis&) = delete;
+};
+
+#endif
