@@ -14,11 +14,15 @@ On one ray-traced sample (128^2 texels on an 8^4 grid, 4 rays per texel;
   factorization counted on the geometry-map side;
 - FLANN's searches (hierarchical k-means tree, randomized kd-trees) against
   the brute-force linear scan on the geometry maps: the time of one Lloyd
-  iteration (assignment + update, from runs of 0 and of a few iterations)
-  and its speed-up, the share of labels identical to the linear scan for the
-  assignment to the same centres (the k-means++ seeds), and the ARI and
-  relative quantization error of the converged texton maps; for several
-  Checks;
+  iteration and its speed-up, the share of labels identical to the linear
+  scan for the assignment to the same centres (the k-means++ seeds), and the
+  ARI and relative quantization error of the texton maps (at most
+  --search-iterations updates); for several Checks;
+
+Times per Lloyd iteration (assignment, centre update, index build) come from
+a run without updates (filtering, seeding, one assignment) and the full run:
+their difference over the updates made. Wall-clock times suffer from other
+load on the machine; CPU times (of the whole process, all threads) less.
 - the quantization error against the number of textons.
 
 Writes synthesis_textons.json and synthesis_textons.png into the output
@@ -99,21 +103,30 @@ def summary(fields, seconds):
             "relative_quantization_error": fields[Analysis.RELATIVE_QUANTIZATION_ERROR()]}
 
 
-def search_comparison(model_port, textons, checks_list, probe_iterations):
+def timed(input_port, textons, search="KMeansTree", iterations=100, **options):
+    """A run with no Lloyd update (filtering, seeding, one assignment) and a
+    full one: the full run's labels, its summary with the time per Lloyd
+    iteration (the difference over the updates made), and the labels of
+    the assignment to the k-means++ seeds."""
+    seeds_labels, _, start = run(input_port, textons, search, iterations=0, **options)
+    labels, fields, seconds = run(input_port, textons, search, iterations=iterations, **options)
+    done = max(1, fields[Analysis.KMEANS_ITERATIONS()])
+    row = summary(fields, seconds)
+    row.update({"seconds_before_first_update": start[0], "cpu_seconds_before_first_update": start[1],
+                "seconds_per_iteration": max(0.0, seconds[0] - start[0]) / done,
+                "cpu_seconds_per_iteration": max(0.0, seconds[1] - start[1]) / done})
+    return labels, row, seeds_labels
+
+
+def search_comparison(model_port, textons, checks_list, iterations):
     """FLANN's searches against the linear scan on the geometry maps."""
     rows = []
     reference = {}
     for key, method in [("linear", "Linear")] + [(k, m) for k, m in SEARCHES.items() if k != "linear"]:
         for checks in ([0] if key == "linear" else checks_list):
-            seeds_labels, _, t0 = run(model_port, textons, method, iterations=0, checks=max(checks, 1))
-            _, probe, tp = run(model_port, textons, method, iterations=probe_iterations,
-                               checks=max(checks, 1))
-            labels, fields, seconds = run(model_port, textons, method, checks=max(checks, 1))
-            done = max(1, probe[Analysis.KMEANS_ITERATIONS()])
-            row = {"search": key, "checks": checks if key != "linear" else None,
-                   "seconds_per_iteration": max(0.0, tp[0] - t0[0]) / done,
-                   "cpu_seconds_per_iteration": max(0.0, tp[1] - t0[1]) / done,
-                   "seconds_seeding_and_first_assignment": t0[0], **summary(fields, seconds)}
+            labels, row, seeds_labels = timed(model_port, textons, method, iterations=iterations,
+                                              checks=max(checks, 1))
+            row = {"search": key, "checks": checks if key != "linear" else None, **row}
             if key == "linear":
                 reference = {"seeds": seeds_labels, "labels": labels, "row": row}
             else:
@@ -126,13 +139,14 @@ def search_comparison(model_port, textons, checks_list, probe_iterations):
                 row["iteration_speedup_cpu"] = (base["cpu_seconds_per_iteration"] /
                                                 row["cpu_seconds_per_iteration"]
                                                 if row["cpu_seconds_per_iteration"] > 0 else None)
-                row["kmeans_speedup_cpu"] = base["cpu_seconds"] / seconds[1] if seconds[1] > 0 else None
+                row["kmeans_speedup_cpu"] = (base["cpu_seconds"] / row["cpu_seconds"]
+                                             if row["cpu_seconds"] > 0 else None)
                 row["ari_to_linear"] = adjusted_rand_index(labels, reference["labels"])
                 row["labels_identical_to_linear_share"] = float(np.mean(labels == reference["labels"]))
             rows.append(row)
             print(f"  {key:14s} checks {checks:3d}: {row['cpu_seconds_per_iteration']:.3f} CPU s/iteration, "
-                  f"{row['iterations']} iterations, {seconds[0]:.1f} s ({seconds[1]:.1f} CPU s), relative QE "
-                  f"{row['relative_quantization_error']:.4f}"
+                  f"{row['iterations']} iterations, {row['seconds']:.1f} s ({row['cpu_seconds']:.1f} CPU s), "
+                  f"relative QE {row['relative_quantization_error']:.4f}"
                   + (f", same assignment {row['assignment_identical_share']:.4f}, ARI to linear "
                      f"{row['ari_to_linear']:.3f}" if key != "linear" else ""))
     return rows
@@ -158,6 +172,8 @@ def main():
                         help="n_s values of the full-sample side (default 12 64 192; quick 12 64)")
     parser.add_argument("--sweep", type=int, nargs="+", default=[16, 32, 64, 128])
     parser.add_argument("--checks", type=int, nargs="+", default=[8, 16, 32])
+    parser.add_argument("--search-iterations", type=int, default=30,
+                        help="MaximumIterations of the search comparison's runs")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
     size, grid, rays = (64, 8, 1) if args.quick else (128, 8, 4)
@@ -189,38 +205,43 @@ def main():
     model_port = factorize.GetOutputPort()
 
     # Geometry maps against the full sample.
-    maps_labels, maps_fields, maps_seconds = run(model_port, args.textons)
+    maps_labels, maps, _ = timed(model_port, args.textons)
     other_seed, _, _ = run(model_port, args.textons, seed=2)
-    report["geometry_maps"] = {"images": 3 * args.terms, "dimension": 3 * args.terms * 48,
-                               **summary(maps_fields, maps_seconds),
+    report["geometry_maps"] = {"images": 3 * args.terms, "dimension": 3 * args.terms * 48, **maps,
                                "ari_between_seeds_1_and_2": adjusted_rand_index(maps_labels, other_seed)}
-    print(f"geometry maps: {maps_seconds[0]:.1f} s, {maps_fields[Analysis.KMEANS_ITERATIONS()]} iterations, "
-          f"ARI between two seeds {report['geometry_maps']['ari_between_seeds_1_and_2']:.3f}")
+    print(f"geometry maps: {maps['seconds']:.1f} s, {maps['iterations']} iterations "
+          f"({maps['cpu_seconds_per_iteration']:.2f} CPU s each), ARI between two seeds "
+          f"{report['geometry_maps']['ari_between_seeds_1_and_2']:.3f}")
     report["full_sample"] = []
     for n_s in selected:
-        labels, fields, seconds = run(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s)
-        row = {"selected_images": n_s, "images": 3 * n_s, "dimension": 3 * n_s * 48,
-               **summary(fields, seconds),
-               "time_ratio": figure(f"texton analysis of {n_s} selected images of the sample (RGB)",
-                                    seconds[0], "s", f"the same on the geometry maps of N = {args.terms} terms",
-                                    maps_seconds[0], "ratio = full sample / geometry maps (wall clock)"),
-               "cpu_time_ratio": figure(f"texton analysis of {n_s} selected images of the sample (RGB)",
-                                        seconds[1], "CPU s",
-                                        f"the same on the geometry maps of N = {args.terms} terms",
-                                        maps_seconds[1], "ratio = full sample / geometry maps (CPU time)"),
+        labels, row, _ = timed(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s)
+        name = f"texton analysis of {n_s} selected images of the sample (RGB)"
+        baseline = f"the same on the geometry maps of N = {args.terms} terms"
+        row = {"selected_images": n_s, "images": 3 * n_s, "dimension": 3 * n_s * 48, **row,
+               "time_ratio": figure(name, row["seconds"], "s", baseline, maps["seconds"],
+                                    "ratio = full sample / geometry maps (wall clock, to convergence)"),
+               "cpu_time_ratio": figure(name, row["cpu_seconds"], "CPU s", baseline, maps["cpu_seconds"],
+                                        "ratio = full sample / geometry maps (CPU time, to convergence)"),
+               "iteration_cpu_time_ratio": figure(
+                   name + ": one Lloyd iteration", row["cpu_seconds_per_iteration"], "CPU s",
+                   baseline + ": one Lloyd iteration", maps["cpu_seconds_per_iteration"],
+                   "ratio of the costs per iteration (the iteration counts differ)"),
                "time_ratio_with_factorization": figure(
-                   f"texton analysis of {n_s} selected images of the sample (RGB)", seconds[0], "s",
+                   name, row["seconds"], "s",
                    f"factorization (N = {args.terms}) and texton analysis of its geometry maps",
-                   report["factorization_seconds"] + maps_seconds[0], "ratio (wall clock)"),
+                   report["factorization_seconds"] + maps["seconds"], "ratio (wall clock)"),
                "ari_to_geometry_maps": adjusted_rand_index(labels, maps_labels)}
         report["full_sample"].append(row)
-        print(f"full sample, n_s = {n_s}: {seconds[0]:.1f} s ({seconds[0] / maps_seconds[0]:.1f}x the geometry "
-              f"maps; CPU {seconds[1] / maps_seconds[1]:.1f}x), "
-              f"ARI to the geometry maps' texton map {row['ari_to_geometry_maps']:.3f}")
+        print(f"full sample, n_s = {n_s}: {row['seconds']:.1f} s, {row['iterations']} iterations "
+              f"({row['cpu_seconds_per_iteration']:.2f} CPU s each): {row['time_ratio']['ratio']:.1f}x the "
+              f"geometry maps (CPU {row['cpu_time_ratio']['ratio']:.1f}x, per iteration "
+              f"{row['iteration_cpu_time_ratio']['ratio']:.1f}x), ARI to the geometry maps' texton map "
+              f"{row['ari_to_geometry_maps']:.3f}")
         del labels
 
     print("searches on the geometry maps:")
-    report["search"] = search_comparison(model_port, args.textons, args.checks, probe_iterations=3)
+    report["search_iteration_cap"] = args.search_iterations
+    report["search"] = search_comparison(model_port, args.textons, args.checks, args.search_iterations)
 
     report["textons_sweep"] = []
     for textons in args.sweep:
