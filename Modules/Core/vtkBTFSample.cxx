@@ -13,10 +13,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <new>
 #include <sstream>
 
+#ifndef _WIN32
+#include <unistd.h>
+#endif
+
 vtkStandardNewMacro(vtkBTFSample);
+
+namespace
+{
+// Bytes of physical memory, or 0 if the system does not say.
+vtkTypeInt64 PhysicalMemory()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && pageSize > 0 && pages <= std::numeric_limits<vtkTypeInt64>::max() / pageSize)
+  {
+    return static_cast<vtkTypeInt64>(pages) * pageSize;
+  }
+#endif
+  return 0;
+}
+}
 
 //------------------------------------------------------------------------------
 std::string vtkBTFSample::CheckDirections(vtkDataArray* array, const char* name, vtkIdType count)
@@ -103,11 +124,23 @@ std::string vtkBTFSample::Validate(vtkImageData* sample)
     return msg.str();
   }
   const vtkIdType m = dims[2];
-  const vtkIdType expected = static_cast<vtkIdType>(dims[0]) * dims[1] * m;
+  const vtkIdType texels = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const vtkIdType expected = texels * m;
   if (btf->GetNumberOfComponents() != 3 || btf->GetNumberOfTuples() != expected)
   {
     msg << "the BTF array has " << btf->GetNumberOfTuples() << " tuples of "
         << btf->GetNumberOfComponents() << " components, expected " << expected << " of 3";
+    return msg.str();
+  }
+  const float* values = vtkFloatArray::SafeDownCast(btf)->GetPointer(0);
+  const float* end = values + 3 * expected;
+  const float* bad = std::find_if(values, end, [](float v) { return !std::isfinite(v); });
+  if (bad != end)
+  {
+    const vtkIdType index = bad - values, tuple = index / 3;
+    const vtkIdType k = tuple / texels, texel = tuple % texels;
+    msg << "the sample has a non-finite value (" << *bad << ") at texel (" << texel % dims[0]
+        << ", " << texel / dims[0] << "), image " << k << ", channel " << index % 3;
     return msg.str();
   }
   return ValidateDirections(sample->GetFieldData(), m);
@@ -169,34 +202,67 @@ std::string vtkBTFSample::ValidateDirections(vtkFieldData* fd, vtkIdType m)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkBTFSample::CheckSize(vtkTypeInt64 x, vtkTypeInt64 y, vtkTypeInt64 m)
+{
+  std::ostringstream msg;
+  msg << "a sample of " << x << " x " << y << " x " << m << " texels";
+  if (x < 1 || y < 1 || m < 1)
+  {
+    msg << " is empty";
+    return msg.str();
+  }
+  // 3 x y m floats, each factor checked against what is left of the range.
+  const vtkTypeInt64 limit = std::numeric_limits<vtkIdType>::max() / 4;
+  vtkTypeInt64 values = 3;
+  for (const vtkTypeInt64 factor : { x, y, m })
+  {
+    if (factor > limit / values)
+    {
+      msg << " has more values than a VTK array holds";
+      return msg.str();
+    }
+    values *= factor;
+  }
+  const vtkTypeInt64 bytes = 4 * values;
+  const vtkTypeInt64 memory = PhysicalMemory();
+  if (memory > 0 && bytes > memory)
+  {
+    msg << " needs " << bytes << " bytes, more than this machine's " << memory
+        << " bytes of memory";
+    return msg.str();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool vtkBTFSample::Allocate(vtkImageData* sample, int x, int y, int m)
 {
-  if (!sample || x < 1 || y < 1 || m < 1)
+  if (!sample || !CheckSize(x, y, m).empty())
   {
     return false;
   }
-  sample->SetDimensions(x, y, m);
-  sample->SetSpacing(1.0, 1.0, 1.0);
-  sample->SetOrigin(0.0, 0.0, 0.0);
-  vtkNew<vtkFloatArray> btf;
-  btf->SetName(BTF_ARRAY());
-  btf->SetNumberOfComponents(3);
   const vtkIdType tuples = static_cast<vtkIdType>(x) * y * m;
+  vtkNew<vtkFloatArray> btf;
   try
   {
+    btf->SetName(BTF_ARRAY());
+    btf->SetNumberOfComponents(3);
     if (!btf->Allocate(3 * tuples))
     {
       return false;
     }
+    btf->SetNumberOfTuples(tuples);
+    btf->FillValue(0.0f);
+    sample->SetDimensions(x, y, m);
+    sample->SetSpacing(1.0, 1.0, 1.0);
+    sample->SetOrigin(0.0, 0.0, 0.0);
+    sample->GetPointData()->RemoveArray(BTF_ARRAY());
+    sample->GetPointData()->AddArray(btf);
   }
   catch (const std::bad_alloc&)
   {
     return false;
   }
-  btf->SetNumberOfTuples(tuples);
-  btf->FillValue(0.0f);
-  sample->GetPointData()->RemoveArray(BTF_ARRAY());
-  sample->GetPointData()->AddArray(btf);
   return true;
 }
 

@@ -46,11 +46,13 @@ public:
 
   /**
    * Check that sample follows the conventions above: dimensions, the BTF
-   * array's type, components and size, the direction arrays (finite, unit
-   * length within 1e-4, z >= -1e-6), and when `AngularGrid` is present, that
-   * its size matches M and that the directions are the grid's cell centres
-   * in its image order (within 1e-5). Returns an empty string when the
-   * sample is valid, otherwise a message that names the problem.
+   * array's type, components and size, every BTF value finite (the message
+   * names the first one that is not: texel, image and channel), the
+   * direction arrays (finite, unit length within 1e-4, z >= -1e-6), and when
+   * `AngularGrid` is present, that its size matches M and that the
+   * directions are the grid's cell centres in its image order (within
+   * 1e-5). Returns an empty string when the sample is valid, otherwise a
+   * message that names the problem.
    */
   static std::string Validate(vtkImageData* sample);
 
@@ -83,9 +85,18 @@ public:
   static vtkFloatArray* GetBTFArray(vtkImageData* sample);
 
   /**
+   * Whether a sample of x * y * m texels can be allocated, computed in
+   * 64-bit arithmetic without overflow: every dimension at least 1, its
+   * 3 x y m values within what a VTK array indexes, and their bytes within
+   * this machine's physical memory. Returns an empty string or a message
+   * with the sizes.
+   */
+  static std::string CheckSize(vtkTypeInt64 x, vtkTypeInt64 y, vtkTypeInt64 m);
+
+  /**
    * Give sample the dimensions (x, y, m), unit spacing, and a zeroed `BTF`
-   * array of x * y * m RGB tuples. Returns false if an allocation fails or a
-   * dimension is below 1.
+   * array of x * y * m RGB tuples. Returns false if CheckSize() refuses the
+   * size or an allocation fails (never throws).
    */
   static bool Allocate(vtkImageData* sample, int x, int y, int m);
 

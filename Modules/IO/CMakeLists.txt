@@ -11,8 +11,11 @@ set(classes
 
 vtk_module_add_module(vtkbtf::IO
   CLASSES ${classes}
-  SOURCES vtkBTFOpenEXRHelpers.cxx
+  SOURCES
+    vtkBTFIOUtilities.cxx
+    vtkBTFOpenEXRHelpers.cxx
   PRIVATE_HEADERS
+    vtkBTFIOUtilities.h
     vtkBTFModelFileFormat.h
     vtkBTFOpenEXRHelpers.h
     vtkBTFSampleFileFormat.h)

@@ -1,5 +1,6 @@
 #include "vtkBTFImageFolderReader.h"
 
+#include "vtkBTFIOUtilities.h"
 #include "vtkBTFSample.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -84,6 +86,61 @@ std::string OIIOError(const OIIO::ImageInput* in)
     message = global;
   }
   return message.empty() ? std::string("unknown OpenImageIO error") : message;
+}
+
+// Open image path (a regular file: a FIFO swapped in would block OpenImageIO)
+// and check its header before any pixel is read: a 2D image of at least one
+// channel, of width x height pixels like image first (any size if width is
+// 0), whose pixels its file can hold. Gives the open image or returns the
+// problem.
+std::string OpenChecked(const std::string& path, int width, int height, const std::string& first,
+  std::unique_ptr<OIIO::ImageInput>& in)
+{
+  vtkBTFIOUtilities::FilePointer file;
+  uint64_t fileSize = 0;
+  std::string problem = vtkBTFIOUtilities::OpenRegularFile(path, file, fileSize);
+  file.reset();
+  if (!problem.empty())
+  {
+    return "image '" + path + "' cannot be read: " + problem;
+  }
+  in = OpenImage(path);
+  if (!in)
+  {
+    return "image '" + path + "' cannot be read: " + OIIOError(nullptr);
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  std::ostringstream msg;
+  msg << "image '" << path << "' is " << spec.width << " x " << spec.height;
+  if (spec.depth != 1)
+  {
+    msg << " x " << spec.depth;
+  }
+  if (spec.width < 1 || spec.height < 1 || spec.depth != 1)
+  {
+    msg << " pixels, not a picture";
+    return msg.str();
+  }
+  if (width > 0 && (spec.width != width || spec.height != height))
+  {
+    msg << ", but '" << first << "' is " << width << " x " << height;
+    return msg.str();
+  }
+  if (spec.nchannels < 1)
+  {
+    return "image '" + path + "' has no channels";
+  }
+  // In 64 bits: the header's sizes may be anything up to 2^31 - 1 each.
+  const double pixelBytes = static_cast<double>(spec.width) * static_cast<double>(spec.height) *
+    static_cast<double>(spec.pixel_bytes(true));
+  if (pixelBytes > vtkBTFIOUtilities::MaximumCompressionRatio * static_cast<double>(fileSize))
+  {
+    msg << " pixels of " << spec.nchannels << " channels (" << pixelBytes << " bytes), more than "
+        << vtkBTFIOUtilities::MaximumCompressionRatio << " times its " << fileSize
+        << " bytes: the header is damaged";
+    return msg.str();
+  }
+  return std::string();
 }
 }
 
@@ -235,19 +292,34 @@ int vtkBTFImageFolderReader::RequestInformation(
     }
   }
 
-  // The size comes from the first image; RequestData checks every image.
-  auto in = OpenImage(images[0].Path);
-  if (!in)
+  if (!std::isfinite(this->Scale))
   {
-    return fail("image '" + images[0].Path + "' cannot be read: " + OIIOError(nullptr));
+    std::ostringstream msg;
+    msg << "Scale is " << this->Scale << ", which is not finite";
+    return fail(msg.str());
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  this->Internals->Width = spec.width;
-  this->Internals->Height = spec.height;
-  in->close();
-  if (this->Internals->Width < 1 || this->Internals->Height < 1)
+  // The size comes from the first image; every header is checked before
+  // RequestData allocates the sample (and it checks them again).
+  int& width = this->Internals->Width;
+  int& height = this->Internals->Height;
+  width = height = 0;
+  for (const Image& image : images)
   {
-    return fail("image '" + images[0].Path + "' is empty");
+    std::unique_ptr<OIIO::ImageInput> in;
+    const std::string problem = OpenChecked(image.Path, width, height, images[0].Path, in);
+    if (!problem.empty())
+    {
+      return fail(problem);
+    }
+    width = in->spec().width;
+    height = in->spec().height;
+    in->close();
+  }
+  const std::string tooLarge =
+    vtkBTFSample::CheckSize(width, height, static_cast<vtkTypeInt64>(images.size()));
+  if (!tooLarge.empty())
+  {
+    return fail(tooLarge);
   }
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -282,11 +354,58 @@ int vtkBTFImageFolderReader::RequestData(
   }
   const int width = this->Internals->Width, height = this->Internals->Height;
   const int m = static_cast<int>(images.size());
+  try
+  {
+    const std::string problem = this->ReadImages(output);
+    if (!problem.empty())
+    {
+      return fail(problem);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::ostringstream msg;
+    msg << "out of memory for a sample of " << width << " x " << height << " x " << m << " texels";
+    return fail(msg.str());
+  }
+
+  vtkNew<vtkDoubleArray> views, lights;
+  views->SetName(vtkBTFSample::VIEW_DIRECTIONS());
+  lights->SetName(vtkBTFSample::LIGHT_DIRECTIONS());
+  for (vtkDoubleArray* array : { views.Get(), lights.Get() })
+  {
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(m);
+  }
+  for (int k = 0; k < m; ++k)
+  {
+    double d[3];
+    Direction(images[k].ThetaV, images[k].PhiV, d);
+    views->SetTypedTuple(k, d);
+    Direction(images[k].ThetaL, images[k].PhiL, d);
+    lights->SetTypedTuple(k, d);
+  }
+  output->GetFieldData()->AddArray(views);
+  output->GetFieldData()->AddArray(lights);
+  const std::string problem = vtkBTFSample::Validate(output);
+  if (!problem.empty())
+  {
+    return fail("the images do not make a valid BTF sample: " + problem);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBTFImageFolderReader::ReadImages(vtkImageData* output)
+{
+  const std::vector<Image>& images = this->Internals->Images;
+  const int width = this->Internals->Width, height = this->Internals->Height;
+  const int m = static_cast<int>(images.size());
   if (!vtkBTFSample::Allocate(output, width, height, m))
   {
     std::ostringstream msg;
     msg << "cannot allocate a sample of " << width << " x " << height << " x " << m << " texels";
-    return fail(msg.str());
+    return msg.str();
   }
   float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
 
@@ -302,27 +421,13 @@ int vtkBTFImageFolderReader::RequestData(
   for (int k = 0; k < m; ++k)
   {
     const std::string& path = images[k].Path;
-    auto in = OpenImage(path);
-    if (!in)
+    std::unique_ptr<OIIO::ImageInput> in;
+    const std::string problem = OpenChecked(path, width, height, images[0].Path, in);
+    if (!problem.empty())
     {
-      return fail("image '" + path + "' cannot be read: " + OIIOError(nullptr));
+      return problem;
     }
     const OIIO::ImageSpec spec = in->spec();
-    if (spec.width != width || spec.height != height || spec.depth != 1)
-    {
-      std::ostringstream msg;
-      msg << "image '" << path << "' is " << spec.width << " x " << spec.height;
-      if (spec.depth != 1)
-      {
-        msg << " x " << spec.depth;
-      }
-      msg << ", but '" << images[0].Path << "' is " << width << " x " << height;
-      return fail(msg.str());
-    }
-    if (spec.nchannels < 1)
-    {
-      return fail("image '" + path + "' has no channels");
-    }
     // Grey (plus alpha) is one channel to replicate; otherwise R, G, B.
     const int channels = spec.nchannels >= 3 ? 3 : 1;
     const OIIO::TypeDesc format = spec.format;
@@ -366,7 +471,7 @@ int vtkBTFImageFolderReader::RequestData(
     }
     if (!ok)
     {
-      return fail("image '" + path + "' cannot be read: " + OIIOError(in.get()));
+      return "image '" + path + "' cannot be read: " + OIIOError(in.get());
     }
     in->close();
 
@@ -387,7 +492,7 @@ int vtkBTFImageFolderReader::RequestData(
             std::ostringstream msg;
             msg << "image " << k << " ('" << path << "'), texel (" << x << ", " << y
                 << "), channel " << c << " has the value " << value << ", which is not finite";
-            return fail(msg.str());
+            return msg.str();
           }
           dst[c] = value;
         }
@@ -396,30 +501,7 @@ int vtkBTFImageFolderReader::RequestData(
     this->UpdateProgress(static_cast<double>(k + 1) / m);
   }
 
-  vtkNew<vtkDoubleArray> views, lights;
-  views->SetName(vtkBTFSample::VIEW_DIRECTIONS());
-  lights->SetName(vtkBTFSample::LIGHT_DIRECTIONS());
-  for (vtkDoubleArray* array : { views.Get(), lights.Get() })
-  {
-    array->SetNumberOfComponents(3);
-    array->SetNumberOfTuples(m);
-  }
-  for (int k = 0; k < m; ++k)
-  {
-    double d[3];
-    Direction(images[k].ThetaV, images[k].PhiV, d);
-    views->SetTypedTuple(k, d);
-    Direction(images[k].ThetaL, images[k].PhiL, d);
-    lights->SetTypedTuple(k, d);
-  }
-  output->GetFieldData()->AddArray(views);
-  output->GetFieldData()->AddArray(lights);
-  const std::string problem = vtkBTFSample::Validate(output);
-  if (!problem.empty())
-  {
-    return fail("the images do not make a valid BTF sample: " + problem);
-  }
-  return 1;
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

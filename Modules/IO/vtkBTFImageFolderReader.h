@@ -32,9 +32,15 @@
  *
  * Errors, each naming the folder and the file: a missing directory, no
  * matching image, two files with the same four angles, theta outside [0, 90],
- * an image OpenImageIO cannot read, images of different sizes, NaN or
- * infinite values, and, with RequireAllPairs on (the default), a light that
- * lacks an image for one of the views seen with other lights.
+ * an image OpenImageIO cannot read, images of different sizes, a header
+ * that claims more pixels than 1100 times its file's bytes (no lossless
+ * coding is that compact, see vtkBTFIOUtilities.h: such a header is
+ * damaged), a sample larger than the machine's memory, NaN or infinite
+ * values, a Scale that is not finite, and, with RequireAllPairs on (the
+ * default), a light that lacks an image for one of the views seen with
+ * other lights. Every image's header is checked in the information pass,
+ * before the sample is allocated; a failed allocation is an error, not an
+ * abort.
  */
 
 #ifndef vtkBTFImageFolderReader_h
@@ -42,6 +48,8 @@
 
 #include "vtkBTFIOModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string> // For the error messages
 
 class VTKBTFIO_EXPORT vtkBTFImageFolderReader : public vtkImageAlgorithm
 {
@@ -109,6 +117,9 @@ protected:
 private:
   vtkBTFImageFolderReader(const vtkBTFImageFolderReader&) = delete;
   void operator=(const vtkBTFImageFolderReader&) = delete;
+
+  // Allocate output and fill it from the images; "" or the problem.
+  std::string ReadImages(vtkImageData* output);
 
   class vtkInternals;
   vtkInternals* Internals;

@@ -25,6 +25,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 #include <string>
@@ -64,11 +65,11 @@ struct ModelHeader
 
 // Check the headers against the format (vtkBTFModelFileFormat.h) and the
 // file's length.
-std::string ParseHeader(const std::string& name, ModelHeader& header)
+std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
 {
   Exr::ScannedHeader scanned;
   std::string problem = Exr::ScanHeader(
-    name, true, "a vtkbtf model file",
+    stream, true, "a vtkbtf model file",
     [](const std::string& attributeName)
     {
       return attributeName == "name" || attributeName == "type" || attributeName == "chunkCount" ||
@@ -518,7 +519,8 @@ std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, 
 {
   const int channels = static_cast<int>(target.Arrays.size());
   const size_t perPixel = static_cast<size_t>(channels) * terms;
-  const int rowsPerBlock = 16;
+  // 16 scanlines at a time (a ZIP block), no more than the part has.
+  const int rowsPerBlock = std::min(16, target.Height);
   std::vector<float> buffer(perPixel * target.Width * rowsPerBlock);
   const size_t xStride = perPixel * sizeof(float);
   for (int r0 = 0; r0 < target.Height; r0 += rowsPerBlock)
@@ -550,20 +552,32 @@ std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, 
           {
             const float v = src[c * terms + i];
             const bool level = quantization == vtkBTFModel::Int8;
+            const double scale = level ? (*target.Scales)[c][i] : 1.0;
+            // The same product as vtkBTFQuantize's, so the same float.
+            const float value = level ? static_cast<float>(static_cast<double>(v) * scale) : v;
             if (!std::isfinite(v) ||
-              (level && (v != std::round(v) || std::abs(v) > Format::Int8Levels)))
+              (level && (v != std::round(v) || std::abs(v) > Format::Int8Levels)) ||
+              !std::isfinite(value))
             {
               std::ostringstream msg;
               msg << "part '" << target.Part << "', channel " << Format::ChannelName(c, i)
                   << " (term " << i << " of channel " << c << ") at " << target.Describe(tuple)
-                  << " has the value " << v
-                  << (std::isfinite(v) ? ", which is not an Int8 level (an integer in [-127, 127])"
-                                       : ", which is not finite");
+                  << " has the value " << v;
+              if (!std::isfinite(v))
+              {
+                msg << ", which is not finite";
+              }
+              else if (std::isfinite(value))
+              {
+                msg << ", which is not an Int8 level (an integer in [-127, 127])";
+              }
+              else
+              {
+                msg << ", whose value with the term's scale " << scale << " overflows a float";
+              }
               return msg.str();
             }
-            // The same product as vtkBTFQuantize's, so the same float.
-            dst[i] =
-              level ? static_cast<float>(static_cast<double>(v) * (*target.Scales)[c][i]) : v;
+            dst[i] = value;
           }
         }
       }
@@ -590,8 +604,13 @@ vtkBTFModelReader::~vtkBTFModelReader()
 //------------------------------------------------------------------------------
 int vtkBTFModelReader::CanReadFile(const char* name)
 {
+  if (!name)
+  {
+    return 0;
+  }
+  Exr::InputStream stream(name);
   ModelHeader header;
-  return name && ParseHeader(name, header).empty() ? 1 : 0;
+  return Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); }).empty() ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -599,8 +618,11 @@ int vtkBTFModelReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   const std::string name = this->FileName ? this->FileName : "";
+  Exr::InputStream stream(name);
   ModelHeader header;
-  const std::string problem = name.empty() ? "no FileName is set" : ParseHeader(name, header);
+  const std::string problem = name.empty()
+    ? "no FileName is set"
+    : Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); });
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot read model file '" << name << "': " << problem);
@@ -640,12 +662,15 @@ int vtkBTFModelReader::RequestData(
     return fail("no FileName is set");
   }
   // The file may have changed since RequestInformation.
+  Exr::InputStream stream(name);
   ModelHeader header;
-  std::string problem = ParseHeader(name, header);
+  std::string problem = Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); });
   if (!problem.empty())
   {
     return fail(problem);
   }
+  // The model's size is within what the file can hold (ParseHeader); an
+  // allocation may still fail.
   const int w = header.Width, h = header.Height, m = header.Images, n = header.Terms;
   const int channels = header.Channels;
   if (!model->Allocate(w, h, m, n, channels))
@@ -679,7 +704,8 @@ int vtkBTFModelReader::RequestData(
   try
   {
     // No reconstruction of a damaged offset table: such a file is an error.
-    Imf::MultiPartInputFile file(name.c_str(), Imf::globalThreadCount(), false);
+    stream.seekg(0);
+    Imf::MultiPartInputFile file(stream, Imf::globalThreadCount(), false);
     if (file.parts() != 2)
     {
       return fail("OpenEXR sees " + std::to_string(file.parts()) + " parts, expected 2");
@@ -699,6 +725,10 @@ int vtkBTFModelReader::RequestData(
       Imf::InputPart pafPart(file, header.PartIndex[1]);
       problem = ReadPart(pafPart, pafs, n, header.Quantization, this, 0.5, 1.0);
     }
+  }
+  catch (const std::bad_alloc&)
+  {
+    return fail("out of memory");
   }
   catch (const std::exception& e)
   {

@@ -21,7 +21,13 @@
  * that are not those of a BTF sample (vtkBTFSample::Validate).
  *
  * Before OpenEXR sees the file, the reader walks all its headers itself and
- * checks every size in them against the file's length.
+ * checks every size in them against the file's length, so the memory it
+ * takes is bounded by the file: a few times the model (the pixels of a
+ * ZIP-compressed file can be up to about 1100 times its bytes). Only a
+ * regular file is read (a FIFO or device is refused without waiting), and
+ * OpenEXR reads the very file that was checked. A failed allocation is an
+ * error, not an abort. An Int8 level whose value with its term's scale
+ * overflows a float is an error.
  *
  * @sa vtkBTFModelWriter
  */

@@ -24,10 +24,14 @@
  * vtkBTFQuantize produces); anything else is an error, as are NaN or
  * infinite values and arrays whose sizes disagree with the model's.
  *
- * The file is first written to `<FileName>.tmp-<pid>` and renamed onto
- * FileName only when complete, so a failed write leaves no file (and an
- * older file of that name untouched). Other field data arrays of the model
- * are not stored. The bytes written depend only on the model. The writer
+ * The file is first written to a new temporary file `<FileName>.tmp-XXXXXX`
+ * (a random suffix, created exclusively: nothing planted there is followed)
+ * and renamed onto FileName only when complete, so a failed write (a full
+ * disk, a file-size limit, a read-only or missing folder) leaves no file and
+ * an older file of that name untouched. A FileName that exists and is not a
+ * regular file (a FIFO, a device) is refused and left alone. Other field
+ * data arrays of the model are not stored. The bytes written depend only on
+ * the model. The writer
  * makes no terms request (vtkBTFModelAlgorithm::REQUESTED_TERMS), so its
  * input gives every term, whatever another consumer asked for before.
  *

@@ -1,21 +1,19 @@
 #include "vtkBTFOpenEXRHelpers.h"
 
+#include <Iex.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <filesystem>
+#include <new>
+#include <random>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
-#ifdef _WIN32
-#include <process.h>
-#define vtkBTFGetPid _getpid
-#else
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
-#define vtkBTFGetPid getpid
-#endif
 
 namespace vtkBTFOpenEXRHelpers
 {
@@ -51,49 +49,104 @@ private:
   const std::string& Bytes;
   uint64_t Position = 0;
 };
+
+std::string ErrnoText()
+{
+  return std::strerror(errno);
+}
+
+// Create `<name>.tmp-XXXXXX` with a random suffix, exclusively: O_EXCL fails
+// on anything already there, a symbolic link included, so nothing planted
+// at the name is followed. The mode is the usual 0666 less the umask.
+vtkBTFIOUtilities::FilePointer CreateTemporary(const std::string& name, std::string& tmp)
+{
+  static const char letters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device device;
+  for (int attempt = 0; attempt < 100; ++attempt)
+  {
+    tmp = name + ".tmp-";
+    for (int k = 0; k < 6; ++k)
+    {
+      tmp += letters[device() % (sizeof(letters) - 1)];
+    }
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0)
+    {
+      if (errno == EEXIST)
+      {
+        continue;
+      }
+      return nullptr;
+    }
+    if (std::FILE* file = ::fdopen(fd, "wb"))
+    {
+      return vtkBTFIOUtilities::FilePointer(file);
+    }
+    const int error = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    errno = error;
+    return nullptr;
+  }
+  errno = EEXIST;
+  return nullptr;
+}
 }
 
 //------------------------------------------------------------------------------
-CheckedOStream::CheckedOStream(const std::string& name)
+CheckedOStream::CheckedOStream(vtkBTFIOUtilities::FilePointer file, const std::string& name)
   : Imf::OStream(name.c_str())
-  , File(name, std::ios::binary | std::ios::out | std::ios::trunc)
+  , File(std::move(file))
 {
 }
 
 //------------------------------------------------------------------------------
 void CheckedOStream::write(const char c[], int n)
 {
-  this->File.write(c, n);
-  this->Check();
+  this->Check(n >= 0 &&
+    std::fwrite(c, 1, static_cast<size_t>(n), this->File.get()) == static_cast<size_t>(n));
 }
 
 //------------------------------------------------------------------------------
 uint64_t CheckedOStream::tellp()
 {
-  return static_cast<uint64_t>(this->File.tellp());
+  const off_t position = ::ftello(this->File.get());
+  this->Check(position >= 0);
+  return static_cast<uint64_t>(position);
 }
 
 //------------------------------------------------------------------------------
 void CheckedOStream::seekp(uint64_t pos)
 {
-  this->File.seekp(static_cast<std::streamoff>(pos));
-  this->Check();
+  this->Check(::fseeko(this->File.get(), static_cast<off_t>(pos), SEEK_SET) == 0);
 }
 
 //------------------------------------------------------------------------------
 bool CheckedOStream::Close()
 {
-  this->File.close();
-  return !this->Failed && !this->File.fail();
+  std::FILE* file = this->File.release();
+  if (!file)
+  {
+    return false;
+  }
+  // A full disk may only show when the buffer is flushed or synced.
+  bool ok = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+  const int error = errno;
+  ok = std::fclose(file) == 0 && ok;
+  if (!ok && error)
+  {
+    errno = error;
+  }
+  return ok && !this->Failed;
 }
 
 //------------------------------------------------------------------------------
-void CheckedOStream::Check()
+void CheckedOStream::Check(bool ok)
 {
-  if (!this->File)
+  if (!ok)
   {
     this->Failed = true;
-    throw std::runtime_error("writing the file failed (" + std::string(std::strerror(errno)) + ")");
+    throw std::runtime_error("writing the file failed (" + ErrnoText() + ")");
   }
 }
 
@@ -110,16 +163,25 @@ Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes)
 std::string WriteAtomically(
   const std::string& name, const std::function<void(Imf::OStream&)>& write)
 {
-  std::ostringstream tmpName;
-  tmpName << name << ".tmp-" << vtkBTFGetPid();
-  const std::string tmp = tmpName.str();
+  // rename() would replace a device node or FIFO and fail on a directory;
+  // a symbolic link is replaced, not followed.
+  struct stat existing;
+  if (::lstat(name.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode) &&
+    !S_ISLNK(existing.st_mode))
+  {
+    return std::string("the destination exists and is not a regular file (") +
+      (S_ISDIR(existing.st_mode) ? "a directory" : "a FIFO, socket or device") +
+      "); it is left as it is";
+  }
+  std::string tmp;
+  vtkBTFIOUtilities::FilePointer file = CreateTemporary(name, tmp);
+  if (!file)
+  {
+    return "cannot create a temporary file '" + name + ".tmp-XXXXXX' (" + ErrnoText() + ")";
+  }
   std::string error;
   {
-    CheckedOStream stream(tmp);
-    if (!stream.IsOpen())
-    {
-      return "cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")";
-    }
+    CheckedOStream stream(std::move(file), tmp);
     try
     {
       write(stream);
@@ -134,24 +196,89 @@ std::string WriteAtomically(
     }
     if (!stream.Close() && error.empty())
     {
-      error = "writing the file failed";
+      error = "writing the file failed (" + ErrnoText() + ")";
     }
   }
-  if (error.empty())
+  if (error.empty() && std::rename(tmp.c_str(), name.c_str()) != 0)
   {
-#ifdef _WIN32
-    std::remove(name.c_str()); // rename does not replace on Windows
-#endif
-    if (std::rename(tmp.c_str(), name.c_str()) != 0)
-    {
-      error = "cannot rename '" + tmp + "' to it (" + std::strerror(errno) + ")";
-    }
+    error = "cannot rename '" + tmp + "' to it (" + ErrnoText() + ")";
   }
   if (!error.empty())
   {
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
   }
   return error;
+}
+
+//------------------------------------------------------------------------------
+InputStream::InputStream(const std::string& name)
+  : Imf::IStream(name.c_str())
+  , Name(name)
+{
+}
+
+//------------------------------------------------------------------------------
+std::string InputStream::Open()
+{
+  return vtkBTFIOUtilities::OpenRegularFile(this->Name, this->File, this->FileSize);
+}
+
+//------------------------------------------------------------------------------
+bool InputStream::read(char c[], int n)
+{
+  if (!this->File)
+  {
+    throw Iex::InputExc("the file is not open");
+  }
+  if (n < 0 || std::fread(c, 1, static_cast<size_t>(n), this->File.get()) != static_cast<size_t>(n))
+  {
+    throw Iex::InputExc("unexpected end of file");
+  }
+  return this->tellg() < this->FileSize;
+}
+
+//------------------------------------------------------------------------------
+uint64_t InputStream::tellg()
+{
+  const off_t position = this->File ? ::ftello(this->File.get()) : -1;
+  if (position < 0)
+  {
+    throw Iex::InputExc("cannot tell the position in the file");
+  }
+  return static_cast<uint64_t>(position);
+}
+
+//------------------------------------------------------------------------------
+void InputStream::seekg(uint64_t pos)
+{
+  if (!this->File || pos > static_cast<uint64_t>(INT64_MAX) ||
+    ::fseeko(this->File.get(), static_cast<off_t>(pos), SEEK_SET) != 0)
+  {
+    throw Iex::InputExc("cannot seek in the file");
+  }
+}
+
+//------------------------------------------------------------------------------
+void InputStream::clear()
+{
+  if (this->File)
+  {
+    std::clearerr(this->File.get());
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string OpenAndParse(InputStream& stream, const std::function<std::string()>& parse)
+{
+  try
+  {
+    const std::string problem = stream.Open();
+    return problem.empty() ? parse() : problem;
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "out of memory while reading the header";
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -166,33 +293,50 @@ int32_t Int32At(const std::string& bytes, size_t offset)
 }
 
 //------------------------------------------------------------------------------
-std::string ScanHeader(const std::string& name, bool multiPart, const char* fileKind,
+namespace
+{
+// The bytes of a stream from its start, every read checked against the
+// file's size first, so that only a file that shrinks meanwhile throws.
+struct Cursor
+{
+  InputStream& Stream;
+  uint64_t Size;
+  uint64_t Position = 0;
+
+  bool Read(char* c, uint64_t n)
+  {
+    if (n > this->Size - this->Position)
+    {
+      return false;
+    }
+    if (n > 0)
+    {
+      this->Stream.read(c, static_cast<int>(n));
+    }
+    this->Position += n;
+    return true;
+  }
+  bool Skip(uint64_t n)
+  {
+    if (n > this->Size - this->Position)
+    {
+      return false;
+    }
+    this->Position += n;
+    this->Stream.seekg(this->Position);
+    return true;
+  }
+  bool AtEnd() const { return this->Position == this->Size; }
+};
+
+std::string ScanAttributes(Cursor& file, bool multiPart, const char* fileKind,
   const std::function<bool(const std::string&)>& keep, ScannedHeader& header)
 {
-  header = ScannedHeader();
-  std::error_code ec;
-  if (std::filesystem::is_directory(name, ec))
-  {
-    return "it is a directory, not a file";
-  }
-  std::ifstream file(name, std::ios::binary);
-  if (!file)
-  {
-    return "the file does not exist or cannot be opened";
-  }
-  file.seekg(0, std::ios::end);
-  const std::streamoff end = file.tellg();
-  file.seekg(0, std::ios::beg);
-  if (end < 0 || !file)
-  {
-    return "the file cannot be read";
-  }
-  header.FileSize = static_cast<uint64_t>(end);
   const uint64_t fileSize = header.FileSize;
   const std::string truncated = "the file is truncated inside its OpenEXR header";
 
   char start[8];
-  if (!file.read(start, 8))
+  if (!file.Read(start, 8))
   {
     return fileSize < 4 ? "the file is too short to be an OpenEXR file" : truncated;
   }
@@ -232,7 +376,7 @@ std::string ScanHeader(const std::string& name, bool multiPart, const char* file
   {
     out.clear();
     char c;
-    while (file.get(c))
+    while (file.Read(&c, 1))
     {
       if (c == '\0')
       {
@@ -257,7 +401,7 @@ std::string ScanHeader(const std::string& name, bool multiPart, const char* file
       std::string attributeName, type;
       if (!readString(attributeName))
       {
-        return file.eof() ? truncated : "an attribute name in the header is too long";
+        return file.AtEnd() ? truncated : "an attribute name in the header is too long";
       }
       if (attributeName.empty())
       {
@@ -266,16 +410,15 @@ std::string ScanHeader(const std::string& name, bool multiPart, const char* file
       empty = false;
       if (!readString(type) || type.empty())
       {
-        return file.eof() ? truncated : "attribute '" + attributeName + "' has a bad type name";
+        return file.AtEnd() ? truncated : "attribute '" + attributeName + "' has a bad type name";
       }
       char sizeBytes[4];
-      if (!file.read(sizeBytes, 4))
+      if (!file.Read(sizeBytes, 4))
       {
         return truncated;
       }
       const int32_t size = Int32At(std::string(sizeBytes, 4), 0);
-      const uint64_t position = static_cast<uint64_t>(file.tellg());
-      if (size < 0 || position + static_cast<uint64_t>(size) > fileSize)
+      if (size < 0 || file.Position + static_cast<uint64_t>(size) > fileSize)
       {
         std::ostringstream msg;
         msg << "attribute '" << attributeName << "' claims " << size << " bytes, but the file "
@@ -291,14 +434,14 @@ std::string ScanHeader(const std::string& name, bool multiPart, const char* file
         RawAttribute& attribute = attributes[attributeName];
         attribute.Type = type;
         attribute.Bytes.assign(static_cast<size_t>(size), '\0');
-        if (size > 0 && !file.read(&attribute.Bytes[0], size))
+        if (size > 0 && !file.Read(&attribute.Bytes[0], static_cast<uint64_t>(size)))
         {
           return truncated;
         }
       }
-      else
+      else if (!file.Skip(static_cast<uint64_t>(size)))
       {
-        file.seekg(size, std::ios::cur);
+        return truncated;
       }
     }
     if (empty)
@@ -315,8 +458,32 @@ std::string ScanHeader(const std::string& name, bool multiPart, const char* file
       break;
     }
   }
-  header.HeaderEnd = static_cast<uint64_t>(file.tellg());
+  header.HeaderEnd = file.Position;
   return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+std::string ScanHeader(InputStream& stream, bool multiPart, const char* fileKind,
+  const std::function<bool(const std::string&)>& keep, ScannedHeader& header)
+{
+  header = ScannedHeader();
+  header.FileSize = stream.Size();
+  Cursor file{ stream, header.FileSize };
+  try
+  {
+    stream.clear();
+    stream.seekg(0);
+    return ScanAttributes(file, multiPart, fileKind, keep, header);
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw; // OpenAndParse's message
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("the file cannot be read (") + e.what() + "; did it change?)";
+  }
 }
 
 //------------------------------------------------------------------------------

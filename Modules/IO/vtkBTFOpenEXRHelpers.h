@@ -3,25 +3,30 @@
  * header, not installed, not wrapped).
  *
  * Writing: WriteAtomically() writes through a stream that notices a failed
- * write into `<name>.tmp-<pid>` and renames it onto the name only when the
- * file is complete; MakeOpaque() builds the opaque attributes that hold
- * arrays of doubles and ints.
+ * write into a new temporary file beside the destination and renames it onto
+ * the name only when the file is complete; MakeOpaque() builds the opaque
+ * attributes that hold arrays of doubles and ints.
  *
- * Reading: ScanHeader() walks an OpenEXR header (single-part or multi-part)
- * itself, checking every size against the file's length before OpenEXR
- * opens the file, so that a damaged header cannot make OpenEXR allocate or
- * seek beyond what the file holds. The other functions decode the standard
- * attributes the readers check (data window, compression, channel list).
+ * Reading: InputStream opens a regular file (never a FIFO or device, see
+ * vtkBTFIOUtilities) for both the readers' own header walk and OpenEXR, so
+ * that OpenEXR reads the very file that was checked. ScanHeader() walks an
+ * OpenEXR header (single-part or multi-part) itself, checking every size
+ * against the file's length before OpenEXR reads it, so that a damaged
+ * header cannot make OpenEXR allocate or seek beyond what the file holds.
+ * The other functions decode the standard attributes the readers check
+ * (data window, compression, channel list).
  */
 
 #ifndef vtkBTFOpenEXRHelpers_h
 #define vtkBTFOpenEXRHelpers_h
 
+#include "vtkBTFIOUtilities.h"
+
 #include <ImfIO.h>
 #include <ImfOpaqueAttribute.h>
 
 #include <cstdint>
-#include <fstream>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <string>
@@ -40,17 +45,20 @@ namespace vtkBTFOpenEXRHelpers
 class CheckedOStream : public Imf::OStream
 {
 public:
-  explicit CheckedOStream(const std::string& name);
-  bool IsOpen() const { return this->File.is_open(); }
+  /** Write into file, which name names in messages. */
+  CheckedOStream(vtkBTFIOUtilities::FilePointer file, const std::string& name);
   void write(const char c[], int n) override;
   uint64_t tellp() override;
   void seekp(uint64_t pos) override;
-  /** Close the file; false if any write failed. */
+  /**
+   * Flush the file to the disk and close it; false if any write failed
+   * (errno tells why).
+   */
   bool Close();
 
 private:
-  void Check();
-  std::ofstream File;
+  void Check(bool ok);
+  vtkBTFIOUtilities::FilePointer File;
   bool Failed = false;
 };
 
@@ -60,16 +68,48 @@ private:
 Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes);
 
 /**
- * Run write on a stream into `<name>.tmp-<pid>`, then rename that onto name.
- * Exceptions thrown by write are caught. On any failure the temporary file
- * is removed (an older file called name is left as it was) and the problem
- * is returned; on success an empty string.
+ * Run write on a stream into a new temporary file `<name>.tmp-XXXXXX` (a
+ * random suffix; created exclusively, so a file or link planted there is
+ * never followed or overwritten), then rename that onto name. If name
+ * exists, it must be a regular file or a symbolic link (the link is
+ * replaced, not followed): a directory, FIFO, socket or device there is
+ * refused before anything is written. Exceptions thrown by write are caught. On any failure
+ * the temporary file is removed (an older file called name is left as it
+ * was) and the problem is returned; on success an empty string.
  */
 std::string WriteAtomically(
   const std::string& name, const std::function<void(Imf::OStream&)>& write);
 
 //------------------------------------------------------------------------------
 // Reading
+
+/**
+ * A regular file opened for reading, as OpenEXR's input stream.
+ */
+class InputStream : public Imf::IStream
+{
+public:
+  explicit InputStream(const std::string& name);
+  /** Open the file (vtkBTFIOUtilities::OpenRegularFile); "" or the problem. */
+  std::string Open();
+  /** The file's size when it was opened. */
+  uint64_t Size() const { return this->FileSize; }
+  bool read(char c[], int n) override;
+  uint64_t tellg() override;
+  void seekg(uint64_t pos) override;
+  void clear() override;
+
+private:
+  std::string Name;
+  vtkBTFIOUtilities::FilePointer File;
+  uint64_t FileSize = 0;
+};
+
+/**
+ * Open stream, then return parse() (which checks its header), or the
+ * problem; a failed allocation is a message too.
+ */
+std::string OpenAndParse(InputStream& stream, const std::function<std::string()>& parse);
 
 /** The little-endian int32 at offset of bytes (which must hold 4 there). */
 int32_t Int32At(const std::string& bytes, size_t offset);
@@ -91,7 +131,8 @@ struct ScannedHeader
 };
 
 /**
- * Walk the header of the OpenEXR file name: magic number, version field,
+ * Walk the header of the OpenEXR file open in stream (from its start; the
+ * stream is left after the header): magic number, version field,
  * then the attribute list of each part, keeping the attributes for which
  * keep(name) is true (the others are skipped, their sizes checked). With
  * multiPart false, the file must be a single-part scanline file; with
@@ -99,7 +140,7 @@ struct ScannedHeader
  * version field. fileKind names what the file should be in messages
  * ("a vtkbtf sample file"). Returns an empty string or the problem.
  */
-std::string ScanHeader(const std::string& name, bool multiPart, const char* fileKind,
+std::string ScanHeader(InputStream& stream, bool multiPart, const char* fileKind,
   const std::function<bool(const std::string&)>& keep, ScannedHeader& header);
 
 /**

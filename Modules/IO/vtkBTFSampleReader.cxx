@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,11 +48,11 @@ struct SampleHeader
 
 // Check the header against the format (vtkBTFSampleFileFormat.h) and the
 // file's length.
-std::string ParseHeader(const std::string& name, SampleHeader& header)
+std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
 {
   Exr::ScannedHeader scanned;
   std::string problem = Exr::ScanHeader(
-    name, false, "a vtkbtf sample file",
+    stream, false, "a vtkbtf sample file",
     [](const std::string& attributeName)
     {
       return attributeName == "dataWindow" || attributeName == "compression" ||
@@ -264,8 +265,13 @@ vtkBTFSampleReader::~vtkBTFSampleReader()
 //------------------------------------------------------------------------------
 int vtkBTFSampleReader::CanReadFile(const char* name)
 {
+  if (!name)
+  {
+    return 0;
+  }
+  Exr::InputStream stream(name);
   SampleHeader header;
-  return name && ParseHeader(name, header).empty() ? 1 : 0;
+  return Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); }).empty() ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -279,8 +285,9 @@ int vtkBTFSampleReader::RequestInformation(
     vtkErrorMacro(<< "Cannot read sample file '': no FileName is set");
     return 0;
   }
+  Exr::InputStream stream(name);
   SampleHeader header;
-  const std::string problem = ParseHeader(name, header);
+  std::string problem = Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); });
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot read sample file '" << name << "': " << problem);
@@ -316,23 +323,32 @@ int vtkBTFSampleReader::RequestData(
     return fail("no FileName is set");
   }
   // The file may have changed since RequestInformation.
+  Exr::InputStream stream(name);
   SampleHeader header;
-  std::string problem = ParseHeader(name, header);
+  std::string problem = Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); });
   if (!problem.empty())
   {
     return fail(problem);
   }
   const int x = header.X, y = header.Y, m = header.M;
-  if (!vtkBTFSample::Allocate(output, x, y, m))
+  // The header's counts are within what the file can hold (ParseHeader), so
+  // the sample is too, unless the machine cannot hold it.
+  problem = vtkBTFSample::CheckSize(x, y, m);
+  if (!problem.empty())
   {
-    std::ostringstream msg;
-    msg << "cannot allocate a sample of " << x << " x " << y << " x " << m << " texels";
-    return fail(msg.str());
+    return fail(problem);
   }
-  float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
   try
   {
-    Imf::InputFile file(name.c_str());
+    if (!vtkBTFSample::Allocate(output, x, y, m))
+    {
+      std::ostringstream msg;
+      msg << "cannot allocate a sample of " << x << " x " << y << " x " << m << " texels";
+      return fail(msg.str());
+    }
+    float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
+    stream.seekg(0);
+    Imf::InputFile file(stream);
     if (!file.isComplete())
     {
       return fail("the file is truncated: some of its pixel blocks are missing");
@@ -372,6 +388,10 @@ int vtkBTFSampleReader::RequestData(
       }
       this->UpdateProgress(static_cast<double>(k + 1) / m);
     }
+  }
+  catch (const std::bad_alloc&)
+  {
+    return fail("out of memory");
   }
   catch (const std::exception& e)
   {

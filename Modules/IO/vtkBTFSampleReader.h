@@ -18,7 +18,12 @@
  *
  * Before OpenEXR sees the file, the reader walks the header itself and checks
  * every size in it against the file's length, so a damaged header cannot make
- * OpenEXR allocate or seek beyond what the file holds.
+ * OpenEXR allocate or seek beyond what the file holds (the pixels of a
+ * ZIP-compressed file can be up to about 1100 times its bytes), and the
+ * sample against the machine's memory (vtkBTFSample::CheckSize). Only a
+ * regular file is read (a FIFO or device is refused without waiting), and
+ * OpenEXR reads the very file that was checked. A failed allocation is an
+ * error, not an abort.
  *
  * @sa vtkBTFSampleWriter
  */

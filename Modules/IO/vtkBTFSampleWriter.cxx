@@ -49,7 +49,8 @@ std::vector<double> Directions(vtkImageData* input, const char* name, int m)
 }
 
 // Copy image k of the sample into a buffer of file scanlines (top row
-// first), converting to T; throws with the texel on a value T cannot hold.
+// first), converting to T; throws with the texel on a value T cannot hold
+// (the values are finite: the sample was validated).
 template <typename T>
 void FillImage(const float* btf, int x, int y, int k, std::vector<T>& buffer)
 {
@@ -62,12 +63,11 @@ void FillImage(const float* btf, int x, int y, int k, std::vector<T>& buffer)
     {
       const float value = src[i];
       const T converted = static_cast<T>(value);
-      if (!std::isfinite(value) || !std::isfinite(static_cast<float>(converted)))
+      if (!std::isfinite(static_cast<float>(converted)))
       {
         std::ostringstream msg;
         msg << "image " << k << ", texel (" << i / 3 << ", " << j << "), channel " << i % 3
-            << " has the value " << value
-            << (std::isfinite(value) ? ", which overflows a half" : ", which is not finite");
+            << " has the value " << value << ", which overflows a half";
         throw std::runtime_error(msg.str());
       }
       dst[i] = converted;

@@ -16,9 +16,12 @@
  * that half; values too large for a half (above 65504) are an error, as are
  * non-finite values in either type. The directions are always exact.
  *
- * The file is first written to `<FileName>.tmp-<pid>` and renamed onto
- * FileName only when complete, so a failed write leaves no file (and an
- * older file of that name untouched).
+ * The file is first written to a new temporary file `<FileName>.tmp-XXXXXX`
+ * (a random suffix, created exclusively: nothing planted there is followed)
+ * and renamed onto FileName only when complete, so a failed write (a full
+ * disk, a file-size limit, a read-only or missing folder) leaves no file and
+ * an older file of that name untouched. A FileName that exists and is not a
+ * regular file (a FIFO, a device) is refused and left alone.
  *
  * @sa vtkBTFSampleReader
  */

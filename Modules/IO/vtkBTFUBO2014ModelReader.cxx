@@ -19,6 +19,8 @@
 #include "vtkPointData.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkBTFUBO2014ModelReader);
@@ -125,28 +127,40 @@ int vtkBTFUBO2014ModelReader::RequestData(
                   << " terms");
     return 0;
   }
+  // Double files hold values beyond float's range: each one is checked.
+  auto copy = [&](vtkDataArray* from, vtkFloatArray* to, const std::string& what, int c)
+  {
+    for (vtkIdType t = 0; t < from->GetNumberOfTuples(); ++t)
+    {
+      for (int i = 0; i < from->GetNumberOfComponents(); ++i)
+      {
+        const double value = from->GetComponent(t, i);
+        const float converted = static_cast<float>(value);
+        if (!std::isfinite(converted))
+        {
+          std::ostringstream msg;
+          msg << "UBO2014 file '" << this->FileName << "': " << what << " " << t << ", component "
+              << i << " of channel " << c << " is " << value
+              << ", beyond the range of the model's floats";
+          vtkErrorMacro(<< msg.str());
+          return false;
+        }
+        to->SetTypedComponent(t, i, converted);
+      }
+    }
+    return true;
+  };
   for (int c = 0; c < channels; ++c)
   {
     const std::string suffix = std::to_string(c);
     vtkDataArray* spatial = factors->GetPointData()->GetArray(("SpatialFactors" + suffix).c_str());
     vtkDataArray* angular = fd->GetArray(("AngularFactors" + suffix).c_str());
     vtkDataArray* singular = fd->GetArray(("SingularValues" + suffix).c_str());
-    const int components = spatial->GetNumberOfComponents();
-    vtkFloatArray* maps = model->GetGeometryMaps(c);
-    vtkFloatArray* pafs = model->GetPAFs(c);
-    for (vtkIdType t = 0; t < spatial->GetNumberOfTuples(); ++t)
+    if (!copy(spatial, model->GetGeometryMaps(c), "S*V^T at texel", c) ||
+      !copy(angular, model->GetPAFs(c), "U at image", c))
     {
-      for (int i = 0; i < components; ++i)
-      {
-        maps->SetTypedComponent(t, i, static_cast<float>(spatial->GetComponent(t, i)));
-      }
-    }
-    for (vtkIdType k = 0; k < angular->GetNumberOfTuples(); ++k)
-    {
-      for (int i = 0; i < components; ++i)
-      {
-        pafs->SetTypedComponent(k, i, static_cast<float>(angular->GetComponent(k, i)));
-      }
+      model->Initialize();
+      return 0;
     }
     vtkDoubleArray* spectrum = model->GetSpectrum(c);
     for (vtkIdType i = 0; singular && i < singular->GetNumberOfTuples(); ++i)

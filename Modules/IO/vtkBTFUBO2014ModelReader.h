@@ -14,7 +14,8 @@
  * vtkBTFUBO2014Reader decodes. The directions are the file's irregular ones
  * (no AngularGrid): reparameterize a decoded sample to render on the GPU.
  *
- * Values are converted to float; double files lose their extra precision.
+ * Values are converted to float; double files lose their extra precision,
+ * and a value beyond the range of a float is an error naming it.
  */
 
 #ifndef vtkBTFUBO2014ModelReader_h

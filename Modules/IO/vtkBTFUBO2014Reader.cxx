@@ -1,5 +1,6 @@
 #include "vtkBTFUBO2014Reader.h"
 
+#include "vtkBTFIOUtilities.h"
 #include "vtkBTFSample.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
@@ -20,8 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <new>
 #include <sstream>
@@ -130,19 +131,11 @@ class Source
 public:
   void Open(const char* name)
   {
-    this->Stream.open(name, std::ios::in | std::ios::binary);
-    if (!this->Stream)
+    const std::string problem = vtkBTFIOUtilities::OpenRegularFile(name, this->File, this->Size);
+    if (!problem.empty())
     {
-      Fail("cannot open the file (it is missing or unreadable)");
+      Fail(problem);
     }
-    this->Stream.seekg(0, std::ios::end);
-    const std::streamoff end = this->Stream.tellg();
-    if (!this->Stream || end < 0)
-    {
-      Fail("cannot determine the size of the file");
-    }
-    this->Size = static_cast<uint64_t>(end);
-    this->Stream.seekg(0, std::ios::beg);
   }
 
   uint64_t Left() const { return this->Size - this->Position; }
@@ -176,8 +169,7 @@ public:
   void Read(void* destination, uint64_t bytes, const std::string& what)
   {
     this->Need(bytes, what);
-    this->Stream.read(static_cast<char*>(destination), static_cast<std::streamsize>(bytes));
-    if (!this->Stream)
+    if (bytes && std::fread(destination, 1, static_cast<size_t>(bytes), this->File.get()) != bytes)
     {
       Fail("read error in " + what + " at offset " + std::to_string(this->Position));
     }
@@ -188,7 +180,7 @@ public:
   {
     this->Need(bytes, what);
     this->Position += bytes;
-    this->Stream.seekg(static_cast<std::streamoff>(this->Position), std::ios::beg);
+    this->Seek(what);
   }
 
   // Up to count bytes from the current position, without consuming them.
@@ -197,9 +189,9 @@ public:
     std::string bytes(static_cast<size_t>(std::min(count, this->Left())), '\0');
     if (!bytes.empty())
     {
-      this->Stream.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
-      this->Stream.clear();
-      this->Stream.seekg(static_cast<std::streamoff>(this->Position), std::ios::beg);
+      const size_t got = std::fread(&bytes[0], 1, bytes.size(), this->File.get());
+      bytes.resize(got);
+      this->Seek("the signature");
     }
     return bytes;
   }
@@ -243,9 +235,18 @@ public:
     return text;
   }
 
-  std::ifstream Stream;
+  vtkBTFIOUtilities::FilePointer File;
   uint64_t Size = 0;
   uint64_t Position = 0;
+
+private:
+  void Seek(const std::string& what)
+  {
+    if (::fseeko(this->File.get(), static_cast<off_t>(this->Position), SEEK_SET) != 0)
+    {
+      Fail("read error in " + what + " at offset " + std::to_string(this->Position));
+    }
+  }
 };
 
 enum class Format
@@ -991,7 +992,8 @@ void Accumulate(const T* angular, const T* spatial, int components, vtkIdType te
   }
 }
 
-void Decode(const Header& header, vtkImageData* factors, vtkImageData* sample)
+void Decode(
+  const Header& header, vtkImageData* factors, vtkImageData* sample, vtkTypeInt64 maximumBytes)
 {
   if (header.Channels != 3)
   {
@@ -1010,23 +1012,25 @@ void Decode(const Header& header, vtkImageData* factors, vtkImageData* sample)
   const vtkIdType images = static_cast<vtkIdType>(header.Images);
   const uint64_t values = CheckedProduct(
     CheckedProduct(header.Texels, header.Images, "the decoded sample"), 3, "the decoded sample");
-  if (values > static_cast<uint64_t>(std::numeric_limits<vtkIdType>::max()))
+  const uint64_t bytes = CheckedProduct(values, 4, "the decoded sample");
+  if (maximumBytes > 0 && bytes > static_cast<uint64_t>(maximumBytes))
   {
-    Fail("the decoded sample has too many values for a VTK array");
+    std::ostringstream msg;
+    msg << "the decoded sample of " << header.Width << " x " << header.Height << " texels x "
+        << header.Images << " images needs " << bytes
+        << " bytes, more than the MaximumSampleSize of " << maximumBytes
+        << " bytes (output port 1 gives the factors, about the file's size)";
+    Fail(msg.str());
   }
-  bool allocated = false;
-  try
+  const std::string tooLarge = vtkBTFSample::CheckSize(header.Width, header.Height, header.Images);
+  if (!tooLarge.empty())
   {
-    allocated = vtkBTFSample::Allocate(sample, static_cast<int>(header.Width),
-      static_cast<int>(header.Height), static_cast<int>(header.Images));
+    Fail("the decoded sample is too large: " + tooLarge);
   }
-  catch (const std::bad_alloc&)
+  if (!vtkBTFSample::Allocate(sample, static_cast<int>(header.Width),
+        static_cast<int>(header.Height), static_cast<int>(header.Images)))
   {
-    allocated = false;
-  }
-  if (!allocated)
-  {
-    Fail("out of memory for the decoded sample (" + std::to_string(values * 4) + " bytes)");
+    Fail("out of memory for the decoded sample (" + std::to_string(bytes) + " bytes)");
   }
   float* btf = vtkBTFSample::GetBTFArray(sample)->GetPointer(0);
   std::vector<double> image(3 * static_cast<size_t>(texels));
@@ -1207,6 +1211,11 @@ int vtkBTFUBO2014Reader::RequestData(
     {
       Fail("no FileName is set");
     }
+    if (this->MaximumSampleSize < 0)
+    {
+      Fail("MaximumSampleSize is " + std::to_string(this->MaximumSampleSize) +
+        ", which is negative (0 is no cap)");
+    }
     Source source;
     source.Open(this->FileName);
     Header header;
@@ -1233,7 +1242,7 @@ int vtkBTFUBO2014Reader::RequestData(
     blocks.clear();
     if (!factorsOnly)
     {
-      Decode(header, factors, sample);
+      Decode(header, factors, sample, this->MaximumSampleSize);
     }
   }
   catch (const ParseError& error)
@@ -1264,6 +1273,7 @@ void vtkBTFUBO2014Reader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "MaximumSampleSize: " << this->MaximumSampleSize << "\n";
   os << indent << "Signature: " << this->Signature << "\n";
   os << indent << "HeaderVersion: " << this->HeaderVersion << "\n";
   os << indent << "Width: " << this->Width << "\n";

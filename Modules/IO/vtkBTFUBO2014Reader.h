@@ -122,7 +122,12 @@
  * columns must match V * L (times N for FMF) and X * Y, NaN or infinite
  * payload values (and angles, rotations, height map values) are errors
  * naming the channel, matrix and position, and so are trailing bytes,
- * a Size field that disagrees with the header, a missing or unset file.
+ * a Size field that disagrees with the header, a missing or unset file, a
+ * file that is not a regular one (a FIFO or device is refused without
+ * waiting). The decoded sample (12 bytes per texel and image, far more than
+ * the file holds) is checked against MaximumSampleSize and the machine's
+ * memory before it is allocated; a failed allocation is an error, not an
+ * abort.
  * Every error is reported as "UBO2014 file '<name>': <problem>" and makes
  * the request fail.
  *
@@ -153,6 +158,19 @@ public:
    */
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * The largest decoded sample (output port 0) to allocate, in bytes; 0,
+   * the default, for no cap but the machine's physical memory. The format
+   * stores a factorization, so a file of a few hundred kilobytes may decode
+   * to gigabytes (12 bytes per texel and image): a larger sample is an error
+   * that gives its size. The factors (output port 1, never larger than about
+   * twice the file) are not capped. A negative value is an error.
+   */
+  vtkSetMacro(MaximumSampleSize, vtkTypeInt64);
+  vtkGetMacro(MaximumSampleSize, vtkTypeInt64);
   ///@}
 
   /**
@@ -190,6 +208,7 @@ protected:
     vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs) override;
 
   char* FileName = nullptr;
+  vtkTypeInt64 MaximumSampleSize = 0;
   std::string Signature;
   int HeaderVersion = 0;
   int Width = 0;

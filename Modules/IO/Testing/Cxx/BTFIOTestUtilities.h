@@ -1,5 +1,6 @@
 // Helpers shared by the OpenEXR file tests of Modules/IO: running a reader
-// with its errors captured, and editing a file's bytes.
+// with its errors captured, editing a file's bytes and headers, and the
+// writers' behaviour next to hostile files.
 #ifndef BTFIOTestUtilities_h
 #define BTFIOTestUtilities_h
 
@@ -9,12 +10,25 @@
 #include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
 
+#include <ImfHeader.h>
+
+#include <cerrno>
+#include <csignal>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <map>
 #include <string>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace btfiotest
 {
@@ -101,6 +115,136 @@ bool EveryTruncationFails(const std::string& bytes, const std::string& prefix, s
     std::cout << "  " << kind.second << " x " << kind.first << "\n";
   }
   return true;
+}
+
+// header without its attribute name. Imf::Header::erase would do, but in
+// OpenEXR 3.1.5 it does not free the attribute (LeakSanitizer reports it).
+inline void Erase(Imf::Header& header, const std::string& name)
+{
+  Imf::Header kept;
+  for (auto it = header.begin(); it != header.end(); ++it)
+  {
+    if (name != it.name())
+    {
+      kept.insert(it.name(), it.attribute());
+    }
+  }
+  header = kept;
+}
+
+// The files in dir whose names start with stem.
+inline int CountFiles(const std::filesystem::path& dir, const std::string& stem)
+{
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  {
+    count += entry.path().filename().string().rfind(stem, 0) == 0 ? 1 : 0;
+  }
+  return count;
+}
+
+// A writer, write(file, &message) giving its result, next to hostile files
+// in dir: a symbolic link planted at the old predictable temporary name
+// `<file>.tmp-<pid>` is not followed; a FIFO or (as root) a device node at
+// the destination is refused and left as it is; under a file-size limit (in
+// a child process) and, unless root, in a read-only folder the write fails
+// with the system's reason and leaves the older file as it was.
+inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
+  const std::function<int(const std::string&, std::string*)>& write)
+{
+  namespace fs = std::filesystem;
+  bool ok = true;
+  std::string message;
+
+  const std::string victim = (dir / "victim.txt").string();
+  Save(victim, "keep me");
+  const std::string linked = (dir / "linked.exr").string();
+  const std::string planted = linked + ".tmp-" + std::to_string(getpid());
+  fs::create_symlink(victim, planted);
+  if (!write(linked, &message) || Bytes(victim) != "keep me" || !fs::is_symlink(planted) ||
+    !fs::is_regular_file(fs::symlink_status(linked)))
+  {
+    std::cerr << "a link at the old temporary name was followed or the write failed: '" << message
+              << "'\n";
+    ok = false;
+  }
+  fs::remove(planted);
+
+  auto refused = [&](const std::string& file, const char* what, fs::file_type type)
+  {
+    const bool failed = !write(file, &message);
+    if (!failed ||
+      message.find("the destination exists and is not a regular file") == std::string::npos ||
+      fs::symlink_status(file).type() != type ||
+      CountFiles(dir, fs::path(file).filename().string()) != 1)
+    {
+      std::cerr << "writing onto " << what << ": '" << message << "'\n";
+      return false;
+    }
+    return true;
+  };
+  const std::string fifo = (dir / "fifo.exr").string();
+  if (mkfifo(fifo.c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO: " << std::strerror(errno) << "\n";
+    return false;
+  }
+  ok &= refused(fifo, "a FIFO", fs::file_type::fifo);
+  const std::string device = (dir / "null.exr").string();
+  if (mknod(device.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0)
+  {
+    ok &= refused(device, "a device node", fs::file_type::character);
+  }
+  else
+  {
+    std::cout << "no device node test (mknod: " << std::strerror(errno) << ")\n";
+  }
+
+  const std::string limited = (dir / "limited.exr").string();
+  if (!write(limited, &message))
+  {
+    std::cerr << "cannot write " << limited << ": " << message << "\n";
+    return false;
+  }
+  const std::string before = Bytes(limited);
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    // Past the limit a write fails with EFBIG (SIGXFSZ would kill).
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlim_t half = static_cast<rlim_t>(before.size() / 2);
+    const struct rlimit limit = { half, half };
+    const bool failed = setrlimit(RLIMIT_FSIZE, &limit) == 0 && !write(limited, &message);
+    const bool said = message.find(std::strerror(EFBIG)) != std::string::npos;
+    if (!failed || !said)
+    {
+      std::cerr << "under a file-size limit: '" << message << "'\n";
+    }
+    _exit(failed && said ? 0 : 1);
+  }
+  int status = -1;
+  if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+    WEXITSTATUS(status) != 0 || Bytes(limited) != before || CountFiles(dir, "limited.exr") != 1)
+  {
+    std::cerr << "a write under a file-size limit did not fail cleanly\n";
+    ok = false;
+  }
+
+  if (geteuid() != 0)
+  {
+    const fs::path readOnly = dir / "read-only";
+    fs::create_directories(readOnly);
+    const std::string file = (readOnly / "file.exr").string();
+    fs::permissions(readOnly, fs::perms::owner_read | fs::perms::owner_exec);
+    if (write(file, &message) || message.find(std::strerror(EACCES)) == std::string::npos ||
+      CountFiles(readOnly, "file.exr") != 0)
+    {
+      std::cerr << "a read-only folder: '" << message << "'\n";
+      ok = false;
+    }
+    fs::permissions(readOnly, fs::perms::owner_all);
+  }
+  return ok;
 }
 
 // Overwrite 4 bytes at offset with a little-endian int32.

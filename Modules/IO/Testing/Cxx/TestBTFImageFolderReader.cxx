@@ -23,7 +23,10 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 #ifdef _WIN32
 #include <process.h>
@@ -401,6 +404,103 @@ bool TestBadFolders()
   }
   return ok;
 }
+
+std::string LittleEndian(uint32_t v, int bytes)
+{
+  std::string out;
+  for (int b = 0; b < bytes; ++b)
+  {
+    out.push_back(static_cast<char>((v >> (8 * b)) & 0xff));
+  }
+  return out;
+}
+
+std::string BigEndian32(uint32_t v)
+{
+  const std::string bytes = LittleEndian(v, 4);
+  return std::string(bytes.rbegin(), bytes.rend());
+}
+
+// A PNG chunk: length, type, data and the CRC-32 of type and data.
+std::string PNGChunk(const std::string& type, const std::string& data)
+{
+  const std::string body = type + data;
+  uint32_t crc = 0xffffffffu;
+  for (unsigned char byte : body)
+  {
+    crc ^= byte;
+    for (int k = 0; k < 8; ++k)
+    {
+      crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+  }
+  return BigEndian32(static_cast<uint32_t>(data.size())) + body + BigEndian32(~crc);
+}
+
+// Tiny images whose headers claim huge sizes, found to crash the reader (a
+// sample size overflowing int) or to abort it (std::bad_alloc from
+// gigabytes asked for before any pixel is read): each is refused from its
+// header, before anything is allocated, with a message.
+bool TestHostileImages()
+{
+  bool ok = true;
+  std::string ppm = "P6\n2147483647 2147483647\n255\n";
+  ppm.resize(93, '\0');
+  std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2147483647 +X 2147483647\n";
+  hdr.resize(93, '\0');
+  // 12,845,060 x -1 (top-down) pixels of 24 bits, 5 bytes of them.
+  std::string bmp = "BM" + LittleEndian(59, 4) + LittleEndian(0, 4) + LittleEndian(54, 4) +
+    LittleEndian(40, 4) + LittleEndian(12845060, 4) + LittleEndian(0xffffffffu, 4) +
+    LittleEndian(1, 2) + LittleEndian(24, 2) + LittleEndian(0, 4) + LittleEndian(0, 4) +
+    LittleEndian(2835, 4) + LittleEndian(2835, 4) + LittleEndian(0, 4) + LittleEndian(0, 4);
+  bmp.resize(59, '\0');
+  // 30000 x 30000 RGB, an empty zlib stream of pixels.
+  const std::string ihdr =
+    BigEndian32(30000) + BigEndian32(30000) + std::string("\x08\x02\x00\x00\x00", 5);
+  const std::string png = "\x89PNG\r\n\x1a\n" + PNGChunk("IHDR", ihdr) +
+    PNGChunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) +
+    PNGChunk("IEND", std::string());
+  const std::pair<const char*, const std::string*> cases[] = { { "ppm", &ppm }, { "hdr", &hdr },
+    { "bmp", &bmp }, { "png", &png } };
+  for (const auto& item : cases)
+  {
+    const std::string dir = Folder(std::string("hostile-") + item.first);
+    const std::string file = dir + "/tl0_pl0_tv0_pv0." + item.first;
+    std::ofstream(file, std::ios::binary) << *item.second;
+    ok &= ExpectFailure(dir, "image '" + file + "' is ", item.first);
+    ok &= ExpectFailure(dir, "the header is damaged", item.first);
+  }
+
+  // A FIFO named like an image is not a file to read (opening it would
+  // wait for a writer forever).
+  const std::string fifo = Folder("fifo");
+  if (mkfifo((fifo + "/tl0_pl0_tv0_pv0.png").c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO\n";
+    return false;
+  }
+  const Result onlyFIFO = Read(fifo);
+  if (!onlyFIFO.Failed || onlyFIFO.Ignored != 1 ||
+    onlyFIFO.Message.find("no file is named like") == std::string::npos)
+  {
+    std::cerr << "a FIFO: '" << onlyFIFO.Message << "', " << onlyFIFO.Ignored << " ignored\n";
+    ok = false;
+  }
+
+  std::vector<uint8_t> grey(W * H, 128);
+  const std::string scaled = Folder("scaled");
+  ok &= WriteImage(scaled + "/tl0_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  for (double scale : { std::numeric_limits<double>::quiet_NaN(), HUGE_VAL })
+  {
+    const Result bad = Read(scaled, scale);
+    if (!bad.Failed || bad.Message.find("which is not finite") == std::string::npos)
+    {
+      std::cerr << "Scale " << scale << ": '" << bad.Message << "'\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
 }
 
 int TestBTFImageFolderReader(int, char*[])
@@ -413,6 +513,7 @@ int TestBTFImageFolderReader(int, char*[])
   ok &= TestRamp();
   ok &= TestEXRFolder();
   ok &= TestBadFolders();
+  ok &= TestHostileImages();
   fs::remove_all(WorkDir);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

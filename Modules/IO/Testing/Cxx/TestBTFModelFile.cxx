@@ -728,6 +728,14 @@ bool TestBadFiles()
   const std::string goodInt8 = PathOf("int8.exr");
   ok &= ExpectFailure(PathOf("missing.exr"), "does not exist", "missing file");
   ok &= ExpectFailure(WorkDir.string(), "is a directory", "a directory");
+  // Opening a FIFO would wait for a writer forever.
+  const std::string fifo = PathOf("fifo-in.exr");
+  if (mkfifo(fifo.c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO\n";
+    return false;
+  }
+  ok &= ExpectFailure(fifo, "is not a regular file (a FIFO, socket or device)", "a FIFO");
   const std::string text = PathOf("text.exr");
   Save(text, "this is not an image at all\n");
   ok &= ExpectFailure(text, "wrong magic number", "text file");
@@ -827,7 +835,7 @@ bool TestBadFiles()
     std::cerr << "an OpenEXR rewrite of the file does not read back: " << same.Message << "\n";
     ok = false;
   }
-  ok &= rewrite(good, [](std::vector<Part>& p) { p[0].Header.erase("vtkbtfFormat"); });
+  ok &= rewrite(good, [](std::vector<Part>& p) { btfiotest::Erase(p[0].Header, "vtkbtfFormat"); });
   ok &= ExpectFailure(edited, "without the vtkbtfFormat tag", "no tag");
   ok &= rewrite(good,
     [](std::vector<Part>& p)
@@ -890,7 +898,8 @@ bool TestBadFiles()
   ok &=
     rewrite(good, [](std::vector<Part>& p) { p[1].Header.compression() = Imf::PIZ_COMPRESSION; });
   ok &= ExpectFailure(edited, "compression 4 is not one of the lossless ones", "PIZ");
-  ok &= rewrite(good, [](std::vector<Part>& p) { p[0].Header.erase("vtkbtfSpectrum1"); });
+  ok &=
+    rewrite(good, [](std::vector<Part>& p) { btfiotest::Erase(p[0].Header, "vtkbtfSpectrum1"); });
   ok &= ExpectFailure(edited, "has no vtkbtfSpectrum1 attribute", "no spectrum");
   ok &= rewrite(good,
     [](std::vector<Part>& p)
@@ -910,7 +919,7 @@ bool TestBadFiles()
   ok &= rewrite(good,
     [](std::vector<Part>& p)
     {
-      p[0].Header.erase("vtkbtfTiling");
+      btfiotest::Erase(p[0].Header, "vtkbtfTiling");
       p[0].Header.insert("vtkbtfTiling", Imf::StringAttribute("2.5 0.14"));
     });
   ok &= ExpectFailure(edited,
@@ -921,7 +930,8 @@ bool TestBadFiles()
     { p[0].Header.insert("vtkbtfViewDirections", p[0].Header["vtkbtfLightDirections"]); });
   ok &=
     ExpectFailure(edited, "directions are not those of a BTF sample: image 1", "views = lights");
-  ok &= rewrite(good, [](std::vector<Part>& p) { p[0].Header.erase("vtkbtfAngularGrid"); });
+  ok &=
+    rewrite(good, [](std::vector<Part>& p) { btfiotest::Erase(p[0].Header, "vtkbtfAngularGrid"); });
   {
     // Without its grid the file is an irregular model, whose PAF image is
     // 1 pixel wide: the 4 x 4 one no longer fits.
@@ -953,7 +963,101 @@ bool TestBadFiles()
     [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfQuantization", Imf::IntAttribute(0)); });
   ok &= ExpectFailure(edited, "is not of the pixel type of a Float32 model (float)",
     "an Int8 file said to be Float32");
+  // A finite scale whose levels overflow a float (127 x 1.4e306 is a
+  // double, but not a float).
+  std::string int8Bytes = Bytes(goodInt8);
+  const size_t scaleAt = ValueOffset(int8Bytes, "vtkbtfGeometryScales0", "vtkbtfDoubleArray");
+  if (scaleAt == std::string::npos)
+  {
+    std::cerr << "cannot find the geometry scales to patch\n";
+    return false;
+  }
+  const double hugeScale = 1.4e306;
+  uint64_t scaleBits;
+  std::memcpy(&scaleBits, &hugeScale, 8);
+  for (int b = 0; b < 8; ++b)
+  {
+    int8Bytes[scaleAt + b] = static_cast<char>((scaleBits >> (8 * b)) & 0xff);
+  }
+  Save(patched, int8Bytes);
+  ok &= ExpectFailure(
+    patched, "whose value with the term's scale 1.4e+306 overflows a float", "huge Int8 scale");
   return ok;
+}
+
+// Resident bytes of this process (field "VmRSS:") or their peak since
+// ResetPeak() ("VmHWM:"), from /proc/self/status; -1 if the system does not
+// say.
+long long StatusBytes(const std::string& field)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind(field, 0) == 0)
+    {
+      return std::stoll(line.substr(field.size())) * 1024;
+    }
+  }
+  return -1;
+}
+
+bool ResetPeak()
+{
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.close();
+  return static_cast<bool>(clear);
+}
+
+// A model of 100000 x 1 texels and 3 x 67 terms: the reader's buffer was
+// sized for 16 scanlines whatever the height, 1.29 GB for an 80 MB model
+// from a file of 92 KB. Reading it now takes a few times the model.
+bool TestWideModel()
+{
+  auto model = vtkSmartPointer<vtkBTFModel>::New();
+  if (!model->Allocate(100000, 1, 1, 67, 3))
+  {
+    std::cerr << "cannot allocate the wide model\n";
+    return false;
+  }
+  model->GetGeometryMaps(1)->SetTypedComponent(99999, 66, 0.5f);
+  model->GetPAFs(2)->SetTypedComponent(0, 3, -0.25f);
+  vtkNew<vtkBTFAngularGrid> grid;
+  grid->SetUniformResolution(1);
+  grid->StoreIn(model);
+  const std::string file = PathOf("wide.exr");
+  std::string message;
+  if (!Write(model, file, &message))
+  {
+    std::cerr << "cannot write the wide model: " << message << "\n";
+    return false;
+  }
+  const long long modelBytes = 4LL * 3 * 67 * (100000 + 1);
+  const bool measured = ResetPeak();
+  const long long before = StatusBytes("VmRSS:");
+  const Result result = Read(file);
+  const long long peak = StatusBytes("VmHWM:");
+  const std::string difference = result.Failed ? result.Message : Difference(model, result.Output);
+  if (!difference.empty())
+  {
+    std::cerr << "the wide model does not read back: " << difference << "\n";
+    return false;
+  }
+  if (!measured || before < 0 || peak < 0)
+  {
+    std::cout << "the wide model's peak memory is not measured here\n";
+    return true;
+  }
+  std::cout << "reading the wide model (" << fs::file_size(file) << " bytes) took "
+            << (peak - before) / 1048576 << " MiB at its peak, the model is "
+            << modelBytes / 1048576 << " MiB\n";
+  if (peak - before > 6 * modelBytes)
+  {
+    std::cerr << "reading the wide model took more than 6 times the model\n";
+    return false;
+  }
+  return true;
 }
 
 // Every prefix of a small file (and of a larger one at a stride) fails
@@ -985,15 +1089,7 @@ bool TestWriterFailures()
 {
   bool ok = true;
   std::string message;
-  auto leftovers = [](const std::string& stem)
-  {
-    int count = 0;
-    for (const auto& entry : fs::directory_iterator(WorkDir))
-    {
-      count += entry.path().filename().string().rfind(stem, 0) == 0 ? 1 : 0;
-    }
-    return count;
-  };
+  auto leftovers = [](const std::string& stem) { return btfiotest::CountFiles(WorkDir, stem); };
   auto expect =
     [&](vtkBTFModel* model, const std::string& name, const std::string& fragment, const char* what)
   {
@@ -1013,7 +1109,7 @@ bool TestWriterFailures()
   auto model = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   const std::string noDir = PathOf("no-such-dir/model.exr");
   if (Write(model, noDir, &message) ||
-    message.find("cannot create the temporary file") == std::string::npos ||
+    message.find("cannot create a temporary file") == std::string::npos ||
     fs::exists(PathOf("no-such-dir")))
   {
     std::cerr << "missing directory: '" << message << "'\n";
@@ -1077,6 +1173,11 @@ bool TestWriterFailures()
     ok = false;
   }
 
+  const fs::path hostile = WorkDir / "hostile";
+  fs::create_directories(hostile);
+  ok &= btfiotest::WriterResistsHostileFiles(
+    hostile, [&](const std::string& file, std::string* what) { return Write(model, file, what); });
+
   vtkNew<vtkBTFModelWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -1107,6 +1208,7 @@ int TestBTFModelFile(int, char*[])
   ok &= TestFactorizedModel();
   ok &= TestBadFiles();
   ok &= TestWriterFailures();
+  ok &= TestWideModel();
   // Every prefix of a tiny grid model in float32 and in Int8, and of an
   // irregular one; every 61st of a 16 x 16 model of 4 terms on 2^4.
   ok &= TestTruncations(MakeModel(3, 2, 2, 2, 3, false, true, 21), "tiny.exr", 1);

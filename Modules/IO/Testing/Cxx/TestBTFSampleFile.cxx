@@ -28,6 +28,7 @@
 #include <ImfVecAttribute.h>
 #include <half.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -380,6 +381,20 @@ bool TestBadFiles()
   const std::string good = PathOf("float.exr"); // from TestRoundTrips
   ok &= ExpectFailure(PathOf("missing.exr"), "does not exist", "missing file");
   ok &= ExpectFailure(WorkDir.string(), "is a directory", "a directory");
+  // Opening a FIFO would wait for a writer forever.
+  const std::string fifo = PathOf("fifo-in.exr");
+  if (mkfifo(fifo.c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO\n";
+    return false;
+  }
+  ok &= ExpectFailure(fifo, "is not a regular file (a FIFO, socket or device)", "a FIFO");
+  vtkNew<vtkBTFSampleReader> probe;
+  if (probe->CanReadFile(fifo.c_str()) || !probe->CanReadFile(good.c_str()))
+  {
+    std::cerr << "CanReadFile is wrong on a FIFO or a good file\n";
+    ok = false;
+  }
 
   const std::string text = PathOf("text.exr");
   Save(text, "this is not an image at all\n");
@@ -445,7 +460,8 @@ bool TestBadFiles()
   const std::string edited = PathOf("edited.exr");
   auto rewrite = [&](const std::function<void(Imf::Header&, std::vector<float>&, int)>& edit)
   { return Rewrite(good, edited, edit); };
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) { h.erase("vtkbtfFormat"); });
+  ok &=
+    rewrite([](Imf::Header& h, std::vector<float>&, int) { btfiotest::Erase(h, "vtkbtfFormat"); });
   ok &= ExpectFailure(edited, "without the vtkbtfFormat tag", "no tag");
   ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
     { h.insert("vtkbtfFormat", Imf::StringAttribute("something.else")); });
@@ -453,12 +469,13 @@ bool TestBadFiles()
   ok &= rewrite([](Imf::Header& h, std::vector<float>&, int)
     { h.insert("vtkbtfVersion", Imf::IntAttribute(2)); });
   ok &= ExpectFailure(edited, "version 2 is not supported", "version 2");
-  ok &= rewrite([](Imf::Header& h, std::vector<float>&, int) { h.erase("vtkbtfLightDirections"); });
+  ok &= rewrite(
+    [](Imf::Header& h, std::vector<float>&, int) { btfiotest::Erase(h, "vtkbtfLightDirections"); });
   ok &= ExpectFailure(edited, "no vtkbtfLightDirections attribute", "no light directions");
   ok &= rewrite(
     [](Imf::Header& h, std::vector<float>&, int)
     {
-      h.erase("vtkbtfDimensions");
+      btfiotest::Erase(h, "vtkbtfDimensions");
       h.insert("vtkbtfDimensions", Imf::StringAttribute("5 4 16"));
     });
   ok &= ExpectFailure(edited, "is of type 'string', expected 'v3i'", "dimensions as a string");
@@ -557,19 +574,11 @@ bool TestWriterFailures()
   }
   auto sample = MakeSample(4, 3, true, false);
   std::string message;
-  auto leftovers = [](const std::string& stem)
-  {
-    int count = 0;
-    for (const auto& entry : fs::directory_iterator(WorkDir))
-    {
-      count += entry.path().filename().string().rfind(stem, 0) == 0 ? 1 : 0;
-    }
-    return count;
-  };
+  auto leftovers = [](const std::string& stem) { return btfiotest::CountFiles(WorkDir, stem); };
 
   const std::string noDir = PathOf("no-such-dir/sample.exr");
   if (Write(sample, noDir, vtkBTFSampleWriter::FLOAT32, &message) ||
-    message.find("cannot create the temporary file") == std::string::npos ||
+    message.find("cannot create a temporary file") == std::string::npos ||
     message.find(noDir) == std::string::npos || fs::exists(PathOf("no-such-dir")))
   {
     std::cerr << "missing directory: '" << message << "'\n";
@@ -585,12 +594,13 @@ bool TestWriterFailures()
     ok = false;
   }
 
-  // A NaN in the last image: the file is half written when it is found.
+  // A NaN in the last image: the sample check refuses it before anything
+  // is written.
   auto nan = MakeSample(4, 3, true, false);
   vtkBTFSample::GetBTFArray(nan)->SetComponent(15 * 12 + 2 * 4 + 1, 0, std::nan(""));
   if (Write(nan, PathOf("nan.exr"), vtkBTFSampleWriter::FLOAT32, &message) ||
-    message.find("image 15, texel (1, 2), channel 0 has the value nan, which is not finite") ==
-      std::string::npos ||
+    message.find("not a valid BTF sample: the sample has a non-finite value (nan) at texel "
+                 "(1, 2), image 15, channel 0") == std::string::npos ||
     leftovers("nan.exr") != 0)
   {
     std::cerr << "NaN input: '" << message << "', " << leftovers("nan.exr") << " files left\n";
@@ -623,6 +633,12 @@ bool TestWriterFailures()
     ok = false;
   }
 
+  const fs::path hostile = WorkDir / "hostile";
+  fs::create_directories(hostile);
+  ok &= btfiotest::WriterResistsHostileFiles(hostile,
+    [&](const std::string& file, std::string* what)
+    { return Write(sample, file, vtkBTFSampleWriter::FLOAT32, what); });
+
   vtkNew<vtkBTFSampleWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -635,6 +651,43 @@ bool TestWriterFailures()
   }
   return ok;
 }
+
+// The checks the readers rely on before and after reading: sizes in 64
+// bits (2^31 - 1 squared texels overflowed int and crashed a reader) and
+// finite values.
+bool TestSampleChecks()
+{
+  bool ok = true;
+  auto sample = MakeSample(3, 2, true, false);
+  const std::string overflow = vtkBTFSample::CheckSize(INT_MAX, INT_MAX, 2);
+  const std::string tooLarge = vtkBTFSample::CheckSize(1 << 20, 1 << 20, 1 << 10);
+  if (overflow !=
+      "a sample of 2147483647 x 2147483647 x 2 texels has more values than a VTK "
+      "array holds" ||
+    tooLarge.find("a sample of 1048576 x 1048576 x 1024 texels needs 13510798882111488 bytes, "
+                  "more than this machine's") != 0 ||
+    vtkBTFSample::CheckSize(0, 1, 1) != "a sample of 0 x 1 x 1 texels is empty" ||
+    !vtkBTFSample::CheckSize(3, 2, 16).empty())
+  {
+    std::cerr << "CheckSize: '" << overflow << "', '" << tooLarge << "'\n";
+    ok = false;
+  }
+  if (vtkBTFSample::Allocate(sample, INT_MAX, INT_MAX, 2) ||
+    vtkBTFSample::Allocate(sample, 1 << 20, 1 << 20, 1 << 10) || sample->GetDimensions()[0] != 3 ||
+    !vtkBTFSample::Validate(sample).empty())
+  {
+    std::cerr << "Allocate accepted an impossible size or changed the sample\n";
+    ok = false;
+  }
+  vtkBTFSample::GetBTFArray(sample)->SetComponent(7 * 6 + 1 * 3 + 2, 1, HUGE_VAL);
+  const std::string infinite = vtkBTFSample::Validate(sample);
+  if (infinite != "the sample has a non-finite value (inf) at texel (2, 1), image 7, channel 1")
+  {
+    std::cerr << "Validate on an infinite value: '" << infinite << "'\n";
+    ok = false;
+  }
+  return ok;
+}
 }
 
 int TestBTFSampleFile(int, char*[])
@@ -643,7 +696,8 @@ int TestBTFSampleFile(int, char*[])
   fs::remove_all(WorkDir);
   fs::create_directories(WorkDir);
 
-  bool ok = TestRoundTrips();
+  bool ok = TestSampleChecks();
+  ok &= TestRoundTrips();
   ok &= TestBadFiles();
   ok &= TestWriterFailures();
   // Two ZIP blocks of 16 scanlines (3 x 2 x 16): every prefix in float32,

@@ -2,7 +2,9 @@
 // written here from known factors, decode to exactly U * (S V^T) (with the
 // y-flip, log-YUV and the cosine rule); port 1 gives the stored factors;
 // every truncation and each kind of corruption fails with a clear error.
+#include "vtkBTFModel.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFUBO2014ModelReader.h"
 #include "vtkBTFUBO2014Reader.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -13,11 +15,13 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkStringOutputWindow.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +33,20 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+// GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define VTKBTF_ADDRESS_SANITIZER
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VTKBTF_ADDRESS_SANITIZER
+#endif
+#endif
 
 namespace
 {
@@ -933,7 +951,7 @@ bool CheckCorruptions()
   ok &= ExpectFailure("trailing garbage", valid + std::string(100, '\0'), "100 trailing bytes");
   {
     const Run missing = Read(PathOf("does_not_exist"), 0);
-    if (missing.Ok || missing.Message.find("cannot open") == std::string::npos)
+    if (missing.Ok || missing.Message.find("does not exist") == std::string::npos)
     {
       std::cerr << "missing file: got '" << missing.Message << "'\n";
       ok = false;
@@ -944,6 +962,20 @@ bool CheckCorruptions()
       std::cerr << "no file name: got '" << unset.Message << "'\n";
       ok = false;
     }
+  }
+
+  {
+    // Opening a FIFO would wait for a writer forever.
+    const std::string fifo = PathOf("fifo");
+    std::remove(fifo.c_str());
+    const bool made = mkfifo(fifo.c_str(), 0600) == 0;
+    const Run run = made ? Read(fifo, 0) : Run();
+    if (!made || run.Ok || run.Message.find("is not a regular file") == std::string::npos)
+    {
+      std::cerr << "a FIFO: got '" << run.Message << "'\n";
+      ok = false;
+    }
+    std::remove(fifo.c_str());
   }
 
   // Half NaN/Inf, double NaN.
@@ -979,6 +1011,30 @@ bool CheckCorruptions()
   std::fill(hot.Blocks[0].SV.begin(), hot.Blocks[0].SV.end(), 16.0);
   ok &= ExpectFailure("float overflow", Write(hot), "non-finite value");
 
+  // A factor that a double holds and a float does not: the decoded value
+  // overflows, and so does the model's copy of the factor.
+  Spec wide = MakeSpec("!DFMF08FC", true, 4, { 8, 8, 8 }, { 1, 1, 1 });
+  wide.Blocks[1].SV[4] = 9.9e86;
+  ok &= ExpectFailure("a factor beyond float", Write(wide), "non-finite value");
+  {
+    vtkNew<vtkBTFUBO2014ModelReader> reader;
+    vtkNew<ErrorCounter> errors, executiveErrors;
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
+    reader->SetFileName(Save("wide", Write(wide)).c_str());
+    reader->Update();
+    // Stored texel 4 is x 1 of file row 1, the bottom one: VTK texel (1, 0).
+    if (errors->Count < 1 ||
+      errors->Last.find("S*V^T at texel 1, component 0 of channel 1 is 9.9e+86, beyond the range "
+                        "of the model's floats") == std::string::npos ||
+      reader->GetOutput()->GetNumberOfChannels() != 0)
+    {
+      std::cerr << "a factor beyond float in the model reader: '" << errors->Last << "'\n";
+      ok = false;
+    }
+    std::remove(PathOf("wide").c_str());
+  }
+
   // FMF header fields.
   Spec fmf = MakeSpec("!FMF12FCE", true, 4, { 4 }, { 2 });
   fmf.HeightMapSize[0] = 2;
@@ -1000,6 +1056,109 @@ bool CheckCorruptions()
   d = fmfValid;
   PutU32(d, fmfAt.BlockRows[0], fmf.Images());
   ok &= ExpectFailure("FMF rows", d, "x 3 channels");
+  return ok;
+}
+
+// A factorized file decodes to far more than its size (here 43 KB to 48 MB):
+// MaximumSampleSize caps it, with an error that gives the size; the
+// factors are not capped. A failed allocation is an error, not an abort.
+bool CheckSampleSizeCap()
+{
+  bool ok = true;
+  Spec spec = MakeSpec("!DFMF08FC", false, 4, { 2, 2, 2 }, { 1, 1, 1 });
+  spec.Views = 10;
+  spec.Lights = 20;
+  spec.Width = 200;
+  spec.Height = 100;
+  spec.ViewAngles.clear();
+  spec.LightAngles.clear();
+  for (uint32_t v = 0; v < spec.Views; ++v)
+  {
+    spec.ViewAngles.insert(spec.ViewAngles.end(), { 0.1f * static_cast<float>(v), 0.5f });
+    for (uint32_t l = 0; l < spec.Lights; ++l)
+    {
+      spec.LightAngles.insert(spec.LightAngles.end(), { 0.05f * static_cast<float>(l), 1.0f });
+    }
+  }
+  spec.Blocks.clear();
+  for (int c = 0; c < 3; ++c)
+  {
+    spec.Blocks.push_back(MakeFactors(c, 2, 1, spec.Images(), spec.Texels()));
+  }
+  const std::string path = Save("large", Write(spec));
+  const uint64_t bytes = 12ull * spec.Images() * spec.Texels();
+  auto reader = vtkSmartPointer<vtkBTFUBO2014Reader>::New();
+  reader->SetMaximumSampleSize(static_cast<vtkTypeInt64>(bytes) - 1);
+  Run capped = Read(path, 0, reader);
+  if (capped.Ok ||
+    capped.Message.find("the decoded sample of 200 x 100 texels x 200 images needs 48000000 bytes, "
+                        "more than the MaximumSampleSize of 47999999 bytes") == std::string::npos ||
+    reader->GetOutput(0)->GetNumberOfPoints() != 0)
+  {
+    std::cerr << "cap: got '" << capped.Message << "'\n";
+    ok = false;
+  }
+  Run factors = Read(path, 1, reader);
+  if (!factors.Ok || !CheckFactors("capped port 1", spec, reader->GetOutput(1)))
+  {
+    std::cerr << "cap: the factors did not read: " << factors.Message << "\n";
+    ok = false;
+  }
+  reader->SetMaximumSampleSize(static_cast<vtkTypeInt64>(bytes));
+  Run exact = Read(path, 0, reader);
+  if (!exact.Ok || !CheckSample("at the cap", spec, reader->GetOutput(0)))
+  {
+    std::cerr << "cap: a sample of exactly the cap did not read: " << exact.Message << "\n";
+    ok = false;
+  }
+  reader->SetMaximumSampleSize(-1);
+  Run negative = Read(path, 0, reader);
+  if (negative.Ok ||
+    negative.Message.find("MaximumSampleSize is -1, which is negative") == std::string::npos)
+  {
+    std::cerr << "cap: a negative cap gave '" << negative.Message << "'\n";
+    ok = false;
+  }
+
+#ifndef VTKBTF_ADDRESS_SANITIZER
+  // In a child whose address space leaves no room for the sample (a
+  // sanitizer's shadow memory cannot live under such a limit).
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    long long used = 0;
+    std::ifstream statm("/proc/self/statm");
+    statm >> used;
+    used *= sysconf(_SC_PAGESIZE);
+    const rlim_t room = static_cast<rlim_t>(used) + 16 * 1024 * 1024;
+    const struct rlimit limit = { room, room };
+    auto starvedReader = vtkSmartPointer<vtkBTFUBO2014Reader>::New();
+    // The arrays that fail to allocate say so too: not to the test's output.
+    vtkNew<vtkStringOutputWindow> quiet;
+    vtkOutputWindow::SetInstance(quiet);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    Run starved;
+    if (used > 0 && setrlimit(RLIMIT_AS, &limit) == 0)
+    {
+      starved = Read(path, 0, starvedReader);
+    }
+    const bool said = !starved.Ok && starved.Message.find("out of memory") != std::string::npos;
+    if (!said)
+    {
+      std::cerr << "under an address space limit: ok=" << starved.Ok << ", '" << starved.Message
+                << "'\n";
+    }
+    _exit(said ? 0 : 1);
+  }
+  int status = -1;
+  if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+    WEXITSTATUS(status) != 0)
+  {
+    std::cerr << "an allocation that fails did not give an error (status " << status << ")\n";
+    ok = false;
+  }
+#endif
+  std::remove(path.c_str());
   return ok;
 }
 }
@@ -1087,6 +1246,7 @@ int TestBTFUBO2014Reader(int argc, char* argv[])
 
   ok &= CheckLazyPorts();
   ok &= CheckCorruptions();
+  ok &= CheckSampleSizeCap();
 
   // Every truncation point, both ports, for each format.
   {

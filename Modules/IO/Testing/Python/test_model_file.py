@@ -292,7 +292,7 @@ def test_nan_in_a_part_is_named(tmp_path):
 def test_failed_writes_leave_no_file(tmp_path):
     model = make_model(3, 3, 2, seed=5)
     ok, message, _ = write(model, tmp_path / "no-such-dir" / "m.exr")
-    assert ok == 0 and "cannot create the temporary file" in message
+    assert ok == 0 and "cannot create a temporary file" in message
     assert os.listdir(tmp_path) == []
 
     half = quantize(model, "Float16")

@@ -146,12 +146,12 @@ def test_a_plain_exr_is_not_a_sample(tmp_path):
 def test_failed_writes_leave_no_file(tmp_path):
     sample, btf = make_sample(3, 3, seed=5)
     ok, message = write(sample, tmp_path / "no-such-dir" / "s.exr")
-    assert ok == 0 and "cannot create the temporary file" in message
+    assert ok == 0 and "cannot create a temporary file" in message
     assert os.listdir(tmp_path) == []
 
     btf[3 * 3 * 7 + 4, 1] = np.inf  # image 7, texel (1, 1), channel 1
     ok, message = write(sample, tmp_path / "inf.exr")
-    assert ok == 0 and "image 7, texel (1, 1), channel 1 has the value inf" in message
+    assert ok == 0 and "non-finite value (inf) at texel (1, 1), image 7, channel 1" in message
     assert os.listdir(tmp_path) == []
 
     btf[3 * 3 * 7 + 4, 1] = 1e5

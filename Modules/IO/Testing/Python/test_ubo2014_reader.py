@@ -274,4 +274,4 @@ def test_size_mismatch_and_missing_file(folder):
     ok, messages, _ = read(path)
     assert ok == 0 and "Size mismatch" in messages[-1]
     ok, messages, _ = read(folder / "missing.btf")
-    assert ok == 0 and "cannot open" in messages[-1]
+    assert ok == 0 and "does not exist" in messages[-1]
