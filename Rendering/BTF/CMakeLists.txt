@@ -1,7 +1,8 @@
 set(classes
   vtkBTFOffscreenWindow
   vtkBTFPolyDataMapper
-  vtkBTFSoftwareRenderer)
+  vtkBTFSoftwareRenderer
+  vtkBTFVertexShading)
 
 # Rendering without an X server: a surfaceless EGL context (Mesa) under a
 # generic VTK window, when libEGL is there.
@@ -12,7 +13,7 @@ endif ()
 
 vtk_module_add_module(vtkbtf::RenderingBTF
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkBTFSceneLights.h)
+  PRIVATE_HEADERS vtkBTFSceneLights.h vtkBTFShadingKernel.h)
 
 if (OpenGL_EGL_FOUND)
   vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::EGL)

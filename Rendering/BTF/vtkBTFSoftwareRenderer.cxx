@@ -6,6 +6,7 @@
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSample.h"
 #include "vtkBTFSceneLights.h"
+#include "vtkBTFShadingKernel.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -69,12 +70,6 @@ bool ZeroArea(vtkPolyData* surface, const vtkIdType ids[3], double floor)
   return !(vtkMath::Norm(c) > 1e-12 * (vtkMath::Dot(a, a) + vtkMath::Dot(b, b)) + floor);
 }
 
-float LinearToSRGB(double linear)
-{
-  linear = std::min(1.0, std::max(0.0, linear));
-  return static_cast<float>(
-    linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -122,22 +117,7 @@ void vtkBTFSoftwareRenderer::SetLights(vtkLightCollection* lights)
 //------------------------------------------------------------------------------
 vtkMTimeType vtkBTFSoftwareRenderer::GetMTime()
 {
-  vtkMTimeType time = this->Superclass::GetMTime();
-  if (this->Camera)
-  {
-    time = std::max(time, this->Camera->GetMTime());
-  }
-  if (this->Lights)
-  {
-    time = std::max(time, this->Lights->GetMTime());
-    vtkCollectionSimpleIterator it;
-    this->Lights->InitTraversal(it);
-    while (vtkLight* light = this->Lights->GetNextLight(it))
-    {
-      time = std::max(time, light->GetMTime());
-    }
-  }
-  return time;
+  return std::max(this->Superclass::GetMTime(), vtkBTFSceneMTime(this->Camera, this->Lights));
 }
 
 //------------------------------------------------------------------------------
@@ -315,42 +295,19 @@ int vtkBTFSoftwareRenderer::RequestData(
           {
             continue;
           }
-          double* frame = &samples.Frames[12 * texel];
-          double normal[3], tangent[3];
+          double position[3], normal[3], tangent[3], handedness[3];
           for (int c = 0; c < 3; ++c)
           {
-            frame[c] = Interpolate3(p[0], p[1], p[2], w, c);
+            position[c] = Interpolate3(p[0], p[1], p[2], w, c);
             normal[c] = Interpolate3(nn[0], nn[1], nn[2], w, c);
             tangent[c] = Interpolate3(tt[0], tt[1], tt[2], w, c);
+            handedness[c] = Interpolate3(bb[0], bb[1], bb[2], w, c);
           }
-          if (vtkMath::Normalize(normal) == 0.0)
+          if (vtkBTFMakeShadingFrame(position, normal, tangent, bitangents ? handedness : nullptr,
+                &samples.Frames[12 * texel]))
           {
-            continue;
+            samples.Covered[texel] = 1;
           }
-          const double along = vtkMath::Dot(tangent, normal);
-          for (int c = 0; c < 3; ++c)
-          {
-            tangent[c] -= along * normal[c];
-          }
-          if (vtkMath::Normalize(tangent) == 0.0)
-          {
-            vtkMath::Perpendiculars(normal, tangent, nullptr, 0.0);
-          }
-          double bitangent[3];
-          vtkMath::Cross(normal, tangent, bitangent);
-          const double handedness[3] = { Interpolate3(bb[0], bb[1], bb[2], w, 0),
-            Interpolate3(bb[0], bb[1], bb[2], w, 1), Interpolate3(bb[0], bb[1], bb[2], w, 2) };
-          if (bitangents && vtkMath::Dot(handedness, bitangent) < 0.0)
-          {
-            for (double& component : bitangent)
-            {
-              component = -component;
-            }
-          }
-          std::copy(tangent, tangent + 3, frame + 3);
-          std::copy(bitangent, bitangent + 3, frame + 6);
-          std::copy(normal, normal + 3, frame + 9);
-          samples.Covered[texel] = 1;
         }
       }
     };
@@ -390,11 +347,6 @@ int vtkBTFSoftwareRenderer::RequestData(
 
   // The lights, in world coordinates.
   const std::vector<vtkBTFSceneLight> lights = vtkBTFGetSceneLights(this->Lights, this->Camera);
-  double eye[3];
-  this->Camera->GetPosition(eye);
-  const bool parallel = this->Camera->GetParallelProjection() != 0;
-  double viewDirection[3];
-  this->Camera->GetDirectionOfProjection(viewDirection);
 
   const int width = samples.Size[0], height = samples.Size[1];
   output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
@@ -410,14 +362,17 @@ int vtkBTFSoftwareRenderer::RequestData(
   const int modelTerms = model ? model->GetNumberOfTerms() : 0;
   const int channels = model ? model->GetNumberOfChannels() : 3;
   const float* sampleData = sample ? vtkBTFSample::GetBTFArray(sample)->GetPointer(0) : nullptr;
-  std::vector<const float*> maps, pafs;
+  std::vector<const float*> maps;
   for (int c = 0; model && c < channels; ++c)
   {
     maps.push_back(model->GetGeometryMaps(c)->GetPointer(0));
-    pafs.push_back(model->GetPAFs(c)->GetPointer(0));
   }
   const vtkIdType btfTexels = static_cast<vtkIdType>(texels[0]) * texels[1];
-  const bool interpolate = this->Interpolate;
+  vtkBTFShadingKernel kernel(this->Camera, lights, grid, this->Interpolate);
+  if (model)
+  {
+    kernel.SetModel(model, terms);
+  }
 
   // Rows in parallel. After each row that the calling thread finishes, the
   // progress is the fraction of all rows done (a count that only grows, and
@@ -431,50 +386,32 @@ int vtkBTFSoftwareRenderer::RequestData(
   vtkSMPTools::For(0, height,
     [&](vtkIdType rowBegin, vtkIdType rowEnd)
     {
-      std::vector<double> paf(static_cast<size_t>(std::max(terms, 1)));
+      std::vector<double> scratch(kernel.ScratchSize());
       for (vtkIdType j = rowBegin; j < rowEnd && !aborted; ++j)
       {
         for (int i = 0; i < width; ++i)
         {
           const size_t texel = static_cast<size_t>(j) * width + i;
           double rgb[3] = { 0.0, 0.0, 0.0 };
-          const double* frame = &samples.Frames[12 * texel];
-          double toEye[3];
-          for (int c = 0; c < 3; ++c)
+          // Not covered: black.
+          if (samples.Covered[texel])
           {
-            toEye[c] = parallel ? -viewDirection[c] : eye[c] - frame[c];
-          }
-          const double v[3] = { vtkMath::Dot(toEye, frame + 3), vtkMath::Dot(toEye, frame + 6),
-            vtkMath::Dot(toEye, frame + 9) };
-          // Seen from below the horizon (or not covered): black. The view's
-          // Omega^-1 position serves every light.
-          double square[4];
-          if (samples.Covered[texel] && v[2] > 0.0)
-          {
-            vtkBTFConcentricMap::DirectionToSquare(v, square);
-            const double* q = frame;
             const vtkIdType x = (i % texels[0]) + static_cast<vtkIdType>(j % texels[1]) * texels[0];
-            for (const vtkBTFSceneLight& light : lights)
+            const float* g[3] = {};
+            for (int c = 0; c < channels && model; ++c)
             {
-              double toLight[3];
-              for (int c = 0; c < 3; ++c)
+              g[c] = maps[c] + x * modelTerms;
+            }
+            kernel.Shade(
+              &samples.Frames[12 * texel],
+              [&](const vtkIdType* images, const double* weights, int count, const double l[3],
+                double value[3])
               {
-                toLight[c] = light.Positional ? light.Vector[c] - q[c] : light.Vector[c];
-              }
-              const double l[3] = { vtkMath::Dot(toLight, frame + 3),
-                vtkMath::Dot(toLight, frame + 6), vtkMath::Dot(toLight, frame + 9) };
-              if (!(l[2] > 0.0))
-              {
-                continue;
-              }
-              vtkBTFConcentricMap::DirectionToSquare(l, square + 2);
-              vtkIdType images[16];
-              double weights[16];
-              const int count =
-                grid->GetSquareInterpolationWeights(square, interpolate, images, weights);
-              double value[3] = { 0.0, 0.0, 0.0 };
-              if (sampleData)
-              {
+                if (!sampleData)
+                {
+                  kernel.ModelValue(g, images, weights, count, l, scratch.data(), value);
+                  return;
+                }
                 for (int w = 0; w < count; ++w)
                 {
                   const float* f = sampleData + 3 * (images[w] * btfTexels + x);
@@ -483,49 +420,8 @@ int vtkBTFSoftwareRenderer::RequestData(
                     value[c] += weights[w] * f[c];
                   }
                 }
-              }
-              else
-              {
-                double channelValues[3] = { 0.0, 0.0, 0.0 };
-                for (int c = 0; c < channels; ++c)
-                {
-                  std::fill(paf.begin(), paf.end(), 0.0);
-                  for (int w = 0; w < count; ++w)
-                  {
-                    const float* p = pafs[c] + images[w] * modelTerms;
-                    for (int t = 0; t < terms; ++t)
-                    {
-                      paf[t] += weights[w] * p[t];
-                    }
-                  }
-                  const float* g = maps[c] + x * modelTerms;
-                  for (int t = 0; t < terms; ++t)
-                  {
-                    channelValues[c] += g[t] * paf[t];
-                  }
-                }
-                if (channels == 1)
-                {
-                  value[0] = value[1] = value[2] = channelValues[0];
-                }
-                else
-                {
-                  model->ChannelsToRGB(channelValues, value);
-                }
-                if (model->GetLightCosineFactor())
-                {
-                  const double cosine = l[2] / vtkMath::Norm(l);
-                  for (double& component : value)
-                  {
-                    component *= cosine;
-                  }
-                }
-              }
-              for (int c = 0; c < 3; ++c)
-              {
-                rgb[c] += light.Color[c] * value[c];
-              }
-            }
+              },
+              rgb);
           }
           for (int c = 0; c < 3; ++c)
           {
@@ -558,8 +454,7 @@ int vtkBTFSoftwareRenderer::RequestData(
     {
       for (int c = 0; c < 3; ++c)
       {
-        bytes[4 * t + c] = static_cast<unsigned char>(
-          std::lround(255.0 * LinearToSRGB(this->Exposure * out[3 * t + c])));
+        bytes[4 * t + c] = vtkBTFEncodeSRGB(this->Exposure * out[3 * t + c]);
       }
       bytes[4 * t + 3] = samples.Covered[t] ? 255 : 0;
     }

@@ -3,7 +3,8 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFOffscreenWindow.cxx
   TestBTFPolyDataMapperColorModels.cxx
   TestBTFPolyDataMapperRequestedTerms.cxx
-  TestBTFSoftwareRenderer.cxx)
+  TestBTFSoftwareRenderer.cxx
+  TestBTFVertexShading.cxx)
 # Image tests against Testing/Data/Baseline.
 vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA
@@ -15,8 +16,12 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFPolyDataMapperQuantized.cxx
   TestBTFPolyDataMapperSphere.cxx
   TestBTFPolyDataMapperTorus.cxx
-  TestBTFSoftwareRendererImage.cxx)
+  TestBTFSoftwareRendererImage.cxx
+  TestBTFVertexShadingImage.cxx)
 vtk_test_cxx_executable(vtkBTFRenderingCxxTests tests)
+# The error catcher shared with the Sources tests.
+target_include_directories(vtkBTFRenderingCxxTests
+  PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Sources/Testing/Cxx")
 # Every window comes from vtkBTFOffscreenWindow: with vtkBTFEGLRenderWindow
 # the tests need no X server, so they run with DISPLAY unset (a fallback to
 # X would fail them).
