@@ -11,7 +11,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-numpy python3-pytest python3-tqdm
   libcgal-dev libcgal-demo libeigen3-dev libopenblas-dev
-  libopenmesh-dev libflann-dev
+  libopenmesh-dev libflann-dev libembree-dev
   libopenexr-dev libopenimageio-dev openimageio-tools
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xvfb xauth
 )

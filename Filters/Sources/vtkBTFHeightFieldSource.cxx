@@ -15,6 +15,7 @@
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <embree3/rtcore.h>
 #include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <new>
 #include <sstream>
@@ -439,14 +441,35 @@ struct HeightField
 
 //------------------------------------------------------------------------------
 // What a primary ray sees: the cell of the hit on the node grid (shared by
-// the visibility maps), the shading normal and albedo / pi.
+// the visibility maps), the shading normal and albedo / pi; in the exact
+// mode also the point and its facet's normal.
 struct Hit
 {
   Cell Where;
   double N[3];
   double A[3];
+  double P[3];
+  double NF[3];
 };
 
+// The hit's cell, interpolated shading normal and albedo at (x, y).
+void Shade(const HeightField& f, double x, double y, Hit& hit)
+{
+  f.Grid.Locate(x, y, hit.Where);
+  const double gx = NodeGrid::Interpolate(f.GX.data(), hit.Where);
+  const double gy = NodeGrid::Interpolate(f.GY.data(), hit.Where);
+  const double norm = 1.0 / std::sqrt(gx * gx + gy * gy + 1.0);
+  hit.N[0] = -gx * norm;
+  hit.N[1] = -gy * norm;
+  hit.N[2] = norm;
+  f.Albedo(x, y, hit.A);
+  for (double& a : hit.A)
+  {
+    a /= Pi;
+  }
+}
+
+// The fast mode's primary ray from (x0, y0) on the plane z = HMax along -v.
 void TracePrimary(const HeightField& f, double x0, double y0, const double v[3], Hit& hit)
 {
   const double top = f.HMax;
@@ -498,19 +521,7 @@ void TracePrimary(const HeightField& f, double x0, double y0, const double v[3],
       t = 0.5 * (tLo + tHi);
     }
   }
-  const double x = x0 - t * v[0], y = y0 - t * v[1];
-  f.Grid.Locate(x, y, hit.Where);
-  const double gx = NodeGrid::Interpolate(f.GX.data(), hit.Where);
-  const double gy = NodeGrid::Interpolate(f.GY.data(), hit.Where);
-  const double norm = 1.0 / std::sqrt(gx * gx + gy * gy + 1.0);
-  hit.N[0] = -gx * norm;
-  hit.N[1] = -gy * norm;
-  hit.N[2] = norm;
-  f.Albedo(x, y, hit.A);
-  for (double& a : hit.A)
-  {
-    a /= Pi;
-  }
+  Shade(f, x0 - t * v[0], y0 - t * v[1], hit);
 }
 
 // Visibility (0 or 1) toward l of the nodes of rows [j0, j1) of the grid.
@@ -559,6 +570,322 @@ void ComputeVisibility(const HeightField& f, const double l[3], int j0, int j1, 
       vis[id] = visible;
     }
   }
+}
+
+//------------------------------------------------------------------------------
+// The exact mode's surface: two triangles per cell of the periodic node grid,
+// cell (i, j) split along its diagonal from node (i, j) to node (i + 1, j + 1),
+// in an Embree scene of one period, [X0, X0 + PX) x [Y0, Y0 + PY) with X0 and
+// Y0 the first node's position. A ray that leaves the period goes on from the
+// opposite side. Queries are const and may run from any number of threads.
+class ExactSurface
+{
+public:
+  ExactSurface() = default;
+  ExactSurface(const ExactSurface&) = delete;
+  void operator=(const ExactSurface&) = delete;
+  ~ExactSurface()
+  {
+    if (this->Scene)
+    {
+      rtcReleaseScene(this->Scene);
+    }
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+    }
+  }
+
+  // Build the scene of the field's node grid; false with a message.
+  bool Build(const HeightField& f, std::string& error)
+  {
+    this->Field = &f;
+    const NodeGrid& g = f.Grid;
+    this->X0 = 0.5 * g.DX;
+    this->Y0 = 0.5 * g.DY;
+    // Coordinates are floats in Embree: offsets and overlaps of 64 float
+    // steps of the largest coordinate.
+    const double scale = std::max({ g.PX, g.PY, std::abs(f.HMax), std::abs(f.HMin), 1.0 });
+    this->Offset = 64.0 * FLT_EPSILON * scale;
+    this->MaxSegments = 2 * static_cast<long>(std::ceil(f.MaxTravel / std::min(g.PX, g.PY))) + 4;
+    // Embree's SAH builder makes the same hierarchy, and so the same hits,
+    // whatever the number of threads (the tests check it); a device limited
+    // to one thread would limit vtkSMPTools' TBB threads too.
+    this->Device = rtcNewDevice(nullptr);
+    if (!this->Device)
+    {
+      std::ostringstream msg;
+      msg << "the exact mode cannot start Embree (error " << rtcGetDeviceError(nullptr) << ")";
+      error = msg.str();
+      return false;
+    }
+    this->Scene = rtcNewScene(this->Device);
+    rtcSetSceneFlags(this->Scene, RTC_SCENE_FLAG_ROBUST);
+    RTCGeometry mesh = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const size_t nx = g.NX, ny = g.NY;
+    float* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), (nx + 1) * (ny + 1)));
+    unsigned* triangles = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2 * nx * ny));
+    if (vertices && triangles)
+    {
+      for (size_t j = 0; j <= ny; ++j)
+      {
+        for (size_t i = 0; i <= nx; ++i)
+        {
+          float* p = vertices + 3 * (j * (nx + 1) + i);
+          p[0] = static_cast<float>((i + 0.5) * g.DX);
+          p[1] = static_cast<float>((j + 0.5) * g.DY);
+          p[2] = f.H[(j % ny) * nx + i % nx];
+        }
+      }
+      for (size_t j = 0; j < ny; ++j)
+      {
+        for (size_t i = 0; i < nx; ++i)
+        {
+          const unsigned v00 = static_cast<unsigned>(j * (nx + 1) + i), v10 = v00 + 1;
+          const unsigned v01 = static_cast<unsigned>(v00 + nx + 1), v11 = v01 + 1;
+          unsigned* t = triangles + 6 * (j * nx + i);
+          t[0] = v00;
+          t[1] = v10;
+          t[2] = v11;
+          t[3] = v00;
+          t[4] = v11;
+          t[5] = v01;
+        }
+      }
+      rtcCommitGeometry(mesh);
+      rtcAttachGeometry(this->Scene, mesh);
+    }
+    rtcReleaseGeometry(mesh);
+    rtcCommitScene(this->Scene);
+    const RTCError code = rtcGetDeviceError(this->Device);
+    if (code != RTC_ERROR_NONE || !vertices || !triangles)
+    {
+      std::ostringstream msg;
+      msg << "Embree cannot build the exact mode's " << 2 * nx * ny << " triangles (error " << code
+          << (code == RTC_ERROR_OUT_OF_MEMORY ? ": out of memory" : "") << ")";
+      error = msg.str();
+      return false;
+    }
+    return true;
+  }
+
+  // The plane of triangle prim: unit normal n (n_z > 0) and its first vertex.
+  void Facet(unsigned prim, double n[3], double p0[3]) const
+  {
+    const NodeGrid& g = this->Field->Grid;
+    const unsigned cell = prim / 2;
+    const int i = static_cast<int>(cell % g.NX), j = static_cast<int>(cell / g.NX);
+    const int i1 = i + 1 < g.NX ? i + 1 : 0, j1 = j + 1 < g.NY ? j + 1 : 0;
+    const float* h = this->Field->H.data();
+    const double h00 = h[static_cast<size_t>(j) * g.NX + i];
+    const double h10 = h[static_cast<size_t>(j) * g.NX + i1];
+    const double h01 = h[static_cast<size_t>(j1) * g.NX + i];
+    const double h11 = h[static_cast<size_t>(j1) * g.NX + i1];
+    // z = h00 + a (x - x00) + b (y - y00) over the triangle.
+    const double a = prim % 2 ? (h11 - h01) / g.DX : (h10 - h00) / g.DX;
+    const double b = prim % 2 ? (h01 - h00) / g.DY : (h11 - h10) / g.DY;
+    const double norm = 1.0 / std::sqrt(a * a + b * b + 1.0);
+    n[0] = -a * norm;
+    n[1] = -b * norm;
+    n[2] = norm;
+    p0[0] = (i + 0.5) * g.DX;
+    p0[1] = (j + 0.5) * g.DY;
+    p0[2] = h00;
+  }
+
+  // The point p of the surface at (x, y) and its facet's normal n.
+  void Below(double x, double y, double p[3], double n[3]) const
+  {
+    Cell c;
+    this->Field->Grid.Locate(x, y, c);
+    // Triangle 0 of a cell is the half with fx >= fy.
+    const unsigned prim = 2 * static_cast<unsigned>(c.I00) + (c.FX >= c.FY ? 0 : 1);
+    double p0[3];
+    this->Facet(prim, n, p0);
+    const double dx = Wrap(x - p0[0], this->Field->Grid.PX);
+    const double dy = Wrap(y - p0[1], this->Field->Grid.PY);
+    p[0] = p0[0] + dx;
+    p[1] = p0[1] + dy;
+    p[2] = p0[2] - (n[0] * dx + n[1] * dy) / n[2];
+  }
+
+  // The first hit of o + t d, 0 <= t <= tMax: the point p (in the period)
+  // on triangle prim with its unit normal n. False for no hit.
+  bool Intersect(const double o[3], const double d[3], double tMax, double p[3], double n[3],
+    unsigned& prim) const
+  {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    return this->Walk(o, d, tMax,
+      [&](const double start[3], double length)
+      {
+        RTCRayHit ray;
+        this->SetRay(ray.ray, start, d, length);
+        ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        ray.hit.primID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(this->Scene, &context, &ray);
+        if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        {
+          return false;
+        }
+        // The point on the triangle's plane in double, from Embree's t where
+        // the ray runs along the plane.
+        prim = ray.hit.primID;
+        double p0[3];
+        this->Facet(prim, n, p0);
+        const double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+        const double along =
+          ((p0[0] - start[0]) * n[0] + (p0[1] - start[1]) * n[1] + (p0[2] - start[2]) * n[2]);
+        const double t = std::abs(dn) > 1e-6 ? along / dn : ray.ray.tfar;
+        for (int c = 0; c < 3; ++c)
+        {
+          p[c] = start[c] + t * d[c];
+        }
+        return true;
+      });
+  }
+
+  // Whether the surface blocks o + t d for 0 <= t <= tMax.
+  bool Occluded(const double o[3], const double d[3], double tMax) const
+  {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    return this->Walk(o, d, tMax,
+      [&](const double start[3], double length)
+      {
+        RTCRay ray;
+        this->SetRay(ray, start, d, length);
+        rtcOccluded1(this->Scene, &context, &ray);
+        return ray.tfar < 0.0f;
+      });
+  }
+
+  // How far above the surface the rays toward a light start.
+  double Offset = 0.0;
+
+private:
+  void SetRay(RTCRay& ray, const double start[3], const double d[3], double length) const
+  {
+    ray.org_x = static_cast<float>(start[0]);
+    ray.org_y = static_cast<float>(start[1]);
+    ray.org_z = static_cast<float>(start[2]);
+    ray.dir_x = static_cast<float>(d[0]);
+    ray.dir_y = static_cast<float>(d[1]);
+    ray.dir_z = static_cast<float>(d[2]);
+    ray.tnear = 0.0f;
+    ray.tfar = static_cast<float>(length);
+    ray.time = 0.0f;
+    ray.mask = ~0u;
+    ray.id = 0;
+    ray.flags = 0;
+  }
+
+  // Trace o + t d, 0 <= t <= tMax, one piece per crossing of the period:
+  // trace(start, length) for each piece until it returns true. Pieces after
+  // the first start Offset early and end Offset late, so that a hit on the
+  // period's border is found on one side or the other.
+  template <typename Trace>
+  bool Walk(const double o[3], const double d[3], double tMax, Trace&& trace) const
+  {
+    const NodeGrid& g = this->Field->Grid;
+    double p[3] = { o[0] - g.PX * std::floor((o[0] - this->X0) / g.PX),
+      o[1] - g.PY * std::floor((o[1] - this->Y0) / g.PY), o[2] };
+    double t = 0.0;
+    for (long piece = 0; piece < this->MaxSegments && t <= tMax; ++piece)
+    {
+      double tx = std::numeric_limits<double>::infinity(), ty = tx;
+      if (d[0] != 0.0)
+      {
+        tx = std::max(0.0, ((d[0] > 0.0 ? this->X0 + g.PX : this->X0) - p[0]) / d[0]);
+      }
+      if (d[1] != 0.0)
+      {
+        ty = std::max(0.0, ((d[1] > 0.0 ? this->Y0 + g.PY : this->Y0) - p[1]) / d[1]);
+      }
+      const double s = std::min({ tx, ty, tMax - t });
+      const double back = piece > 0 ? this->Offset : 0.0;
+      const double start[3] = { p[0] - back * d[0], p[1] - back * d[1], p[2] - back * d[2] };
+      if (trace(start, s + back + this->Offset))
+      {
+        return true;
+      }
+      if (s >= tMax - t)
+      {
+        return false;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] += s * d[c];
+      }
+      t += s;
+      if (s == tx)
+      {
+        p[0] = d[0] > 0.0 ? this->X0 : this->X0 + g.PX;
+      }
+      if (s == ty)
+      {
+        p[1] = d[1] > 0.0 ? this->Y0 : this->Y0 + g.PY;
+      }
+    }
+    return false;
+  }
+
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+  const HeightField* Field = nullptr;
+  double X0 = 0.0, Y0 = 0.0;
+  long MaxSegments = 0;
+};
+
+// The exact mode's primary ray through (x0, y0, zRef) along -v: the hit
+// point, its facet's normal, and the facet or the interpolated normal.
+void TraceExact(const HeightField& f, const ExactSurface& surface, bool facetNormals, double x0,
+  double y0, double zRef, const double v[3], Hit& hit)
+{
+  // Start just above the highest node.
+  const double zStart = f.HMax + surface.Offset;
+  const double back = (zStart - zRef) / v[2];
+  const double o[3] = { x0 + back * v[0], y0 + back * v[1], zStart };
+  const double d[3] = { -v[0], -v[1], -v[2] };
+  double tMax = (zStart - f.HMin) / v[2] + surface.Offset;
+  const double vxy = std::hypot(v[0], v[1]);
+  if (vxy > 0.0)
+  {
+    // Near the horizon, stop after MaxTravel (8 periods): the ray skims.
+    tMax = std::min(tMax, f.MaxTravel / vxy);
+  }
+  unsigned prim = 0;
+  if (!surface.Intersect(o, d, tMax, hit.P, hit.NF, prim))
+  {
+    // A skimming ray takes the surface below its end.
+    surface.Below(o[0] + tMax * d[0], o[1] + tMax * d[1], hit.P, hit.NF);
+  }
+  Shade(f, hit.P[0], hit.P[1], hit);
+  if (facetNormals)
+  {
+    std::copy(hit.NF, hit.NF + 3, hit.N);
+  }
+}
+
+// The height of the reference plane of the primary rays.
+double ReferenceHeight(const HeightField& f, int plane)
+{
+  if (plane == vtkBTFHeightFieldSource::Base)
+  {
+    return f.HMin;
+  }
+  if (plane == vtkBTFHeightFieldSource::Mean)
+  {
+    double sum = 0.0;
+    for (float h : f.H)
+    {
+      sum += h;
+    }
+    return sum / static_cast<double>(f.H.size());
+  }
+  return f.HMax;
 }
 
 // splitmix64: a fixed, well-mixed hash for the ray placement.
@@ -1212,12 +1539,28 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
     budget.Add(
       Mul(images, 4 * 3 * sizeof(double) + 2 * sizeof(int) + sizeof(vtkIdType) + 8), what.str());
     AddFieldMemory(self, nx, ny, budget);
-    // At least one visibility map, at most the 256 MB batch or one map.
-    const uint64_t lightCount = explicitList ? images : Mul(n[2], n[3]);
-    const uint64_t map = Mul(Mul(nx, ny), sizeof(float));
     what.str("");
-    what << "the visibility maps of " << nx << " x " << ny << " nodes";
-    budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
+    if (self->Mode == Exact && Mul(Mul(nx, ny), 2) > UINT32_MAX)
+    {
+      msg << "the exact mode's 2 x " << nx << " x " << ny
+          << " triangles are more than Embree's 4294967295";
+      error = msg.str();
+      return false;
+    }
+    if (self->Mode == Exact)
+    {
+      // Embree's vertices, triangles and hierarchy, about 200 bytes a node.
+      what << "the exact mode's triangles of " << nx << " x " << ny << " nodes";
+      budget.Add(Mul(Mul(nx + 1, ny + 1), 200), what.str());
+    }
+    else
+    {
+      // At least one visibility map, at most the 256 MB batch or one map.
+      const uint64_t lightCount = explicitList ? images : Mul(n[2], n[3]);
+      const uint64_t map = Mul(Mul(nx, ny), sizeof(float));
+      what << "the visibility maps of " << nx << " x " << ny << " nodes";
+      budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
+    }
     // The ray placements, and each thread's row of hits.
     what.str("");
     what << "RaysPerTexel " << R << " over TextureSize " << X << " x " << Y;
@@ -1305,10 +1648,22 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
     }
   }
 
+  const bool exact = self->Mode == Exact;
+  const bool facetNormals = self->ShadingNormals == Facet;
+  ExactSurface surface;
+  if (exact && !surface.Build(field, error))
+  {
+    return false;
+  }
+  const double zRef = ReferenceHeight(field, self->ReferencePlane);
+
   const size_t nodes = static_cast<size_t>(field.Grid.NX) * field.Grid.NY;
-  // Visibility maps are made for batches of lights that fit in 256 MB.
-  const size_t batch =
-    std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
+  // Visibility maps are made for batches of lights that fit in 256 MB; the
+  // exact mode has none.
+  const size_t batch = exact
+    ? lights.size()
+    : std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
+  const size_t maps = exact ? 0 : lights.size();
   const double ks = self->SpecularAlbedo, e = self->SpecularExponent;
   const double specularNorm = ks * (e + 8.0) / (8.0 * Pi);
   // Below this n.h the lobe is under 1e-9 of its peak: skip the pow.
@@ -1316,19 +1671,18 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
   const vtkIdType texels = static_cast<vtkIdType>(X) * Y;
 
   // Progress in units of work: a node per light map, a texel-ray per pair.
-  const double total =
-    static_cast<double>(lights.size()) * nodes + static_cast<double>(m) * texels * R;
+  const double total = static_cast<double>(maps) * nodes + static_cast<double>(m) * texels * R;
   double done = 0.0;
   self->UpdateProgress(0.0);
 
-  std::vector<float> maps;
+  std::vector<float> visibility;
   for (size_t l0 = 0; l0 < lights.size(); l0 += batch)
   {
     const size_t l1 = std::min(lights.size(), l0 + batch);
-    maps.resize((l1 - l0) * nodes);
-    for (size_t li = l0; li < l1; ++li)
+    visibility.resize(std::min(l1 - l0, maps) * nodes);
+    for (size_t li = l0; li < std::min(l1, maps); ++li)
     {
-      float* vis = maps.data() + (li - l0) * nodes;
+      float* vis = visibility.data() + (li - l0) * nodes;
       const double* l = lights[li].data();
       vtkSMPTools::For(
         0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
@@ -1382,7 +1736,18 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
                 for (int r = 0; r < R; ++r)
                 {
                   const double* p = &jitter[2 * (t * R + r)];
-                  TracePrimary(field, i + p[0], j + p[1], v, hits[static_cast<size_t>(i) * R + r]);
+                  Hit& hit = hits[static_cast<size_t>(i) * R + r];
+                  if (exact)
+                  {
+                    TraceExact(field, surface, facetNormals, i + p[0], j + p[1], zRef, v, hit);
+                  }
+                  else
+                  {
+                    // Where the line through the reference plane's point
+                    // crosses z = HMax.
+                    const double up = (field.HMax - zRef) / v[2];
+                    TracePrimary(field, i + p[0] + up * v[0], j + p[1] + up * v[1], v, hit);
+                  }
                 }
               }
               for (const auto& pair : todo)
@@ -1392,7 +1757,10 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
                 {
                   continue;
                 }
-                const float* vis = maps.data() + (pair.second - l0) * nodes;
+                const float* vis = exact ? nullptr : visibility.data() + (pair.second - l0) * nodes;
+                // Shadow rays in the exact mode end above the highest node.
+                const double lxy = std::hypot(l[0], l[1]);
+                const double above = field.HMax + surface.Offset;
                 double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
                 const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
                 for (double& c : h)
@@ -1411,7 +1779,34 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
                     {
                       continue;
                     }
-                    const double visible = NodeGrid::Interpolate(vis, hit.Where);
+                    double visible = 0.0;
+                    if (exact)
+                    {
+                      // Lit where the facet faces the light and no part
+                      // of the surface is in the way.
+                      if (hit.NF[0] * l[0] + hit.NF[1] * l[1] + hit.NF[2] * l[2] <= 0.0)
+                      {
+                        continue;
+                      }
+                      const double o[3] = { hit.P[0] + surface.Offset * hit.NF[0],
+                        hit.P[1] + surface.Offset * hit.NF[1],
+                        hit.P[2] + surface.Offset * hit.NF[2] };
+                      // Nothing is above the highest node.
+                      visible = 1.0;
+                      if (o[2] < field.HMax)
+                      {
+                        double tMax = (above - o[2]) / l[2];
+                        if (lxy > 0.0)
+                        {
+                          tMax = std::min(tMax, field.MaxTravel / lxy);
+                        }
+                        visible = surface.Occluded(o, l, tMax) ? 0.0 : 1.0;
+                      }
+                    }
+                    else
+                    {
+                      visible = NodeGrid::Interpolate(vis, hit.Where);
+                    }
                     if (visible <= 0.0)
                     {
                       continue;
@@ -1473,4 +1868,9 @@ void vtkBTFHeightFieldSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpecularExponent: " << this->SpecularExponent << "\n";
   os << indent << "HeightScale: " << this->HeightScale << "\n";
   os << indent << "Oversampling: " << this->Oversampling << "\n";
+  os << indent << "Mode: " << (this->Mode == Exact ? "Exact" : "Fast") << "\n";
+  os << indent << "ShadingNormals: " << (this->ShadingNormals == Facet ? "Facet" : "Interpolated")
+     << "\n";
+  static const char* const planes[] = { "Top", "Mean", "Base" };
+  os << indent << "ReferencePlane: " << planes[this->ReferencePlane] << "\n";
 }

@@ -31,31 +31,55 @@
  * by default) is the same for every pattern.
  *
  * **Geometry.** Texel (i, j) covers [i, i+1] x [j, j+1] in texel units, with
- * height in texel units along +z. The surface is the bilinear interpolant of
- * the node heights, periodic in x and y; its shading normal is
- * normalize(-gx, -gy, 1), where the gradient (gx, gy) is the bilinear
+ * height in texel units along +z. The fast mode's surface is the bilinear
+ * interpolant of the node heights, periodic in x and y; its shading normal
+ * is normalize(-gx, -gy, 1), where the gradient (gx, gy) is the bilinear
  * interpolant of per-node central differences (smooth shading over the
- * bilinear geometry). The reference plane is z = max height: a primary ray
- * for texel (i, j) starts at a point of the texel on that plane and runs
- * along -v, so flat tops stay still and lower parts show parallax. Rays per
- * texel are placed uniformly at random in the texel (Jitter on) from a hash
- * of (Seed, texel, ray), or on a fixed Hammersley pattern (Jitter off; one
- * ray sits at the texel centre). The same placement serves every view, and
- * every value depends only on its own (texel, view, light), so the output is
- * bit for bit the same for any number of threads.
+ * bilinear geometry). A primary ray for texel (i, j) runs along -v through a
+ * point of the texel on the reference plane z = z_ref: with ReferencePlane
+ * Top (the default) the highest node height, so flat tops stay still and
+ * lower parts show parallax; with Mean the mean node height (the mean of the
+ * surface); with Base the lowest. Rays per texel are placed uniformly at
+ * random in the texel (Jitter on) from a hash of (Seed, texel, ray), or on a
+ * fixed Hammersley pattern (Jitter off; one ray sits at the texel centre).
+ * The same placement serves every view, and every value depends only on its
+ * own (texel, view, light), so the output is bit for bit the same for any
+ * number of threads.
  *
- * **Ray marching.** Primary rays march in steps of half a node spacing
- * (horizontally) from the reference plane down to the lowest height, and the
- * first crossing is refined by 16 bisections. The hit depends on (texel,
- * view, ray) only, so it is traced once per view and reused for every light.
+ * **Ray marching (Mode Fast, the default).** Primary rays march in steps of
+ * half a node spacing (horizontally) from where they cross the highest node
+ * height down to the lowest height, and the first crossing is refined by 16
+ * bisections. The hit depends on (texel, view, ray) only, so it is traced
+ * once per view and reused for every light.
  *
- * **Shadows (the approximation).** For each light the visibility of every
- * node of the height grid is computed once by marching its shadow ray (half
- * a node spacing per step, periodic wrap, exit as soon as the ray is above
- * the maximum height). The visibility V at a hit is the bilinear
+ * **Shadows (the fast mode's approximation).** For each light the visibility
+ * of every node of the height grid is computed once by marching its shadow
+ * ray (half a node spacing per step, periodic wrap, exit as soon as the ray
+ * is above the maximum height). The visibility V at a hit is the bilinear
  * interpolation of those node values, so a shadow edge is placed to within
- * one node spacing (half a texel for built-ins) and drawn with a soft edge of
- * that width.
+ * one node spacing (half a texel for built-ins) and drawn with a soft edge
+ * of that width.
+ *
+ * **Exact mode (Mode Exact).** The surface is two triangles per cell of
+ * the node grid, the cell of nodes (i, j) to (i + 1, j + 1) split along its
+ * diagonal from node (i, j) to node (i + 1, j + 1): the piecewise-linear
+ * interpolant of the same nodes, ray cast with Embree (robust, watertight
+ * intersection), periodic (a ray leaving the period goes on from the
+ * opposite side). A primary ray's first hit gives the point and its facet;
+ * the shading normal is the facet's (ShadingNormals Facet, the default) or
+ * the fast mode's interpolated normal (Interpolated). The point is lit by a
+ * light where its facet faces the light and a shadow ray from it (offset
+ * along the facet normal by 64 float steps of the field's size) meets no
+ * triangle before it rises above the highest node or has gone 8 periods
+ * horizontally: V is 0 or 1 per ray, so masking and shadows are exact for
+ * the triangulated surface, within float precision, and only the average
+ * over the texel's rays softens them. Embree builds the same hierarchy for
+ * any number of threads, so the output is the same bit for bit for any
+ * number of threads here too. The cost is a shadow ray per (texel, view,
+ * light, ray) rather than one march per (node, light). The User pattern's
+ * surface is the height image's own triangulation (it is not oversampled);
+ * the built-ins' is that of their Oversampling nodes per texel, which
+ * bounds how close either mode comes to the analytic pattern.
  *
  * **Shading.** A value is the radiance toward v under unit irradiance from
  * the direction l at normal incidence: for a hit with unit normal n and
@@ -92,7 +116,9 @@
  * reported, and AbortExecute checked, from the calling thread between
  * lights and between views. An aborted run leaves an empty output. The
  * cost of the default sample (128^2 texels x 4,096 images x 4 rays, 268 M
- * evaluations) is measured by `scripts/benchmark.sh heightfield`.
+ * evaluations) in both modes, and both modes' error against exact
+ * references at near-normal and grazing directions, are measured by
+ * `scripts/benchmark.sh heightfield`.
  */
 
 #ifndef vtkBTFHeightFieldSource_h
@@ -251,6 +277,64 @@ public:
   vtkGetMacro(Oversampling, int);
   ///@}
 
+  enum ModeType
+  {
+    Fast = 0,
+    Exact = 1
+  };
+
+  ///@{
+  /**
+   * How rays meet the surface: Fast (ray marching, visibility interpolated
+   * from the height nodes; the default) or Exact (ray casting against the
+   * triangles of the node grid with Embree, a shadow ray per hit).
+   */
+  vtkSetClampMacro(Mode, int, Fast, Exact);
+  vtkGetMacro(Mode, int);
+  void SetModeToFast() { this->SetMode(Fast); }
+  void SetModeToExact() { this->SetMode(Exact); }
+  ///@}
+
+  enum NormalsType
+  {
+    Interpolated = 0,
+    Facet = 1
+  };
+
+  ///@{
+  /**
+   * The shading normal of the exact mode: Facet (the normal of the hit
+   * triangle; the default) or Interpolated (the fast mode's normal, from the
+   * bilinear interpolant of per-node central differences). The fast mode
+   * always interpolates.
+   */
+  vtkSetClampMacro(ShadingNormals, int, Interpolated, Facet);
+  vtkGetMacro(ShadingNormals, int);
+  void SetShadingNormalsToInterpolated() { this->SetShadingNormals(Interpolated); }
+  void SetShadingNormalsToFacet() { this->SetShadingNormals(Facet); }
+  ///@}
+
+  enum ReferencePlaneType
+  {
+    Top = 0,
+    Mean = 1,
+    Base = 2
+  };
+
+  ///@{
+  /**
+   * The plane the primary rays are rectified to: texel (i, j)'s rays go
+   * through points of [i, i+1] x [j, j+1] on z = the highest node height
+   * (Top, the default: flat tops stay still), the mean node height (Mean:
+   * the surface's mean, parallax on both sides) or the lowest (Base).
+   */
+  vtkSetClampMacro(ReferencePlane, int, Top, Base);
+  vtkGetMacro(ReferencePlane, int);
+  void SetReferencePlaneToTop() { this->SetReferencePlane(Top); }
+  void SetReferencePlaneToMean() { this->SetReferencePlane(Mean); }
+  void SetReferencePlaneToBase() { this->SetReferencePlane(Base); }
+  ///@}
+
   /**
    * Fill image with the height field as the source sees it: the node grid
    * (dimensions NX x NY x 1, origin and spacing in texel units), point data
@@ -283,6 +367,9 @@ protected:
   double SpecularExponent = 32.0;
   double HeightScale = 1.0;
   int Oversampling = 2;
+  int Mode = Fast;
+  int ShadingNormals = Facet;
+  int ReferencePlane = Top;
   double NumberOfEvaluations = 0.0;
 
   vtkSmartPointer<vtkDataArray> ViewDirections;

@@ -1,14 +1,31 @@
-// Benchmark of vtkBTFHeightFieldSource: the default sample (128 x 128
-// texels, 8 x 8 x 8 x 8 = 4,096 images, 4 rays per texel) for each built-in
-// pattern, against baselines measured in the same process: the same sample
-// at 1 ray per texel, and a reduced sample on one thread versus all threads
-// (best of three each). The machine's load average is recorded: other work
-// on it lengthens the wall times, not the CPU times.
+// Benchmark of vtkBTFHeightFieldSource, both modes.
+//
+// Cost: the default sample (128 x 128 texels, 8 x 8 x 8 x 8 = 4,096 images,
+// 4 rays per texel) for each built-in pattern in the fast mode, and for the
+// first pattern in the exact mode, against baselines measured in the same
+// process: the same sample at 1 ray per texel, and a reduced sample on one
+// thread versus all threads (best of three each). The machine's load
+// average is recorded: other work on it lengthens the wall times, not the
+// CPU times.
+//
+// Error: for each pattern, a 128^2 sample of 24 (view, light) pairs, views
+// and lights at 15 deg (near-normal) and 76 deg (grazing) in several
+// azimuths (view = light among them), as PSNR (peak = the reference's
+// maximum) over all pairs and per class of (view, light) elevation against
+// two exact references with 64 fixed rays per texel and facet normals: the
+// converged one at Oversampling 16 (the pattern itself), and the one on the
+// default height grid at Oversampling 2 (the renderer's own error on the
+// same heights). Measured: the fast and the exact mode (facet and
+// interpolated normals) at the defaults (Oversampling 2, 4 jittered rays),
+// the fast mode with 64 fixed rays (its error without ray noise), and both
+// modes at Oversampling 4 with 16 rays. The converged reference's own error
+// is bounded by an exact sample at Oversampling 8 with 64 jittered rays.
 //
 // Usage: vtkBTFBenchmarkHeightFieldSource [output folder] [pattern ...]
 // Writes <output folder>/heightfield_source.json (default: build/benchmarks).
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -16,25 +33,53 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <sys/stat.h>
 
 namespace
 {
+constexpr double Pi = 3.14159265358979323846;
+
+// The accuracy sample's classes of (view, light) elevation.
+const char* const ClassNames[4] = { "near_view_near_light", "near_view_grazing_light",
+  "grazing_view_near_light", "grazing_view_grazing_light" };
+
+// PSNR in dB over all pairs and per class; NaN where not measured.
+struct Error
+{
+  double All = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 4> Class = { All, All, All, All };
+  double Worst() const { return *std::min_element(this->Class.begin(), this->Class.end()); }
+};
+
 struct Run
 {
   std::string Label, Pattern;
   int Size = 128, Grid = 8, Rays = 4, Threads = 0;
+  int Mode = vtkBTFHeightFieldSource::Fast;
+  int Normals = vtkBTFHeightFieldSource::Facet;
+  int Oversampling = 2;
+  bool Jitter = true;
+  // On the accuracy sample's direction list (Grid unused), keeping Values.
+  bool Accuracy = false;
+  std::vector<float> Values;
+  // PSNR against the references (accuracy runs): the converged one and the
+  // one on the same height grid.
+  Error Converged, SameGrid;
   double Seconds = 0.0, CpuSeconds = 0.0, Evaluations = 0.0;
   double Checksum = 0.0;
   bool Valid = false;
@@ -63,13 +108,60 @@ std::string LoadAverage()
 // vtkSMPTools' estimate after a LocalScope is not reliable: keep the first.
 int DefaultThreads = 0;
 
+// The accuracy sample's (view, light) pairs and the class of each: views
+// at 15 and 76 deg in azimuths 0 and 135 deg, lights at 15 and 76 deg in
+// azimuths 0, 135 and 225 deg.
+struct AccuracyPairs
+{
+  vtkNew<vtkDoubleArray> Views, Lights;
+  std::vector<int> Class;
+
+  AccuracyPairs()
+  {
+    this->Views->SetNumberOfComponents(3);
+    this->Lights->SetNumberOfComponents(3);
+    auto direction = [](double theta, double phi)
+    {
+      theta *= Pi / 180.0;
+      phi *= Pi / 180.0;
+      return std::array<double, 3>{ std::sin(theta) * std::cos(phi),
+        std::sin(theta) * std::sin(phi), std::cos(theta) };
+    };
+    for (double thetaV : { 15.0, 76.0 })
+    {
+      for (double phiV : { 0.0, 135.0 })
+      {
+        for (double thetaL : { 15.0, 76.0 })
+        {
+          for (double phiL : { 0.0, 135.0, 225.0 })
+          {
+            this->Views->InsertNextTuple(direction(thetaV, phiV).data());
+            this->Lights->InsertNextTuple(direction(thetaL, phiL).data());
+            this->Class.push_back(2 * (thetaV > 45.0) + (thetaL > 45.0));
+          }
+        }
+      }
+    }
+  }
+};
+AccuracyPairs* Pairs = nullptr;
+
 void Generate(Run& run)
 {
   vtkNew<vtkBTFHeightFieldSource> source;
   source->SetPatternByName(run.Pattern.c_str());
   source->SetTextureSize(run.Size, run.Size);
   source->SetAngularResolution(run.Grid, run.Grid, run.Grid, run.Grid);
+  if (run.Accuracy)
+  {
+    source->SetViewDirections(Pairs->Views);
+    source->SetLightDirections(Pairs->Lights);
+  }
   source->SetRaysPerTexel(run.Rays);
+  source->SetMode(run.Mode);
+  source->SetShadingNormals(run.Normals);
+  source->SetOversampling(run.Oversampling);
+  source->SetJitter(run.Jitter);
   auto go = [&]()
   {
     const double cpu0 = CpuSeconds();
@@ -99,12 +191,67 @@ void Generate(Run& run)
       sum += p[i];
     }
     run.Checksum = sum;
+    if (run.Accuracy)
+    {
+      run.Values.assign(p, p + 3 * btf->GetNumberOfTuples());
+    }
   }
   std::cout << std::fixed << std::setprecision(2) << run.Label << " " << run.Pattern << " "
-            << run.Size << "^2 x " << run.Grid << "^4, " << run.Rays << " rays, " << run.Threads
+            << run.Size << "^2 x ";
+  if (run.Accuracy)
+  {
+    std::cout << Pairs->Class.size() << " pairs";
+  }
+  else
+  {
+    std::cout << run.Grid << "^4";
+  }
+  std::cout << ", " << (run.Mode == vtkBTFHeightFieldSource::Exact ? "exact" : "fast")
+            << ", oversampling " << run.Oversampling << ", " << run.Rays << " rays, " << run.Threads
             << " threads: " << run.Seconds << " s (cpu " << run.CpuSeconds << " s), "
             << std::setprecision(3) << run.RaysPerSecond() / 1e6 << " M rays/s"
             << (run.Valid ? "" : "  INVALID SAMPLE") << std::endl;
+}
+
+// PSNR of run against reference (peak: the reference's maximum), over all
+// pairs and per class.
+Error Compare(const Run& run, const Run& reference, const char* name)
+{
+  Error error;
+  const size_t m = Pairs->Class.size();
+  if (run.Values.size() != reference.Values.size() || reference.Values.empty())
+  {
+    return error;
+  }
+  const size_t perImage = reference.Values.size() / m;
+  const double peak = *std::max_element(reference.Values.begin(), reference.Values.end());
+  double all = 0.0;
+  std::array<double, 4> squares = { 0.0, 0.0, 0.0, 0.0 };
+  std::array<double, 4> counts = { 0.0, 0.0, 0.0, 0.0 };
+  for (size_t k = 0; k < m; ++k)
+  {
+    for (size_t i = k * perImage; i < (k + 1) * perImage; ++i)
+    {
+      const double d = static_cast<double>(run.Values[i]) - reference.Values[i];
+      squares[Pairs->Class[k]] += d * d;
+      all += d * d;
+    }
+    counts[Pairs->Class[k]] += perImage;
+  }
+  auto psnr = [&](double sum, double n) { return 10.0 * std::log10(peak * peak / (sum / n)); };
+  error.All = psnr(all, static_cast<double>(reference.Values.size()));
+  for (int c = 0; c < 4; ++c)
+  {
+    error.Class[c] = psnr(squares[c], counts[c]);
+  }
+  std::cout << std::setprecision(2) << "  " << run.Label << " " << run.Pattern << " against "
+            << name << ": " << error.All << " dB (";
+  for (int c = 0; c < 4; ++c)
+  {
+    std::cout << (c ? ", " : "") << ClassNames[c] << " " << error.Class[c];
+  }
+  std::cout << ")" << std::endl;
+  return error;
 }
 
 std::string Quote(const std::string& s)
@@ -112,17 +259,56 @@ std::string Quote(const std::string& s)
   return "\"" + s + "\"";
 }
 
+// A JSON number, or null when not finite.
+std::string Number(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream o;
+  o << std::setprecision(6) << value;
+  return o.str();
+}
+
 std::string RunJson(const Run& r)
 {
   std::ostringstream o;
   o << std::setprecision(6) << "{\"label\": " << Quote(r.Label)
     << ", \"pattern\": " << Quote(r.Pattern) << ", \"texels\": [" << r.Size << ", " << r.Size
-    << "], \"grid\": [" << r.Grid << ", " << r.Grid << ", " << r.Grid << ", " << r.Grid
-    << "], \"rays_per_texel\": " << r.Rays << ", \"threads\": " << r.Threads
+    << "], ";
+  if (r.Accuracy)
+  {
+    o << "\"pairs\": " << Pairs->Class.size();
+  }
+  else
+  {
+    o << "\"grid\": [" << r.Grid << ", " << r.Grid << ", " << r.Grid << ", " << r.Grid << "]";
+  }
+  o << ", \"mode\": " << Quote(r.Mode == vtkBTFHeightFieldSource::Exact ? "exact" : "fast")
+    << ", \"shading_normals\": "
+    << Quote(r.Mode == vtkBTFHeightFieldSource::Fast
+           ? "interpolated"
+           : (r.Normals == vtkBTFHeightFieldSource::Facet ? "facet" : "interpolated"))
+    << ", \"oversampling\": " << r.Oversampling << ", \"jitter\": " << (r.Jitter ? "true" : "false")
+    << ", \"rays_per_texel\": " << r.Rays << ", \"threads\": " << r.Threads
     << ", \"seconds\": " << r.Seconds << ", \"cpu_seconds\": " << r.CpuSeconds
     << ", \"evaluations\": " << r.Evaluations << ", \"rays_per_second\": " << r.RaysPerSecond()
-    << ", \"valid\": " << (r.Valid ? "true" : "false")
-    << ", \"checksum\": " << std::setprecision(12) << r.Checksum << "}";
+    << ", \"valid\": " << (r.Valid ? "true" : "false");
+  for (const auto& named : { std::make_pair(&r.Converged, "converged_reference"),
+         std::make_pair(&r.SameGrid, "same_grid_reference") })
+  {
+    if (std::isfinite(named.first->All))
+    {
+      o << ", \"psnr_db_against_" << named.second << "\": {\"all\": " << Number(named.first->All);
+      for (int c = 0; c < 4; ++c)
+      {
+        o << ", " << Quote(ClassNames[c]) << ": " << Number(named.first->Class[c]);
+      }
+      o << "}";
+    }
+  }
+  o << ", \"checksum\": " << std::setprecision(12) << r.Checksum << "}";
   return o.str();
 }
 
@@ -175,6 +361,11 @@ int main(int argc, char* argv[])
     Generate(run);
     defaults.push_back(run);
   }
+  Run exactDefault;
+  exactDefault.Label = "default_exact";
+  exactDefault.Pattern = patterns.front();
+  exactDefault.Mode = vtkBTFHeightFieldSource::Exact;
+  Generate(exactDefault);
   Run oneRay;
   oneRay.Label = "one_ray";
   oneRay.Pattern = patterns.front();
@@ -208,6 +399,82 @@ int main(int argc, char* argv[])
       parallel = p;
     }
   }
+
+  // The error of each mode against the exact references, per pattern: the
+  // converged one (oversampling 16) and the one on the default height grid
+  // (oversampling 2: the renderer's own error, as compared from outside).
+  AccuracyPairs pairs;
+  Pairs = &pairs;
+  struct Setting
+  {
+    const char* Label;
+    int Mode, Normals, Oversampling, Rays;
+    bool Jitter;
+    const char* Baseline;
+  };
+  const Setting settings[] = {
+    { "fast", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 2, 4, true,
+      "" },
+    { "exact", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet, 2, 4, true, "fast" },
+    { "exact_interpolated", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Interpolated,
+      2, 4, true, "fast" },
+    { "fast_64_rays", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 2, 64,
+      false, "" },
+    { "fast_os4_16_rays", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 4,
+      16, true, "" },
+    { "exact_os4_16_rays", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet, 4, 16,
+      true, "fast_os4_16_rays" },
+  };
+  std::vector<Run> accuracy;
+  for (const std::string& pattern : patterns)
+  {
+    Run reference;
+    reference.Label = "reference";
+    reference.Pattern = pattern;
+    reference.Accuracy = true;
+    reference.Mode = vtkBTFHeightFieldSource::Exact;
+    reference.Oversampling = 16;
+    reference.Rays = 64;
+    reference.Jitter = false;
+    Generate(reference);
+    Run sameGrid = reference;
+    sameGrid.Label = "same_grid_reference";
+    sameGrid.Oversampling = 2;
+    Generate(sameGrid);
+    sameGrid.Converged = Compare(sameGrid, reference, "the converged reference");
+    Run check = reference;
+    check.Label = "reference_check";
+    check.Oversampling = 8;
+    check.Jitter = true;
+    Generate(check);
+    check.Converged = Compare(check, reference, "the converged reference");
+    check.Values.clear();
+    accuracy.push_back(check);
+    for (const Setting& setting : settings)
+    {
+      Run run;
+      run.Label = setting.Label;
+      run.Pattern = pattern;
+      run.Accuracy = true;
+      run.Mode = setting.Mode;
+      run.Normals = setting.Normals;
+      run.Oversampling = setting.Oversampling;
+      run.Rays = setting.Rays;
+      run.Jitter = setting.Jitter;
+      Generate(run);
+      run.Converged = Compare(run, reference, "the converged reference");
+      if (run.Oversampling == sameGrid.Oversampling)
+      {
+        run.SameGrid = Compare(run, sameGrid, "the same-grid reference");
+      }
+      run.Values.clear();
+      accuracy.push_back(run);
+    }
+    reference.Values.clear();
+    sameGrid.Values.clear();
+    accuracy.push_back(reference);
+    accuracy.push_back(sameGrid);
+  }
   const std::string loadAfter = LoadAverage();
 
   // No qualifying one-thread run leaves single invalid, and the JSON says so.
@@ -232,6 +499,86 @@ int main(int argc, char* argv[])
     "seconds_one_thread_" + single.Pattern, single.Seconds,
     "64^2 x 8^4 x 4 rays, best of 3 each, on " + std::to_string(parallel.Threads) +
       " threads against 1 (the ratio is the inverse of the parallel speed-up)"));
+  valid &= exactDefault.Valid;
+  figures.push_back(Figure("seconds_default_exact_" + first.Pattern, exactDefault.Seconds, "s",
+    "seconds_default_" + first.Pattern, first.Seconds,
+    "the default sample in the exact mode (a shadow ray per evaluation) against the fast mode "
+    "(visibility maps shared by the views)"));
+  figures.push_back(Figure("cpu_seconds_default_exact_" + first.Pattern, exactDefault.CpuSeconds,
+    "s", "cpu_seconds_default_" + first.Pattern, first.CpuSeconds,
+    "CPU time of the default sample, exact against fast (less sensitive to other work on the "
+    "machine than the wall time)"));
+  figures.push_back(Figure("rays_per_second_default_exact_" + first.Pattern,
+    exactDefault.RaysPerSecond(), "evaluations/s", "rays_per_second_default_" + first.Pattern,
+    first.RaysPerSecond(), "evaluations per second of the default sample, exact against fast"));
+  auto find = [&](const std::string& label, const std::string& pattern) -> const Run&
+  {
+    return *std::find_if(accuracy.begin(), accuracy.end(),
+      [&](const Run& r) { return r.Label == label && r.Pattern == pattern; });
+  };
+  for (const std::string& pattern : patterns)
+  {
+    const Run& check = find("reference_check", pattern);
+    valid &= check.Valid && find("reference", pattern).Valid;
+    figures.push_back(
+      Figure("psnr_reference_check_" + pattern, check.Converged.All, "dB", "target", 30.0,
+        "an exact sample at oversampling 8 with 64 jittered rays against the converged reference "
+        "(oversampling 16, 64 fixed rays): the reference's own error is below this"));
+    const Run& sameGrid = find("same_grid_reference", pattern);
+    valid &= sameGrid.Valid;
+    figures.push_back(
+      Figure("psnr_same_grid_reference_" + pattern, sameGrid.Converged.All, "dB", "target", 30.0,
+        "the exact reference on the default height grid (oversampling 2, 64 fixed rays) against "
+        "the converged one: what 2 height nodes per texel can reach"));
+    for (const Setting& setting : settings)
+    {
+      const Run& run = find(setting.Label, pattern);
+      valid &= run.Valid;
+      const std::string what = std::string(setting.Label) + "_" + pattern;
+      const std::string about =
+        std::string(run.Mode == vtkBTFHeightFieldSource::Exact ? "exact mode" : "fast mode") +
+        ", oversampling " + std::to_string(run.Oversampling) + ", " + std::to_string(run.Rays) +
+        (run.Jitter ? " jittered" : " fixed") + " rays per texel";
+      for (const auto& against : { std::make_tuple(&Run::Converged, "", "the converged reference"),
+             std::make_tuple(&Run::SameGrid, "same_grid_", "the same-grid reference") })
+      {
+        const Error& error = run.*std::get<0>(against);
+        if (!std::isfinite(error.All))
+        {
+          continue;
+        }
+        const std::string name = std::string("psnr_") + std::get<1>(against) + what;
+        const std::string over = about + ": PSNR against " + std::get<2>(against) + " over the " +
+          std::to_string(pairs.Class.size()) + " pairs";
+        if (*setting.Baseline)
+        {
+          const Run& baseline = find(setting.Baseline, pattern);
+          figures.push_back(Figure(name, error.All, "dB",
+            std::string("psnr_") + std::get<1>(against) + setting.Baseline + "_" + pattern,
+            (baseline.*std::get<0>(against)).All, over + ", against the fast mode"));
+        }
+        else
+        {
+          figures.push_back(Figure(name, error.All, "dB", "target", 30.0, over));
+        }
+        figures.push_back(Figure(std::string("psnr_worst_class_") + std::get<1>(against) + what,
+          error.Worst(), "dB", "target", 30.0,
+          over +
+            ": the lowest of the four classes of (view, light) elevation (15 or 76 deg), "
+            "against the 30 dB goal"));
+      }
+      if (*setting.Baseline)
+      {
+        const Run& baseline = find(setting.Baseline, pattern);
+        figures.push_back(Figure("seconds_accuracy_" + what, run.Seconds, "s",
+          "seconds_accuracy_" + std::string(setting.Baseline) + "_" + pattern, baseline.Seconds,
+          about + ": wall time of the accuracy sample against the fast mode"));
+        figures.push_back(Figure("cpu_seconds_accuracy_" + what, run.CpuSeconds, "s",
+          "cpu_seconds_accuracy_" + std::string(setting.Baseline) + "_" + pattern,
+          baseline.CpuSeconds, about + ": CPU time of the accuracy sample against the fast mode"));
+      }
+    }
+  }
   figures.push_back(Figure("cpu_utilization_default_" + first.Pattern,
     first.CpuSeconds / first.Seconds, "cores", "threads", static_cast<double>(first.Threads),
     "CPU seconds per wall second during the default run"));
@@ -256,9 +603,14 @@ int main(int argc, char* argv[])
   {
     runs.push_back(&r);
   }
+  runs.push_back(&exactDefault);
   runs.push_back(&oneRay);
   runs.push_back(&single);
   runs.push_back(&parallel);
+  for (const Run& r : accuracy)
+  {
+    runs.push_back(&r);
+  }
   for (size_t k = 0; k < runs.size(); ++k)
   {
     out << "    " << RunJson(*runs[k]) << (k + 1 < runs.size() ? ",\n" : "\n");

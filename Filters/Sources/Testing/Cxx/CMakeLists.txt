@@ -6,6 +6,7 @@ vtk_add_test_cxx(vtkBTFSourcesCxxTests tests
   TestBTFHeightFieldSourceDeterminism.cxx
   TestBTFHeightFieldSourceDirections.cxx
   TestBTFHeightFieldSourceBadInput.cxx
+  TestBTFHeightFieldSourceExact.cxx
   TestBTFHeightFieldSourcePatterns.cxx
   TestBTFHeightFieldSourceProgress.cxx
   TestBTFParametricQuadricPatch.cxx

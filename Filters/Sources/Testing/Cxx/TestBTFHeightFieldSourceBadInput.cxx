@@ -175,6 +175,15 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
       s->SetTextureSize(16, 16);
       s->SetRaysPerTexel(VTK_INT_MAX - 1);
     });
+  ok &= ExpectFailure("more exact-mode triangles than Embree indexes",
+    "the exact mode's 2 x 640000 x 640000 triangles",
+    [](vtkBTFHeightFieldSource* s)
+    {
+      s->SetModeToExact();
+      s->SetTextureSize(40000, 40000);
+      s->SetOversampling(16);
+      s->SetAngularResolution(1, 1, 1, 1);
+    });
   // Values that must be finite: NaN passes vtkSetClampMacro, and made the
   // shadow rays of a tilted light march forever.
   ok &= ExpectFailure("HeightScale NaN", "HeightScale is nan",

@@ -1,6 +1,6 @@
-// Determinism: the same seed gives the same bytes, also on one thread; a
-// different seed gives different bytes with jitter on, and no difference
-// with jitter off.
+// Determinism, in the fast and the exact mode: the same seed gives the same
+// bytes, also on one or three threads; a different seed gives different
+// bytes with jitter on, and no difference with jitter off.
 #include "BTFSourcesTestUtilities.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
@@ -8,13 +8,15 @@
 
 #include <cstring>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
 {
-std::vector<float> Generate(int pattern, unsigned int seed, bool jitter, int threads = 0)
+std::vector<float> Generate(int mode, int pattern, unsigned int seed, bool jitter, int threads = 0)
 {
   vtkNew<vtkBTFHeightFieldSource> source;
+  source->SetMode(mode);
   source->SetPattern(pattern);
   source->SetTextureSize(16, 16);
   source->SetAngularResolution(2, 2, 2, 2);
@@ -49,37 +51,42 @@ bool Same(const std::vector<float>& a, const std::vector<float>& b)
 int TestBTFHeightFieldSourceDeterminism(int, char*[])
 {
   bool ok = true;
-  for (int pattern = vtkBTFHeightFieldSource::Tube; pattern <= vtkBTFHeightFieldSource::Weave;
-       ++pattern)
+  for (int mode : { vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Exact })
   {
-    const char* name = vtkBTFHeightFieldSource::GetPatternName(pattern);
-    const auto a = Generate(pattern, 7, true);
-    if (a.size() != 16 * 16 * 16 * 3)
+    for (int pattern = vtkBTFHeightFieldSource::Tube; pattern <= vtkBTFHeightFieldSource::Weave;
+         ++pattern)
     {
-      std::cerr << name << ": wrong size " << a.size() << "\n";
-      ok = false;
-      continue;
-    }
-    if (!Same(a, Generate(pattern, 7, true)))
-    {
-      std::cerr << name << ": two runs with the same seed differ\n";
-      ok = false;
-    }
-    if (!Same(a, Generate(pattern, 7, true, 1)))
-    {
-      std::cerr << name << ": one thread and the default differ\n";
-      ok = false;
-    }
-    if (Same(a, Generate(pattern, 8, true)))
-    {
-      std::cerr << name << ": another seed gives the same bytes with jitter on\n";
-      ok = false;
-    }
-    const auto fixed = Generate(pattern, 7, false);
-    if (Same(a, fixed) || !Same(fixed, Generate(pattern, 8, false)))
-    {
-      std::cerr << name << ": with jitter off the seed must not matter\n";
-      ok = false;
+      const std::string name = std::string(vtkBTFHeightFieldSource::GetPatternName(pattern)) +
+        (mode == vtkBTFHeightFieldSource::Exact ? " (exact)" : " (fast)");
+      const auto a = Generate(mode, pattern, 7, true);
+      if (a.size() != 16 * 16 * 16 * 3)
+      {
+        std::cerr << name << ": wrong size " << a.size() << "\n";
+        ok = false;
+        continue;
+      }
+      if (!Same(a, Generate(mode, pattern, 7, true)))
+      {
+        std::cerr << name << ": two runs with the same seed differ\n";
+        ok = false;
+      }
+      if (!Same(a, Generate(mode, pattern, 7, true, 1)) ||
+        !Same(a, Generate(mode, pattern, 7, true, 3)))
+      {
+        std::cerr << name << ": one or three threads and the default differ\n";
+        ok = false;
+      }
+      if (Same(a, Generate(mode, pattern, 8, true)))
+      {
+        std::cerr << name << ": another seed gives the same bytes with jitter on\n";
+        ok = false;
+      }
+      const auto fixed = Generate(mode, pattern, 7, false);
+      if (Same(a, fixed) || !Same(fixed, Generate(mode, pattern, 8, false)))
+      {
+        std::cerr << name << ": with jitter off the seed must not matter\n";
+        ok = false;
+      }
     }
   }
   std::cout << "threads by default: " << vtkSMPTools::GetEstimatedNumberOfThreads() << "\n";

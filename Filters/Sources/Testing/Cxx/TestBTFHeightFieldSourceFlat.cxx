@@ -1,5 +1,6 @@
 // A flat field gives the analytic Lambert and Blinn-Phong values for every
-// (view, light) of a 4^4 grid, for any ray placement and height.
+// (view, light) of a 4^4 grid, for any ray placement and height, in the
+// fast mode and in the exact mode with either shading normal.
 #include "BTFSourcesTestUtilities.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
@@ -14,9 +15,11 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-bool CheckFlat(double ks, double e, const double albedo[3])
+bool CheckFlat(double ks, double e, const double albedo[3], int mode, int normals)
 {
   vtkNew<vtkBTFHeightFieldSource> source;
+  source->SetMode(mode);
+  source->SetShadingNormals(normals);
   source->SetPatternToUser();
   source->SetHeightImage(btftest::MakeImage(16, 16, 1, [](int, int, int) { return 2.5; }));
   source->SetAlbedoImage(btftest::MakeImage(8, 8, 3, [&](int, int, int c) { return albedo[c]; }));
@@ -69,7 +72,8 @@ bool CheckFlat(double ks, double e, const double albedo[3])
       }
     }
   }
-  std::cout << "ks " << ks << ", e " << e << ": worst relative error " << worst << "\n";
+  std::cout << "mode " << mode << ", normals " << normals << ", ks " << ks << ", e " << e
+            << ": worst relative error " << worst << "\n";
   return true;
 }
 }
@@ -77,8 +81,16 @@ bool CheckFlat(double ks, double e, const double albedo[3])
 int TestBTFHeightFieldSourceFlat(int, char*[])
 {
   const double albedo[3] = { 0.6, 0.4, 0.2 };
-  bool ok = CheckFlat(0.0, 32.0, albedo);
-  ok &= CheckFlat(0.3, 20.0, albedo);
-  ok &= CheckFlat(1.0, 1.0, albedo);
+  bool ok = true;
+  const int modes[3][2] = { { vtkBTFHeightFieldSource::Fast,
+                              vtkBTFHeightFieldSource::Interpolated },
+    { vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet },
+    { vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Interpolated } };
+  for (const auto& mode : modes)
+  {
+    ok &= CheckFlat(0.0, 32.0, albedo, mode[0], mode[1]);
+    ok &= CheckFlat(0.3, 20.0, albedo, mode[0], mode[1]);
+    ok &= CheckFlat(1.0, 1.0, albedo, mode[0], mode[1]);
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
