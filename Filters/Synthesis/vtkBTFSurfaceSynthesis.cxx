@@ -6,6 +6,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -172,6 +173,30 @@ vtkSmartPointer<vtkStaticPointLocator> Locator(vtkPoints* all, const std::vector
   locator->SetDataSet(cloud);
   locator->BuildLocator();
   return locator;
+}
+
+// The nearest point to x; of equally near ones the lowest id (the
+// locator's own answer among ties may depend on the number of threads that
+// sorted its buckets).
+vtkIdType Closest(vtkStaticPointLocator* locator, const double x[3], vtkIdList* around)
+{
+  const vtkIdType first = locator->FindClosestPoint(x);
+  vtkDataSet* cloud = locator->GetDataSet();
+  const double d2 = vtkMath::Distance2BetweenPoints(x, cloud->GetPoint(first));
+  locator->FindPointsWithinRadius(std::sqrt(d2) * (1.0 + 1e-9), x, around);
+  vtkIdType best = first;
+  double bestD2 = d2;
+  for (vtkIdType j = 0; j < around->GetNumberOfIds(); ++j)
+  {
+    const vtkIdType id = around->GetId(j);
+    const double e2 = vtkMath::Distance2BetweenPoints(x, cloud->GetPoint(id));
+    if (e2 < bestD2 || (e2 == bestD2 && id < best))
+    {
+      best = id;
+      bestD2 = e2;
+    }
+  }
+  return best;
 }
 
 // The neighbours of every vertex of a level within radius (3D).
@@ -686,10 +711,11 @@ int vtkBTFSurfaceSynthesis::RequestData(
       const Level& coarse = levels[l - 1];
       auto locator = Locator(points, coarse.Vertices);
       std::vector<double> finer(2 * n);
+      vtkNew<vtkIdList> around;
       for (vtkIdType i = 0; i < n; ++i)
       {
         const vtkIdType v = level.Vertices[i];
-        const vtkIdType c = locator->FindClosestPoint(points->GetPoint(v));
+        const vtkIdType c = Closest(locator, points->GetPoint(v), around);
         double o[2];
         Offset(frames.data(), points, coarse.Vertices[c], v, this->Scale, o);
         finer[2 * i] = WrapCoordinate(coordinates[2 * c] + o[0], width);

@@ -124,6 +124,10 @@ public:
   ///@{
   /**
    * Sample texels per unit length of the surface, positive. Default 1.
+   * The mesh's mean edge length times Scale (texels per edge) must be at
+   * least 0.5 (less is less than a texel per triangle), at most
+   * NeighbourhoodRadius (more leaves the neighbourhoods empty) and below
+   * the sample's width and height (the whole sample within one triangle).
    */
   vtkSetMacro(Scale, double);
   vtkGetMacro(Scale, double);

@@ -1,15 +1,17 @@
 """vtkBTFSurfaceSynthesis from Python: a 41 x 41 vertex plane (spacing 1)
 whose tangents come from vtkPolyDataTangents, the textons and geometry maps
 of a 32 x 32, 4^4 weave model through live connections; coherence and
-G' = G(s) computed with numpy; an error; an abort."""
+G' = G(s) computed with numpy; a curved mesh (a torus, tangents along its
+texture coordinates); an error; an abort."""
 
 import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_STRING
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkFiltersCore import vtkPolyDataTangents, vtkTriangleFilter
-from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource, vtkPlaneSource
 
 import vtkbtf
 
@@ -101,6 +103,40 @@ def test_coherence_and_geometry(pipeline):
             + (w[:, 0] * w[:, 1])[:, None] * at(1, 1)
         )
     assert np.max(np.abs(expected - g)) <= 1e-6 * np.max(np.abs(expected))
+
+
+def test_torus(pipeline):
+    """A curved surface: labels and coordinates consistent, coherent far
+    above a random assignment (about 1e-3 on the plane), a hierarchy."""
+    synthesis, analysis, factorize = pipeline
+    torus = vtkParametricTorus()
+    torus.SetRingRadius(1.0)
+    torus.SetCrossSectionRadius(0.4)
+    surface = vtkParametricFunctionSource()
+    surface.SetParametricFunction(torus)
+    surface.SetUResolution(120)
+    surface.SetVResolution(48)
+    surface.SetGenerateTextureCoordinates(True)
+    tangents = vtkPolyDataTangents()
+    tangents.SetInputConnection(surface.GetOutputPort())
+    curved = Synthesis()
+    curved.SetInputConnection(tangents.GetOutputPort())
+    curved.SetTextonConnection(analysis.GetOutputPort())
+    curved.SetModelConnection(factorize.GetOutputPort())
+    curved.SetScale(20.0)
+    curved.Update()
+    output = curved.GetOutput()
+    s = point_array(output, Synthesis.SAMPLE_COORDINATES())
+    labels = point_array(output, Synthesis.TEXTON_LABELS())
+    sample_labels = point_array(analysis.GetOutput(), "TextonLabels").reshape(SIZE, SIZE)
+    nearest = np.floor(s + 0.5).astype(int) % SIZE
+    assert np.array_equal(labels, sample_labels[nearest[:, 1], nearest[:, 0]])
+    fields = output.GetFieldData()
+    sizes = numpy_support.vtk_to_numpy(fields.GetArray(Synthesis.LEVEL_SIZES())).ravel()
+    coherence = fields.GetArray(Synthesis.COHERENCE()).GetValue(0)
+    print(f"torus: levels {sizes}, coherence {coherence:.3f}")
+    assert sizes[-1] == output.GetNumberOfPoints() and sizes[0] < sizes[1] < sizes[2]
+    assert coherence > 0.4
 
 
 def test_bad_scale(pipeline):
