@@ -21,6 +21,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -110,7 +112,8 @@ struct Level
   std::vector<std::pair<int, int>> Grid;
   std::vector<float> Vectors;
   std::unique_ptr<FlannIndex> Index;
-  std::vector<int> Similar; // texel x KCoherence
+  std::vector<int> Similar;                    // texel x KCoherence
+  std::vector<std::vector<vtkIdType>> Colours; // level-local vertices
 };
 
 // The frame (T, B) of every vertex: T orthogonal to N, B = N x T.
@@ -319,6 +322,153 @@ double Cost(const Level& level, const Sample& sample, vtkIdType i, const std::ve
       labels[j - begin], sample.Label(x + level.Offsets[2 * j], y + level.Offsets[2 * j + 1]));
   }
   return sum / static_cast<double>(end - begin);
+}
+struct Scratch
+{
+  std::vector<int> Labels;
+  std::vector<double> Candidates;
+  std::vector<float> Query;
+  std::vector<size_t> Indices;
+  std::vector<float> Distances;
+};
+
+// Vertex i (level-local) takes the best of its candidates (see the class
+// description).
+void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int flannNeighbours,
+  const flann::SearchParams& params, std::vector<double>& coordinates, Scratch& scratch)
+{
+  std::vector<int>& labels = scratch.Labels;
+  std::vector<double>& candidates = scratch.Candidates;
+  std::vector<float>& query = scratch.Query;
+  std::vector<size_t>& indices = scratch.Indices;
+  std::vector<float>& distances = scratch.Distances;
+  const int width = sample.Width;
+  const int height = sample.Height;
+  const int e = sample.EmbeddingSize;
+  const size_t dim = level.Grid.size() * e;
+  query.resize(dim);
+  indices.resize(std::max(1, flannNeighbours));
+  distances.resize(indices.size());
+  const vtkIdType begin = level.Start[i];
+  const vtkIdType end = level.Start[i + 1];
+  if (begin == end)
+  {
+    return;
+  }
+  labels.resize(end - begin);
+  for (vtkIdType j = begin; j < end; ++j)
+  {
+    const vtkIdType nb = level.Neighbours[j];
+    labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
+  }
+  candidates.assign(coordinates.begin() + 2 * i, coordinates.begin() + 2 * i + 2);
+  for (vtkIdType j = begin; j < end; ++j)
+  {
+    const vtkIdType nb = level.Neighbours[j];
+    const double bx = coordinates[2 * nb] - level.Offsets[2 * j];
+    const double by = coordinates[2 * nb + 1] - level.Offsets[2 * j + 1];
+    candidates.push_back(bx);
+    candidates.push_back(by);
+    const double qx = std::floor(bx + 0.5);
+    const double qy = std::floor(by + 0.5);
+    const int q = sample.Texel(qx, qy);
+    for (int s = 0; s < k; ++s)
+    {
+      const int similar = level.Similar[static_cast<size_t>(q) * k + s];
+      candidates.push_back(similar % width + (bx - qx));
+      candidates.push_back(similar / width + (by - qy));
+    }
+  }
+  if (flannNeighbours > 0)
+  {
+    for (size_t g = 0; g < level.Grid.size(); ++g)
+    {
+      const double gx = level.Spread * level.Grid[g].first;
+      const double gy = level.Spread * level.Grid[g].second;
+      double best = 0.75 * level.Spread;
+      best *= best;
+      vtkIdType nearest = -1;
+      for (vtkIdType j = begin; j < end; ++j)
+      {
+        const double dx = level.Offsets[2 * j] - gx;
+        const double dy = level.Offsets[2 * j + 1] - gy;
+        if (dx * dx + dy * dy <= best)
+        {
+          best = dx * dx + dy * dy;
+          nearest = j;
+        }
+      }
+      const float* source = nearest >= 0 ? sample.Embedding.data() + labels[nearest - begin] * e
+                                         : sample.MeanEmbedding.data();
+      std::copy(source, source + e, query.begin() + g * e);
+    }
+    const int want = std::min(flannNeighbours, width * height);
+    flann::Matrix<float> queryMatrix(query.data(), 1, dim);
+    flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
+    flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
+    const int got = level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
+    for (int s = 0; s < got; ++s)
+    {
+      candidates.push_back(static_cast<double>(indices[s] % width));
+      candidates.push_back(static_cast<double>(indices[s] / width));
+    }
+  }
+  size_t chosen = 0;
+  double bestCost = Cost(level, sample, i, labels, candidates[0], candidates[1]);
+  for (size_t c = 1; 2 * c < candidates.size(); ++c)
+  {
+    const double cost = Cost(level, sample, i, labels, candidates[2 * c], candidates[2 * c + 1]);
+    if (cost < bestCost)
+    {
+      bestCost = cost;
+      chosen = c;
+    }
+  }
+  coordinates[2 * i] = WrapCoordinate(candidates[2 * chosen], width);
+  coordinates[2 * i + 1] = WrapCoordinate(candidates[2 * chosen + 1], height);
+}
+
+// Colours such that no two vertices that read each other (either is in the
+// other's neighbourhood) share one: greedy, in a seeded order.
+void Colour(Level& level, std::mt19937_64& rng)
+{
+  const vtkIdType n = static_cast<vtkIdType>(level.Vertices.size());
+  std::vector<std::vector<vtkIdType>> adjacent(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (vtkIdType j = level.Start[i]; j < level.Start[i + 1]; ++j)
+    {
+      adjacent[i].push_back(level.Neighbours[j]);
+      adjacent[level.Neighbours[j]].push_back(i);
+    }
+  }
+  std::vector<int> colour(n, -1);
+  std::vector<vtkIdType> stamp;
+  for (vtkIdType i : Permutation(n, rng))
+  {
+    for (vtkIdType u : adjacent[i])
+    {
+      if (colour[u] >= 0)
+      {
+        stamp[colour[u]] = i + 1;
+      }
+    }
+    int c = 0;
+    while (c < static_cast<int>(stamp.size()) && stamp[c] == i + 1)
+    {
+      ++c;
+    }
+    if (c == static_cast<int>(stamp.size()))
+    {
+      stamp.push_back(0);
+    }
+    colour[i] = c;
+  }
+  level.Colours.assign(stamp.size(), {});
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    level.Colours[colour[i]].push_back(i);
+  }
 }
 }
 
@@ -671,6 +821,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     level.Spread = std::ldexp(1.0, nl - 1 - l);
     Neighbourhoods(
       level, points, frames, this->NeighbourhoodRadius * level.Spread / this->Scale, this->Scale);
+    Colour(level, rng);
     SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius, this->KCoherence, this->Checks,
       this->Seed + static_cast<unsigned int>(l));
     if (this->GetAbortExecute())
@@ -692,14 +843,9 @@ int vtkBTFSurfaceSynthesis::RequestData(
     }
   }
   const int k = this->KCoherence;
-  const int e = sample.EmbeddingSize;
   flann::SearchParams params(this->Checks);
   params.cores = 1;
-  std::vector<int> labels;
-  std::vector<double> candidates;
-  std::vector<float> query;
-  std::vector<size_t> indices(std::max(1, this->FLANNNeighbours));
-  std::vector<float> distances(indices.size());
+  vtkSMPThreadLocal<Scratch> scratch;
   const double workTotal = static_cast<double>(nl) * this->NumberOfPasses;
   for (int l = 0; l < nl; ++l)
   {
@@ -723,106 +869,34 @@ int vtkBTFSurfaceSynthesis::RequestData(
       }
       coordinates.swap(finer);
     }
-    const size_t dim = level.Grid.size() * e;
-    query.resize(dim);
     for (int pass = 0; pass < this->NumberOfPasses; ++pass)
     {
       this->UpdateProgress((l * this->NumberOfPasses + pass) / workTotal);
-      const std::vector<vtkIdType> order = Permutation(n, rng);
-      for (vtkIdType step = 0; step < n; ++step)
+      for (vtkIdType c : Permutation(static_cast<vtkIdType>(level.Colours.size()), rng))
       {
-        if (step % 1024 == 0 && this->GetAbortExecute())
+        if (this->GetAbortExecute())
         {
           output->Initialize();
           return 1;
         }
-        const vtkIdType i = order[step];
-        const vtkIdType begin = level.Start[i];
-        const vtkIdType end = level.Start[i + 1];
-        if (begin == end)
-        {
-          continue;
-        }
-        labels.resize(end - begin);
-        for (vtkIdType j = begin; j < end; ++j)
-        {
-          const vtkIdType nb = level.Neighbours[j];
-          labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
-        }
-        candidates.assign(coordinates.begin() + 2 * i, coordinates.begin() + 2 * i + 2);
-        for (vtkIdType j = begin; j < end; ++j)
-        {
-          const vtkIdType nb = level.Neighbours[j];
-          const double bx = coordinates[2 * nb] - level.Offsets[2 * j];
-          const double by = coordinates[2 * nb + 1] - level.Offsets[2 * j + 1];
-          candidates.push_back(bx);
-          candidates.push_back(by);
-          const double qx = std::floor(bx + 0.5);
-          const double qy = std::floor(by + 0.5);
-          const int q = sample.Texel(qx, qy);
-          for (int s = 0; s < k; ++s)
+        const std::vector<vtkIdType>& members = level.Colours[c];
+        vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()),
+          [&](vtkIdType first, vtkIdType last)
           {
-            const int similar = level.Similar[static_cast<size_t>(q) * k + s];
-            candidates.push_back(similar % width + (bx - qx));
-            candidates.push_back(similar / width + (by - qy));
-          }
-        }
-        if (this->FLANNNeighbours > 0)
-        {
-          for (size_t g = 0; g < level.Grid.size(); ++g)
-          {
-            const double gx = level.Spread * level.Grid[g].first;
-            const double gy = level.Spread * level.Grid[g].second;
-            double best = 0.75 * level.Spread;
-            best *= best;
-            vtkIdType nearest = -1;
-            for (vtkIdType j = begin; j < end; ++j)
+            Scratch& local = scratch.Local();
+            for (vtkIdType m = first; m < last; ++m)
             {
-              const double dx = level.Offsets[2 * j] - gx;
-              const double dy = level.Offsets[2 * j + 1] - gy;
-              if (dx * dx + dy * dy <= best)
-              {
-                best = dx * dx + dy * dy;
-                nearest = j;
-              }
+              Visit(
+                level, sample, members[m], k, this->FLANNNeighbours, params, coordinates, local);
             }
-            const float* source = nearest >= 0
-              ? sample.Embedding.data() + labels[nearest - begin] * e
-              : sample.MeanEmbedding.data();
-            std::copy(source, source + e, query.begin() + g * e);
-          }
-          const int want = std::min(this->FLANNNeighbours, width * height);
-          flann::Matrix<float> queryMatrix(query.data(), 1, dim);
-          flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
-          flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
-          const int got =
-            level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
-          for (int s = 0; s < got; ++s)
-          {
-            candidates.push_back(static_cast<double>(indices[s] % width));
-            candidates.push_back(static_cast<double>(indices[s] / width));
-          }
-        }
-        size_t chosen = 0;
-        double bestCost = Cost(level, sample, i, labels, candidates[0], candidates[1]);
-        for (size_t c = 1; 2 * c < candidates.size(); ++c)
-        {
-          const double cost =
-            Cost(level, sample, i, labels, candidates[2 * c], candidates[2 * c + 1]);
-          if (cost < bestCost)
-          {
-            bestCost = cost;
-            chosen = c;
-          }
-        }
-        coordinates[2 * i] = WrapCoordinate(candidates[2 * chosen], width);
-        coordinates[2 * i + 1] = WrapCoordinate(candidates[2 * chosen + 1], height);
+          });
       }
     }
   }
 
   // Metrics on the finest level (all vertices, local = mesh ids).
   const Level& finest = levels[nl - 1];
+  std::vector<int> labels;
   std::vector<double> costs(nv);
   vtkIdType pairs = 0, coherent = 0;
   for (vtkIdType i = 0; i < nv; ++i)

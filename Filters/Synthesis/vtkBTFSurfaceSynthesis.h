@@ -48,9 +48,13 @@
  * each finer level starts from the nearest vertex c of the coarser one,
  * s_v = s_c + o_v (v's offset in c's frame).
  *
- * **Passes.** NumberOfPasses passes per level visit the level's vertices
- * one at a time in a seeded order (Gauss-Seidel: later vertices see the
- * new assignments), and give each the best of these candidates:
+ * **Passes.** The vertices of a level are coloured greedily (in a seeded
+ * order) so that no vertex shares its colour with a vertex of its
+ * neighbourhood or one whose neighbourhood holds it. NumberOfPasses passes
+ * per level visit the colours in a seeded order, the vertices of one
+ * colour at the same time (vtkSMPTools; none reads another's assignment),
+ * so that later colours see the new assignments (Gauss-Seidel), and give
+ * each vertex the best of these candidates:
  * - its current coordinate;
  * - k-coherence: for every neighbour n, the coherent coordinate
  *   b = s_n - o_n and, with q the texel nearest b, q' + (b - q) for the
@@ -64,7 +68,8 @@
  *   the mean embedding of the sample's textons).
  * Ties keep the first candidate in this order. The result is deterministic:
  * it depends on the inputs, the parameters and Seed only (FLANN's random
- * numbers are seeded from Seed), not on the number of threads.
+ * numbers are seeded from Seed), not on the number of threads: a vertex's
+ * update reads only vertices of other colours.
  *
  * **Output.** The mesh (points, cells and arrays shared) with point arrays
  * - `SampleCoordinates` (double, 2 components): s(x) in texels;
