@@ -407,25 +407,6 @@ void DecorrelatingTransform(const float* data, vtkIdType values, double t[9])
   }
 }
 
-// The first non-finite value of the sample, described; empty if none.
-std::string FindNonFinite(const float* data, int width, int height, vtkIdType images)
-{
-  const vtkIdType texels = static_cast<vtkIdType>(width) * height;
-  const vtkIdType count = 3 * texels * images;
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    if (!std::isfinite(data[i]))
-    {
-      const vtkIdType texel = (i / 3) % texels;
-      std::ostringstream msg;
-      msg << "the sample has a non-finite value (" << data[i] << ") at texel (" << texel % width
-          << ", " << texel / width << "), image " << (i / 3) / texels << ", channel " << i % 3;
-      return msg.str();
-    }
-  }
-  return std::string();
-}
-
 // The largest |value| of the sample (finite values; 0 if all are zero).
 double MaxAbs(const float* data, vtkIdType count)
 {
@@ -573,12 +554,6 @@ int vtkBTFFactorize::RequestData(
   const vtkIdType texels = static_cast<vtkIdType>(dims[0]) * dims[1];
   const vtkIdType images = dims[2];
   const float* data = vtkBTFSample::GetBTFArray(sample)->GetPointer(0);
-  const std::string nonFinite = FindNonFinite(data, dims[0], dims[1], images);
-  if (!nonFinite.empty())
-  {
-    vtkErrorMacro(<< nonFinite);
-    return 0;
-  }
 
   // Terms to compute: the budget's maximum or the fixed number, or fewer if
   // a consumer asks for fewer; never more than the rank allows. Only a

@@ -41,7 +41,10 @@
  * records the transform in the model.
  *
  * Values are accumulated in double precision. NaN or Inf in the sample is
- * rejected with the texel, image and channel named.
+ * rejected (vtkBTFSample::Validate) with the texel, image and channel named.
+ * The products run on the sample scaled by a power of two that brings its
+ * largest value into [0.5, 1); a geometry map value beyond float's range
+ * (a sample near FLT_MAX) is an error naming the sample's largest value.
  *
  * Progress (ProgressEvent) is reported after each block of images of every
  * pass over the sample (randomized: the range finder, two per power

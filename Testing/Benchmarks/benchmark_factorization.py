@@ -7,7 +7,9 @@ quadric patch under three view/light settings (one grazing), and the model
 size against the raw size. On the first sample, the exact dense SVD, the
 Gram eigen-decomposition and the randomized SVD to N = 40: time, peak
 memory, residuals, and the Gram method's loss of precision on small
-singular values. Writes factorization.json and PNG plots (the spectrum, as
+singular values; and the randomized SVD against scikit-learn's
+randomized_svd (when scikit-learn is installed, e.g. in a virtual
+environment with the system site packages; not installed by setup). Writes factorization.json and PNG plots (the spectrum, as
 the paper's Fig. 8, and error against size) into the output folder.
 
     scripts/benchmark.sh factorization [--quick]
@@ -122,6 +124,52 @@ def compare_methods(sample, sample_bytes, terms=40):
     print(f"  Gram: first singular value off by > 1e-3 at index {results['gram_precision']['first_index_off_by_1e-3']}"
           f" (sigma/sigma_1 = {results['gram_precision']['sigma_over_sigma1_there']})")
     return results, spectra["Exact"]
+
+
+def compare_scikit_learn(sample, exact_residual, terms=40, repeats=3):
+    """vtkBTFFactorize's randomized SVD against scikit-learn's randomized_svd
+    with the same parameters (N + 20 columns, 3 power iterations) on float32
+    channel matrices (texels x images, made before the clock starts), same
+    process, runs interleaved: the medians' ratio and both residuals over the
+    exact one. Recorded as not measured when scikit-learn is not installed."""
+    try:
+        from sklearn.utils.extmath import randomized_svd
+    except ImportError:
+        return {"measured": False, "note": "scikit-learn is not installed"}
+    dims = sample.GetDimensions()
+    texels, images = dims[0] * dims[1], dims[2]
+    values = numpy_support.vtk_to_numpy(vtkbtf.vtkBTFSample.GetBTFArray(sample)).reshape(images, texels, 3)
+    channels = [np.ascontiguousarray(values[:, :, c].T) for c in range(3)]
+    total = sum(float(np.sum(channel.astype(np.float64) ** 2)) for channel in channels)
+    times = {"scikit_learn": [], "vtkbtf": []}
+    residuals = {}
+    for _ in range(repeats):
+        start = time.perf_counter()
+        kept = 0.0
+        for channel in channels:
+            _, sigma, _ = randomized_svd(channel, terms, n_oversamples=20, n_iter=3, random_state=0)
+            kept += float(np.sum(sigma.astype(np.float64) ** 2))
+        times["scikit_learn"].append(time.perf_counter() - start)
+        residuals["scikit_learn"] = max(0.0, total - kept) / total
+        model, seconds, _ = factorize(sample, "Randomized", terms)
+        times["vtkbtf"].append(seconds)
+        residuals["vtkbtf"] = evaluation.residual(model, terms)
+    median = {name: float(np.median(t)) for name, t in times.items()}
+    result = {
+        "measured": True,
+        "parameters": {"terms": terms, "oversampling": 20, "power_iterations": 3,
+                       "scikit_learn_input": "float32, one texels x images matrix per channel"},
+        "seconds": {name: {"values": t, "median": median[name], "unit": "s"} for name, t in times.items()},
+        "residual_over_exact": {name: r / max(exact_residual, 1e-300) for name, r in residuals.items()},
+        "speedup_over_scikit_learn": {
+            "value": median["scikit_learn"] / median["vtkbtf"], "unit": "ratio",
+            "baseline": "scikit-learn randomized_svd, same run, interleaved, medians", "target": ">= 1.5"},
+    }
+    print(f"  scikit-learn randomized_svd: {median['scikit_learn']:.2f} s (e / exact "
+          f"{result['residual_over_exact']['scikit_learn']:.6f}), vtkBTFFactorize {median['vtkbtf']:.2f} s "
+          f"(e / exact {result['residual_over_exact']['vtkbtf']:.6f}): "
+          f"{result['speedup_over_scikit_learn']['value']:.2f} x faster")
+    return result
 
 
 def gram_precision_synthetic():
@@ -249,6 +297,8 @@ def main():
         if index == 0:
             report["methods"], exact_spectrum = compare_methods(sample, sample_bytes)
             report["methods"]["sample"] = pattern
+            report["methods"]["randomized_against_scikit_learn"] = compare_scikit_learn(
+                sample, report["methods"]["exact"]["residual_e"]["value"])
             report["exact_spectrum"] = exact_spectrum[:256].tolist()
         references = {s[0]: evaluation.software_render(sample, surface, s) for s in evaluation.SETTINGS}
         with tempfile.TemporaryDirectory() as scratch:

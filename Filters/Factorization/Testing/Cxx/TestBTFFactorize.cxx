@@ -350,7 +350,7 @@ int TestBTFFactorize(int, char*[])
     }
   }
 
-  // 5. NaN or Inf: rejected with the texel named.
+  // 5. NaN or Inf: rejected (by vtkBTFSample::Validate) with the texel named.
   for (double bad : { std::nan(""), HUGE_VAL })
   {
     auto broken = MakeSample(width, height, grid,
@@ -363,7 +363,9 @@ int TestBTFFactorize(int, char*[])
     factorize->SetInputData(broken);
     factorize->Update();
     if (errors->Count != 1 ||
-      errors->Last.find("texel (5, 2), image 7, channel 1") == std::string::npos)
+      errors->Last.find("invalid BTF sample: the sample has a non-finite value") ==
+        std::string::npos ||
+      errors->Last.find("at texel (5, 2), image 7, channel 1") == std::string::npos)
     {
       std::cerr << "a non-finite value was not named: '" << errors->Last << "'\n";
       ok = false;
