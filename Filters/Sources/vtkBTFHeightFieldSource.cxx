@@ -762,6 +762,91 @@ public:
       });
   }
 
+  // A thread's buffers for the shadow rays of a row of hits.
+  struct Stream
+  {
+    std::vector<RTCRay> Rays;
+    std::vector<std::array<double, 3>> Starts;
+    std::vector<double> Lengths, Ends;
+    std::vector<size_t> Which;
+  };
+
+  // The visibility toward l (0 or 1) of the n hits: 0 where the shading
+  // normal or the facet faces away, 1 where nothing can be higher than the
+  // shadow ray's start, else by the shadow ray, whose pieces in the hit's
+  // period go to Embree as one stream (about a tenth faster than one by one;
+  // the stream is the row's, so the same for any number of threads).
+  void Visibility(
+    const Hit* hits, size_t n, const double l[3], double* visible, Stream& stream) const
+  {
+    const HeightField& f = *this->Field;
+    const double lxy = std::hypot(l[0], l[1]);
+    stream.Rays.resize(n);
+    stream.Starts.resize(n);
+    stream.Lengths.resize(n);
+    stream.Ends.resize(n);
+    stream.Which.resize(n);
+    size_t m = 0;
+    for (size_t k = 0; k < n; ++k)
+    {
+      const Hit& hit = hits[k];
+      visible[k] = 0.0;
+      if (hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2] <= 0.0 ||
+        hit.NF[0] * l[0] + hit.NF[1] * l[1] + hit.NF[2] * l[2] <= 0.0)
+      {
+        continue;
+      }
+      visible[k] = 1.0;
+      const double o[3] = { hit.P[0] + this->Offset * hit.NF[0],
+        hit.P[1] + this->Offset * hit.NF[1], hit.P[2] + this->Offset * hit.NF[2] };
+      if (o[2] >= f.HMax)
+      {
+        continue;
+      }
+      // Shadow rays end above the highest node, or after MaxTravel.
+      double tMax = (f.HMax + this->Offset - o[2]) / l[2];
+      if (lxy > 0.0)
+      {
+        tMax = std::min(tMax, f.MaxTravel / lxy);
+      }
+      double* p = stream.Starts[m].data();
+      this->WrapIn(o, p);
+      double tx, ty;
+      this->Borders(p, l, tx, ty);
+      stream.Lengths[m] = std::min({ tx, ty, tMax });
+      stream.Ends[m] = tMax;
+      stream.Which[m] = k;
+      this->SetRay(stream.Rays[m], p, l, stream.Lengths[m] + this->Offset);
+      ++m;
+    }
+    if (m == 0)
+    {
+      return;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcOccluded1M(
+      this->Scene, &context, stream.Rays.data(), static_cast<unsigned>(m), sizeof(RTCRay));
+    for (size_t q = 0; q < m; ++q)
+    {
+      if (stream.Rays[q].tfar < 0.0f)
+      {
+        visible[stream.Which[q]] = 0.0;
+      }
+      else if (stream.Lengths[q] < stream.Ends[q])
+      {
+        // On across the border, from Offset before it.
+        const double back = std::max(0.0, stream.Lengths[q] - this->Offset);
+        const double* p = stream.Starts[q].data();
+        const double start[3] = { p[0] + back * l[0], p[1] + back * l[1], p[2] + back * l[2] };
+        if (this->Occluded(start, l, stream.Ends[q] - back))
+        {
+          visible[stream.Which[q]] = 0.0;
+        }
+      }
+    }
+  }
+
   // How far above the surface the rays toward a light start.
   double Offset = 0.0;
 
@@ -782,6 +867,31 @@ private:
     ray.flags = 0;
   }
 
+  // o wrapped into the period.
+  void WrapIn(const double o[3], double p[3]) const
+  {
+    const NodeGrid& g = this->Field->Grid;
+    p[0] = o[0] - g.PX * std::floor((o[0] - this->X0) / g.PX);
+    p[1] = o[1] - g.PY * std::floor((o[1] - this->Y0) / g.PY);
+    p[2] = o[2];
+  }
+
+  // The distances from p (in the period) along d to the period's x and y
+  // borders (infinite along a border).
+  void Borders(const double p[3], const double d[3], double& tx, double& ty) const
+  {
+    const NodeGrid& g = this->Field->Grid;
+    tx = ty = std::numeric_limits<double>::infinity();
+    if (d[0] != 0.0)
+    {
+      tx = std::max(0.0, ((d[0] > 0.0 ? this->X0 + g.PX : this->X0) - p[0]) / d[0]);
+    }
+    if (d[1] != 0.0)
+    {
+      ty = std::max(0.0, ((d[1] > 0.0 ? this->Y0 + g.PY : this->Y0) - p[1]) / d[1]);
+    }
+  }
+
   // Trace o + t d, 0 <= t <= tMax, one piece per crossing of the period:
   // trace(start, length) for each piece until it returns true. Pieces after
   // the first start Offset early and end Offset late, so that a hit on the
@@ -790,20 +900,13 @@ private:
   bool Walk(const double o[3], const double d[3], double tMax, Trace&& trace) const
   {
     const NodeGrid& g = this->Field->Grid;
-    double p[3] = { o[0] - g.PX * std::floor((o[0] - this->X0) / g.PX),
-      o[1] - g.PY * std::floor((o[1] - this->Y0) / g.PY), o[2] };
+    double p[3];
+    this->WrapIn(o, p);
     double t = 0.0;
     for (long piece = 0; piece < this->MaxSegments && t <= tMax; ++piece)
     {
-      double tx = std::numeric_limits<double>::infinity(), ty = tx;
-      if (d[0] != 0.0)
-      {
-        tx = std::max(0.0, ((d[0] > 0.0 ? this->X0 + g.PX : this->X0) - p[0]) / d[0]);
-      }
-      if (d[1] != 0.0)
-      {
-        ty = std::max(0.0, ((d[1] > 0.0 ? this->Y0 + g.PY : this->Y0) - p[1]) / d[1]);
-      }
+      double tx, ty;
+      this->Borders(p, d, tx, ty);
       const double s = std::min({ tx, ty, tMax - t });
       const double back = piece > 0 ? this->Offset : 0.0;
       const double start[3] = { p[0] - back * d[0], p[1] - back * d[1], p[2] - back * d[2] };
@@ -1561,11 +1664,14 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
       what << "the visibility maps of " << nx << " x " << ny << " nodes";
       budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
     }
-    // The ray placements, and each thread's row of hits.
+    // The ray placements, and each thread's row of hits, their visibility
+    // and, in the exact mode, their shadow rays.
     what.str("");
     what << "RaysPerTexel " << R << " over TextureSize " << X << " x " << Y;
+    const uint64_t perRay = sizeof(Hit) + sizeof(double) +
+      (self->Mode == Exact ? sizeof(RTCRay) + 5 * sizeof(double) + sizeof(size_t) : 0);
     budget.Add(Add(Mul(Mul(Mul(X, Y), R), 2 * sizeof(double)),
-                 Mul(Mul(Mul(X, R), sizeof(Hit)),
+                 Mul(Mul(Mul(X, R), perRay),
                    static_cast<uint64_t>(vtkSMPTools::GetEstimatedNumberOfThreads()))),
       what.str());
     if (!budget.Check(error))
@@ -1718,10 +1824,15 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
         vtkSMPTools::For(0, Y,
           [&](int j0, int j1)
           {
+            // A row's hits, their visibility toward a light, and the exact
+            // mode's shadow rays.
             std::vector<Hit> hits;
+            std::vector<double> lit;
+            ExactSurface::Stream stream;
             try
             {
               hits.resize(static_cast<size_t>(X) * R);
+              lit.resize(hits.size());
             }
             catch (const std::bad_alloc&)
             {
@@ -1757,10 +1868,19 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
                 {
                   continue;
                 }
-                const float* vis = exact ? nullptr : visibility.data() + (pair.second - l0) * nodes;
-                // Shadow rays in the exact mode end above the highest node.
-                const double lxy = std::hypot(l[0], l[1]);
-                const double above = field.HMax + surface.Offset;
+                // The visibility of each ray's hit.
+                if (exact)
+                {
+                  surface.Visibility(hits.data(), hits.size(), l, lit.data(), stream);
+                }
+                else
+                {
+                  const float* vis = visibility.data() + (pair.second - l0) * nodes;
+                  for (size_t k = 0; k < hits.size(); ++k)
+                  {
+                    lit[k] = NodeGrid::Interpolate(vis, hits[k].Where);
+                  }
+                }
                 double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
                 const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
                 for (double& c : h)
@@ -1779,34 +1899,7 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
                     {
                       continue;
                     }
-                    double visible = 0.0;
-                    if (exact)
-                    {
-                      // Lit where the facet faces the light and no part
-                      // of the surface is in the way.
-                      if (hit.NF[0] * l[0] + hit.NF[1] * l[1] + hit.NF[2] * l[2] <= 0.0)
-                      {
-                        continue;
-                      }
-                      const double o[3] = { hit.P[0] + surface.Offset * hit.NF[0],
-                        hit.P[1] + surface.Offset * hit.NF[1],
-                        hit.P[2] + surface.Offset * hit.NF[2] };
-                      // Nothing is above the highest node.
-                      visible = 1.0;
-                      if (o[2] < field.HMax)
-                      {
-                        double tMax = (above - o[2]) / l[2];
-                        if (lxy > 0.0)
-                        {
-                          tMax = std::min(tMax, field.MaxTravel / lxy);
-                        }
-                        visible = surface.Occluded(o, l, tMax) ? 0.0 : 1.0;
-                      }
-                    }
-                    else
-                    {
-                      visible = NodeGrid::Interpolate(vis, hit.Where);
-                    }
+                    const double visible = lit[static_cast<size_t>(i) * R + r];
                     if (visible <= 0.0)
                     {
                       continue;
