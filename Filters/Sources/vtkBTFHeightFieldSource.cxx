@@ -712,9 +712,8 @@ public:
   }
 
   // The first hit of o + t d, 0 <= t <= tMax: the point p (in the period)
-  // on triangle prim with its unit normal n. False for no hit.
-  bool Intersect(const double o[3], const double d[3], double tMax, double p[3], double n[3],
-    unsigned& prim) const
+  // and its facet's unit normal n. False for no hit.
+  bool Intersect(const double o[3], const double d[3], double tMax, double p[3], double n[3]) const
   {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -732,9 +731,8 @@ public:
         }
         // The point on the triangle's plane in double, from Embree's t where
         // the ray runs along the plane.
-        prim = ray.hit.primID;
         double p0[3];
-        this->Facet(prim, n, p0);
+        this->Facet(ray.hit.primID, n, p0);
         const double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
         const double along =
           ((p0[0] - start[0]) * n[0] + (p0[1] - start[1]) * n[1] + (p0[2] - start[2]) * n[2]);
@@ -959,8 +957,7 @@ void TraceExact(const HeightField& f, const ExactSurface& surface, bool facetNor
     // Near the horizon, stop after MaxTravel (8 periods): the ray skims.
     tMax = std::min(tMax, f.MaxTravel / vxy);
   }
-  unsigned prim = 0;
-  if (!surface.Intersect(o, d, tMax, hit.P, hit.NF, prim))
+  if (!surface.Intersect(o, d, tMax, hit.P, hit.NF))
   {
     // A skimming ray takes the surface below its end.
     surface.Below(o[0] + tMax * d[0], o[1] + tMax * d[1], hit.P, hit.NF);

@@ -54,9 +54,12 @@ def run_catching_errors(algorithm):
     return bool(ok), messages
 
 
-def test_flat_field_is_analytic():
+@pytest.mark.parametrize("mode, plane", [("Fast", "Top"), ("Exact", "Top"), ("Exact", "Mean")])
+def test_flat_field_is_analytic(mode, plane):
     albedo = np.array([0.3, 0.5, 0.7])
     source = vtkbtf.vtkBTFHeightFieldSource()
+    getattr(source, "SetModeTo" + mode)()
+    getattr(source, "SetReferencePlaneTo" + plane)()
     source.SetPatternToUser()
     source.SetHeightImage(image_from_numpy(np.full((12, 10), 1.75)))
     source.SetAlbedoImage(image_from_numpy(np.tile(albedo, (3, 5, 1))))
