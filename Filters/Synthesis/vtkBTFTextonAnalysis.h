@@ -43,15 +43,19 @@
  * MaximumIterations updates were made. The labels are always those of a
  * final assignment to the final centres. A centre left without texels is
  * re-seeded at the texel farthest from its own (updated) centre (then the
- * next farthest for the next empty one; ties: lowest index). The
+ * next farthest for the next empty one; ties: lowest index); with fewer
+ * distinct appearance vectors than textons some textons stay empty
+ * (TextonCounts 0). The
  * assignment step searches the centres with FLANN (SearchMethod), whose
  * indices here use the filter's vectorized squared distance (FLANN's own
  * L2 is a scalar loop):
  * - KMeansTree (default): FLANN's hierarchical k-means tree (Branching,
- *   k-means++ centres), visiting Checks centres per texel;
- * - KDTreeForest: FLANN's randomized kd-trees (Trees of them), visiting
- *   Checks leaves per texel. Debian's FLANN 1.9.2 shuffles the points with
- *   std::random_device before building each tree, so this method's
+ *   k-means++ centres), comparing about Checks centres per texel (FLANN
+ *   stops after the leaf in which the count reaches Checks);
+ * - KDTreeForest: FLANN's randomized kd-trees (Trees of them; one centre
+ *   per leaf), comparing Checks centres per texel. Debian's FLANN 1.9.2
+ *   shuffles the points with std::random_device before building each
+ *   tree, so this method's
  *   results may differ from run to run (slightly, as an approximate search
  *   does); the other two are deterministic;
  * - Linear: FLANN's linear scan, the exact nearest centre.
@@ -172,8 +176,8 @@ public:
 
   ///@{
   /**
-   * FLANN's search parameters: Checks, the centres (KMeansTree) or leaves
-   * (KDTreeForest) visited per search, at least 1 (default 32); Trees, the
+   * FLANN's search parameters: Checks, the centres compared per search
+   * (KMeansTree and KDTreeForest), at least 1 (default 32); Trees, the
    * kd-trees of the forest, at least 1 (default 4); Branching, the k-means
    * tree's branching factor, at least 2 (default 16).
    */
