@@ -133,6 +133,9 @@ vtk_module_wrap_python(
 
 add_subdirectory(Wrapping/Python)
 add_subdirectory(Testing/Benchmarks)
+if (VTKBTF_FUZZING) # the readers' libFuzzer targets (clang): scripts/fuzz.sh
+  add_subdirectory(Testing/Fuzzing)
+endif ()
 
 if (BUILD_TESTING)
   include(ExternalData)

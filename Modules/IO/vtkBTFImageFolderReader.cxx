@@ -1,6 +1,7 @@
 #include "vtkBTFImageFolderReader.h"
 
 #include "vtkBTFIOUtilities.h"
+#include "vtkBTFOpenEXRHelpers.h"
 #include "vtkBTFSample.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -16,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -36,6 +38,7 @@ vtkStandardNewMacro(vtkBTFImageFolderReader);
 namespace
 {
 namespace fs = std::filesystem;
+namespace Exr = vtkBTFOpenEXRHelpers;
 
 struct Image
 {
@@ -68,15 +71,6 @@ std::string Angles(double theta, double phi)
   return s.str();
 }
 
-// Colour as stored: OpenImageIO would otherwise premultiply an unassociated
-// alpha (PNG, TIFF) into it.
-std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path)
-{
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  return OIIO::ImageInput::open(path, &config);
-}
-
 std::string OIIOError(const OIIO::ImageInput* in)
 {
   std::string message = in ? in->geterror() : std::string();
@@ -88,6 +82,32 @@ std::string OIIOError(const OIIO::ImageInput* in)
   return message.empty() ? std::string("unknown OpenImageIO error") : message;
 }
 
+// Open path with the OpenImageIO format its extension names, and no other:
+// a file is never handed to a decoder it was not named for (OpenImageIO's
+// own open would try every format on a file that fails its extension's).
+// Colour as stored: OpenImageIO would otherwise premultiply an unassociated
+// alpha (PNG, TIFF) into it.
+std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path, std::string& error)
+{
+  const std::string extension = fs::path(path).extension().string();
+  std::unique_ptr<OIIO::ImageInput> in =
+    extension.size() > 1 ? OIIO::ImageInput::create(extension.substr(1)) : nullptr;
+  if (!in)
+  {
+    OIIO::geterror(); // clear the message of the failed create
+    error = "OpenImageIO has no reader for the extension '" + extension + "'";
+    return nullptr;
+  }
+  OIIO::ImageSpec config, spec;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  if (!in->open(path, spec, config))
+  {
+    error = OIIOError(in.get());
+    return nullptr;
+  }
+  return in;
+}
+
 // Open image path (a regular file: a FIFO swapped in would block OpenImageIO)
 // and check its header before any pixel is read: a 2D image of at least one
 // channel, of width x height pixels like image first (any size if width is
@@ -96,18 +116,27 @@ std::string OIIOError(const OIIO::ImageInput* in)
 std::string OpenChecked(const std::string& path, int width, int height, const std::string& first,
   std::unique_ptr<OIIO::ImageInput>& in)
 {
-  vtkBTFIOUtilities::FilePointer file;
-  uint64_t fileSize = 0;
-  std::string problem = vtkBTFIOUtilities::OpenRegularFile(path, file, fileSize);
-  file.reset();
+  // OpenEXR allocates what a header asks for: its sizes are checked first.
+  Exr::InputStream stream(path);
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string problem = Exr::OpenAndParse(stream,
+    [&]
+    {
+      return extension == ".exr"
+        ? Exr::CheckForeignHeader(stream, vtkBTFIOUtilities::MaximumCompressionRatio)
+        : std::string();
+    });
+  const uint64_t fileSize = stream.Size();
   if (!problem.empty())
   {
     return "image '" + path + "' cannot be read: " + problem;
   }
-  in = OpenImage(path);
+  in = OpenImage(path, problem);
   if (!in)
   {
-    return "image '" + path + "' cannot be read: " + OIIOError(nullptr);
+    return "image '" + path + "' cannot be read: " + problem;
   }
   const OIIO::ImageSpec& spec = in->spec();
   std::ostringstream msg;
@@ -129,6 +158,10 @@ std::string OpenChecked(const std::string& path, int width, int height, const st
   if (spec.nchannels < 1)
   {
     return "image '" + path + "' has no channels";
+  }
+  if (spec.deep)
+  {
+    return "image '" + path + "' is a deep image (several samples a pixel), not a picture";
   }
   // In 64 bits: the header's sizes may be anything up to 2^31 - 1 each.
   const double pixelBytes = static_cast<double>(spec.width) * static_cast<double>(spec.height) *

@@ -20,7 +20,10 @@
  * The output has no `AngularGrid` array even when the directions happen to
  * form one.
  *
- * Each image is read with OpenImageIO, so any format it reads will do.
+ * Each image is read with OpenImageIO by the format that its extension
+ * names (.png, .exr, .hdr, .tif, .jpg, ...: any format OpenImageIO reads); a
+ * file whose contents are not of that format is an error, so no file is
+ * handed to a decoder it was not named for.
  * 8- and 16-bit (and other integer) images are taken as sRGB and decoded to
  * linear with the exact sRGB transfer function (c <= 0.04045 ? c / 12.92 :
  * ((c + 0.055) / 1.055)^2.4, c = value / max); floating-point images (EXR,

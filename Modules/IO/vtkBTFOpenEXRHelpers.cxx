@@ -2,10 +2,12 @@
 
 #include <Iex.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <map>
 #include <new>
 #include <random>
 #include <sstream>
@@ -329,6 +331,86 @@ struct Cursor
   bool AtEnd() const { return this->Position == this->Size; }
 };
 
+// The attribute types whose values OpenEXR 3.1 reads by their layout: the
+// value must have exactly the bytes that layout takes.
+bool ValueHasLayout(const std::string& type)
+{
+  return type == "chlist" || type == "stringvector" || type == "preview";
+}
+
+// Whether OpenEXR reads the value of attribute name of this type, of size
+// bytes (value holds them for ValueHasLayout types), as exactly those bytes.
+std::string CheckValue(
+  const std::string& name, const std::string& type, const std::string& value, int32_t size)
+{
+  static const std::map<std::string, int32_t> fixedSizes = { { "box2i", 16 }, { "box2f", 16 },
+    { "chromaticities", 32 }, { "compression", 1 }, { "deepImageState", 1 }, { "double", 8 },
+    { "envmap", 1 }, { "float", 4 }, { "int", 4 }, { "keycode", 28 }, { "lineOrder", 1 },
+    { "m33d", 72 }, { "m33f", 36 }, { "m44d", 128 }, { "m44f", 64 }, { "rational", 8 },
+    { "tiledesc", 9 }, { "timecode", 8 }, { "v2d", 16 }, { "v2f", 8 }, { "v2i", 8 }, { "v3d", 24 },
+    { "v3f", 12 }, { "v3i", 12 } };
+  std::ostringstream msg;
+  msg << "attribute '" << name << "' of type " << type << " ";
+  auto fixed = fixedSizes.find(type);
+  if (fixed != fixedSizes.end())
+  {
+    if (size != fixed->second)
+    {
+      msg << "has " << size << " bytes, not " << fixed->second;
+      return msg.str();
+    }
+    return std::string();
+  }
+  if (type == "floatvector" && size % 4 != 0)
+  {
+    msg << "has " << size << " bytes, not a whole number of floats";
+    return msg.str();
+  }
+  if (type == "idmanifest")
+  {
+    msg << "is not read by these readers";
+    return msg.str();
+  }
+  if (type == "preview")
+  {
+    // Width and height, then 4 bytes a pixel.
+    const uint64_t pixels = size >= 8
+      ? static_cast<uint64_t>(static_cast<uint32_t>(Int32At(value, 0))) *
+        static_cast<uint32_t>(Int32At(value, 4))
+      : 0;
+    if (size < 8 || 8 + 4 * pixels != static_cast<uint64_t>(size))
+    {
+      msg << "does not hold the pixels its size says";
+      return msg.str();
+    }
+  }
+  else if (type == "stringvector")
+  {
+    // Each string: its length, then its bytes.
+    size_t pos = 0;
+    while (pos < value.size())
+    {
+      const int32_t length = pos + 4 <= value.size() ? Int32At(value, pos) : -1;
+      if (length < 0 || pos + 4 + static_cast<size_t>(length) > value.size())
+      {
+        msg << "has a string that does not fit in its " << size << " bytes";
+        return msg.str();
+      }
+      pos += 4 + static_cast<size_t>(length);
+    }
+  }
+  else if (type == "chlist")
+  {
+    std::map<std::string, int> types;
+    const std::string problem = ChannelTypes(RawAttribute{ type, value }, types, true);
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  return std::string();
+}
+
 std::string ScanAttributes(Cursor& file, bool multiPart, const char* fileKind,
   const std::function<bool(const std::string&)>& keep, ScannedHeader& header)
 {
@@ -353,16 +435,20 @@ std::string ScanAttributes(Cursor& file, bool multiPart, const char* fileKind,
     return msg.str();
   }
   // Flags: 0x200 single-part tiled, 0x400 long names, 0x800 deep data,
-  // 0x1000 multi-part.
-  if (!multiPart && (version & (0x200 | 0x800 | 0x1000)))
+  // 0x1000 multi-part. Without a fileKind, any kind of file is walked.
+  if (!fileKind)
+  {
+    multiPart = (version & 0x1000) != 0;
+  }
+  else if (!multiPart && (version & (0x200 | 0x800 | 0x1000)))
   {
     return "a tiled, deep or multi-part OpenEXR file is not " + std::string(fileKind);
   }
-  if (multiPart && !(version & 0x1000))
+  else if (multiPart && !(version & 0x1000))
   {
     return "a single-part OpenEXR file is not " + std::string(fileKind) + ", which has parts";
   }
-  if (multiPart && (version & (0x200 | 0x800)))
+  else if (multiPart && (version & (0x200 | 0x800)))
   {
     return "an OpenEXR file with tiled or deep parts is not " + std::string(fileKind);
   }
@@ -425,16 +511,15 @@ std::string ScanAttributes(Cursor& file, bool multiPart, const char* fileKind,
             << (size < 0 ? "cannot hold a negative size" : "ends before them (truncated?)");
         return msg.str();
       }
-      if (keep(attributeName))
+      // OpenEXR reads each value by its type, not its size: a value that
+      // disagrees with its type would make OpenEXR read the rest of the
+      // header from elsewhere than this walk does.
+      const bool kept = keep(attributeName);
+      std::string value;
+      if (kept || ValueHasLayout(type))
       {
-        if (attributes.count(attributeName))
-        {
-          return "attribute '" + attributeName + "' appears twice in a header";
-        }
-        RawAttribute& attribute = attributes[attributeName];
-        attribute.Type = type;
-        attribute.Bytes.assign(static_cast<size_t>(size), '\0');
-        if (size > 0 && !file.Read(&attribute.Bytes[0], static_cast<uint64_t>(size)))
+        value.assign(static_cast<size_t>(size), '\0');
+        if (size > 0 && !file.Read(&value[0], static_cast<uint64_t>(size)))
         {
           return truncated;
         }
@@ -442,6 +527,19 @@ std::string ScanAttributes(Cursor& file, bool multiPart, const char* fileKind,
       else if (!file.Skip(static_cast<uint64_t>(size)))
       {
         return truncated;
+      }
+      const std::string problem = CheckValue(attributeName, type, value, size);
+      if (!problem.empty())
+      {
+        return problem;
+      }
+      if (kept)
+      {
+        if (attributes.count(attributeName))
+        {
+          return "attribute '" + attributeName + "' appears twice in a header";
+        }
+        attributes[attributeName] = RawAttribute{ type, std::move(value) };
       }
     }
     if (empty)
@@ -552,7 +650,8 @@ std::string LosslessCompression(const RawAttribute& attribute, int& linesPerBloc
 }
 
 //------------------------------------------------------------------------------
-std::string ChannelTypes(const RawAttribute& attribute, std::map<std::string, int>& types)
+std::string ChannelTypes(
+  const RawAttribute& attribute, std::map<std::string, int>& types, bool allowSubsampled)
 {
   // chlist: per channel a name, then pixel type, pLinear + 3 reserved bytes,
   // x and y sampling; an empty name ends it.
@@ -570,14 +669,23 @@ std::string ChannelTypes(const RawAttribute& attribute, std::map<std::string, in
     pos = nul + 1;
     if (channel.empty())
     {
+      // OpenEXR reads the list up to this end, whatever its size says.
+      if (pos != bytes.size())
+      {
+        return "the channel list is malformed";
+      }
       break;
+    }
+    if (channel.size() > 255)
+    {
+      return "the channel list has a name longer than 255 bytes";
     }
     if (pos + 16 > bytes.size())
     {
       return "the channel list is malformed";
     }
     const int32_t type = Int32At(bytes, pos);
-    if (Int32At(bytes, pos + 8) != 1 || Int32At(bytes, pos + 12) != 1)
+    if (!allowSubsampled && (Int32At(bytes, pos + 8) != 1 || Int32At(bytes, pos + 12) != 1))
     {
       return "channel " + channel + " is subsampled";
     }
@@ -585,5 +693,47 @@ std::string ChannelTypes(const RawAttribute& attribute, std::map<std::string, in
     pos += 16;
   }
   return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string CheckForeignHeader(InputStream& stream, double maxRatio)
+{
+  ScannedHeader header;
+  std::string problem = ScanHeader(
+    stream, false, nullptr,
+    [](const std::string& name) { return name == "dataWindow" || name == "channels"; }, header);
+  for (size_t p = 0; problem.empty() && p < header.Parts.size(); ++p)
+  {
+    const std::string where = "the header of part " + std::to_string(p);
+    const RawAttribute* attribute = nullptr;
+    int32_t window[4];
+    std::map<std::string, int> types;
+    if (!(problem = FindAttribute(header.Parts[p], "dataWindow", "box2i", attribute, where))
+           .empty() ||
+      !(problem = DataWindow(*attribute, window)).empty() ||
+      !(problem = FindAttribute(header.Parts[p], "channels", "chlist", attribute, where)).empty() ||
+      !(problem = ChannelTypes(*attribute, types, true)).empty())
+    {
+      break;
+    }
+    // In 64 bits: the corners may be anything.
+    const int64_t width = static_cast<int64_t>(window[2]) - window[0] + 1;
+    const int64_t height = static_cast<int64_t>(window[3]) - window[1] + 1;
+    // Two bytes a value at the least (half); this also bounds the offset
+    // tables, one entry per chunk of scanlines or tile.
+    const double bytes = static_cast<double>(width) * static_cast<double>(height) *
+      static_cast<double>(std::max<size_t>(types.size(), 1)) * 2.0;
+    if (width < 1 || height < 1 ||
+      bytes > maxRatio * static_cast<double>(header.FileSize - header.HeaderEnd))
+    {
+      std::ostringstream msg;
+      msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
+          << window[3] << ") of part " << p << " with " << types.size()
+          << " channels claims more pixels than the file's " << header.FileSize
+          << " bytes can hold: the header is damaged";
+      problem = msg.str();
+    }
+  }
+  return problem;
 }
 }

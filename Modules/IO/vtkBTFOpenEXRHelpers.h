@@ -138,7 +138,9 @@ struct ScannedHeader
  * multiPart false, the file must be a single-part scanline file; with
  * multiPart true, a multi-part file without deep or tiled parts in the
  * version field. fileKind names what the file should be in messages
- * ("a vtkbtf sample file"). Returns an empty string or the problem.
+ * ("a vtkbtf sample file"); without one (nullptr), any kind of file is
+ * walked, multi-part or not as its version field says. Returns an empty
+ * string or the problem.
  */
 std::string ScanHeader(InputStream& stream, bool multiPart, const char* fileKind,
   const std::function<bool(const std::string&)>& keep, ScannedHeader& header);
@@ -166,9 +168,21 @@ std::string LosslessCompression(
 
 /**
  * Decode a channel list into channel name -> pixel type (0 uint, 1 half,
- * 2 float). Subsampled channels are refused.
+ * 2 float). Subsampled channels are refused unless allowSubsampled.
  */
-std::string ChannelTypes(const RawAttribute& attribute, std::map<std::string, int>& types);
+std::string ChannelTypes(
+  const RawAttribute& attribute, std::map<std::string, int>& types, bool allowSubsampled = false);
+
+/**
+ * For an OpenEXR file that another library (OpenImageIO) is to read, of any
+ * kind (tiled, deep, multi-part): walk its headers as ScanHeader does, every
+ * attribute size checked against the file's length, then check each part's
+ * data window and channels against what the file can hold (2 bytes a value
+ * at the least, at most maxRatio times the bytes after the headers, which
+ * also bounds the offset tables), so that OpenEXR allocates nothing a
+ * damaged header asks for. Returns an empty string or the problem.
+ */
+std::string CheckForeignHeader(InputStream& stream, double maxRatio);
 }
 
 #endif

@@ -15,6 +15,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -115,6 +116,27 @@ bool EveryTruncationFails(const std::string& bytes, const std::string& prefix, s
     std::cout << "  " << kind.second << " x " << kind.first << "\n";
   }
   return true;
+}
+
+// With VTKBTF_FUZZ_SEEDS set (scripts/fuzz.sh sets it), a copy of file
+// (up to 64 KiB, the fuzz runs' input size) goes into that folder's
+// subfolder target, as a seed of the fuzz target of that name
+// (Testing/Fuzzing), named by a hash of its bytes.
+inline void KeepSeed(const std::string& target, const std::string& file)
+{
+  const char* seeds = std::getenv("VTKBTF_FUZZ_SEEDS");
+  if (!seeds || !*seeds)
+  {
+    return;
+  }
+  const std::string bytes = Bytes(file);
+  if (bytes.empty() || bytes.size() > 65536)
+  {
+    return;
+  }
+  const std::filesystem::path dir = std::filesystem::path(seeds) / target;
+  std::filesystem::create_directories(dir);
+  Save((dir / std::to_string(std::hash<std::string>()(bytes))).string(), bytes);
 }
 
 // header without its attribute name. Imf::Header::erase would do, but in

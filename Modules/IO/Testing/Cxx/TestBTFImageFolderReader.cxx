@@ -2,6 +2,7 @@
 // OpenImageIO: exact sRGB decoding of 8- and 16-bit images, grey and alpha
 // handling, linear float and half EXR, the angle names, the image order, the
 // orientation, and each kind of bad folder.
+#include "BTFIOTestUtilities.h"
 #include "vtkBTFImageFolderReader.h"
 #include "vtkBTFSample.h"
 #include "vtkDataArray.h"
@@ -70,6 +71,7 @@ bool WriteImage(const std::string& path, int w, int h, int channels, OIIO::TypeD
     std::cerr << "cannot write " << path << ": " << OIIO::geterror() << "\n";
     return false;
   }
+  btfiotest::KeepSeed("image_folder", path);
   return true;
 }
 
@@ -467,9 +469,37 @@ bool TestHostileImages()
     const std::string dir = Folder(std::string("hostile-") + item.first);
     const std::string file = dir + "/tl0_pl0_tv0_pv0." + item.first;
     std::ofstream(file, std::ios::binary) << *item.second;
+    btfiotest::KeepSeed("image_folder", file);
     ok &= ExpectFailure(dir, "image '" + file + "' is ", item.first);
     ok &= ExpectFailure(dir, "the header is damaged", item.first);
   }
+
+  // An OpenEXR image whose data window claims 2^30 x 2^30 pixels: OpenEXR
+  // would allocate its offset table from the header alone.
+  const std::string exr = Folder("hostile-exr");
+  std::vector<float> small(3 * W * H, 0.5f);
+  ok &= WriteImage(exr + "/tl0_pl0_tv0_pv0.exr", W, H, 3, OIIO::TypeDesc::FLOAT, small.data());
+  std::string exrBytes = btfiotest::Bytes(exr + "/tl0_pl0_tv0_pv0.exr");
+  const size_t windowAt = btfiotest::ValueOffset(exrBytes, "dataWindow", "box2i");
+  if (windowAt == std::string::npos)
+  {
+    std::cerr << "cannot find the data window to patch\n";
+    return false;
+  }
+  btfiotest::PutInt(exrBytes, windowAt + 8, 1 << 30);
+  btfiotest::PutInt(exrBytes, windowAt + 12, 1 << 30);
+  btfiotest::Save(exr + "/tl0_pl0_tv0_pv0.exr", exrBytes);
+  btfiotest::KeepSeed("image_folder", exr + "/tl0_pl0_tv0_pv0.exr");
+  ok &= ExpectFailure(exr, "claims more pixels than the file's", "exr");
+  ok &= ExpectFailure(exr, "the header is damaged", "exr");
+  // A display window of 1 byte: OpenEXR reads 16, then the next attribute
+  // from the wrong place (a fuzzed image asked for 1.9 GB that way).
+  ok &= WriteImage(exr + "/tl0_pl0_tv0_pv0.exr", W, H, 3, OIIO::TypeDesc::FLOAT, small.data());
+  exrBytes = btfiotest::Bytes(exr + "/tl0_pl0_tv0_pv0.exr");
+  btfiotest::PutInt(exrBytes, btfiotest::ValueOffset(exrBytes, "displayWindow", "box2i") - 4, 1);
+  btfiotest::Save(exr + "/tl0_pl0_tv0_pv0.exr", exrBytes);
+  btfiotest::KeepSeed("image_folder", exr + "/tl0_pl0_tv0_pv0.exr");
+  ok &= ExpectFailure(exr, "attribute 'displayWindow' of type box2i has 1 bytes, not 16", "exr");
 
   // A FIFO named like an image is not a file to read (opening it would
   // wait for a writer forever).

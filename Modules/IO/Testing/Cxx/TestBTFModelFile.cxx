@@ -206,6 +206,10 @@ int Write(
   {
     *size = writer->GetFileSize();
   }
+  if (ok)
+  {
+    btfiotest::KeepSeed("model", file);
+  }
   return ok;
 }
 

@@ -126,6 +126,10 @@ int Write(vtkImageData* sample, const std::string& file, int pixelType, std::str
   {
     *message = errors->GetErrorMessage();
   }
+  if (ok)
+  {
+    btfiotest::KeepSeed("sample", file);
+  }
   return ok;
 }
 
@@ -445,6 +449,13 @@ bool TestBadFiles()
   ok &= ExpectFailure(patched, "ends before them", "attribute size past the end");
   patch([&](std::string& b) { PutInt(b, viewsAt - 4, -8); });
   ok &= ExpectFailure(patched, "negative size", "negative attribute size");
+  // OpenEXR reads a box2i as 16 bytes whatever its size says, and would
+  // read the rest of the header from 15 bytes further than the size does
+  // (in a fuzzed image, into an attribute of 1.9 GB).
+  const size_t displayAt = ValueOffset(bytes, "displayWindow", "box2i");
+  patch([&](std::string& b) { PutInt(b, displayAt - 4, 1); });
+  ok &= ExpectFailure(
+    patched, "attribute 'displayWindow' of type box2i has 1 bytes, not 16", "a box2i of 1 byte");
   // Y and M swapped for a product kept: the data window still matches, the
   // direction attributes are now twice too long.
   patch(

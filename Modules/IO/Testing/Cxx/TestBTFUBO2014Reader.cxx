@@ -2,6 +2,7 @@
 // written here from known factors, decode to exactly U * (S V^T) (with the
 // y-flip, log-YUV and the cosine rule); port 1 gives the stored factors;
 // every truncation and each kind of corruption fails with a clear error.
+#include "BTFIOTestUtilities.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFSample.h"
 #include "vtkBTFUBO2014ModelReader.h"
@@ -718,6 +719,8 @@ bool CheckFactors(const std::string& what, const Spec& spec, vtkImageData* facto
 bool CheckValid(const std::string& what, const Spec& spec)
 {
   const std::string path = Save(what, Write(spec));
+  btfiotest::KeepSeed("ubo2014", path);
+  btfiotest::KeepSeed("ubo2014_model", path);
   Run run = Read(path, 0);
   if (!run.Ok || run.Errors)
   {

@@ -1,0 +1,9 @@
+// libFuzzer target: vtkBTFUBO2014ModelReader on one .btf file.
+#include "vtkBTFFuzzing.h"
+#include "vtkBTFUBO2014ModelReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  return vtkbtffuzz::UpdateOnFile<vtkBTFUBO2014ModelReader>(
+    data, size, "input.btf", [](vtkBTFUBO2014ModelReader*, const std::string&) {});
+}

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Everything built with AddressSanitizer and UndefinedBehaviorSanitizer in
+# build-asan/, then the whole ctest run under them:
+#   scripts/sanitize.sh [CTEST ARGS...]     (e.g. -R IO)
+#
+# scripts/setup.sh installs the packages, configures build-asan/ (the first
+# time, with the sanitizer flags from the environment) and builds it, niced.
+# Any undefined behaviour stops the program (-fno-sanitize-recover). The C++
+# test executables run with leak detection on (scripts/lsan.supp lists the
+# system libraries' own leaks, with the reason); the other tests run
+# /usr/bin/python3 or cmake, which are not instrumented, so the sanitizer
+# runtime is preloaded into every test and leaks are checked only in the
+# C++ executables (through a per-executable options file: the interpreter's
+# own allocations would be reported). The fuzz tests (label fuzz) are left out:
+# scripts/fuzz.sh runs them sanitized in their own build. The exit status is
+# ctest's.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ASAN="${VTKBTF_ASAN_BUILD_DIR:-$ROOT/build-asan}"
+FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
+
+CFLAGS="$FLAGS" CXXFLAGS="$FLAGS" LDFLAGS="-fsanitize=address,undefined" \
+  VTKBTF_BUILD_DIR="$ASAN" nice -n 10 "$ROOT/scripts/setup.sh"
+
+# ASAN_OPTIONS reads OPTIONS/<executable name>.options where there is one.
+OPTIONS="$ASAN/sanitizer-options"
+rm -rf "$OPTIONS"
+mkdir -p "$OPTIONS"
+for test in "$ASAN"/bin/*CxxTests; do
+  echo "detect_leaks=1" > "$OPTIONS/$(basename "$test").options"
+done
+export ASAN_OPTIONS="detect_leaks=0:include_if_exists=$OPTIONS/%b.options"
+export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+cd "$ASAN"
+xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$(g++ -print-file-name=libasan.so)" \
+  nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz "$@"
