@@ -23,6 +23,8 @@ case "$NAME" in
     "$BUILD/bin/vtkBTFBenchmarkMapper" "$BUILD/benchmarks" "$@" ;;
   synthesis)
     /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_textons.py" \
+      --output "$BUILD/benchmarks" "$@"
+    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_retile.py" \
       --output "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2

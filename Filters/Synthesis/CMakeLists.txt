@@ -1,5 +1,8 @@
 set(classes
+  vtkBTFCleanSurface
   vtkBTFFilterBank
+  vtkBTFOrientationField
+  vtkBTFRetile
   vtkBTFSurfaceSynthesis
   vtkBTFTextonAnalysis)
 
@@ -15,3 +18,18 @@ vtk_module_link(vtkbtf::Synthesis
   PRIVATE
     Eigen3::Eigen
     flann::flann_cpp)
+
+# CGAL (header-only; Epick needs GMP and MPFR) for the surface repairs, the
+# isotropic remeshing and the Hausdorff distances of vtkBTFCleanSurface and
+# vtkBTFRetile, with TBB (which Debian's VTK brings) for the parallel
+# Hausdorff sampling; Eigen's sparse LDL^T for vtkBTFOrientationField.
+find_package(CGAL REQUIRED CONFIG)
+include(CGAL_TBB_support)
+vtk_module_link(vtkbtf::Synthesis
+  PRIVATE
+    CGAL::CGAL)
+if (TARGET CGAL::TBB_support)
+  vtk_module_link(vtkbtf::Synthesis
+    PRIVATE
+      CGAL::TBB_support)
+endif ()

@@ -1,3 +1,5 @@
 vtkbtf_add_python_tests(
+  test_orientation_field.py
+  test_retile.py
   test_surface_synthesis.py
   test_texton_analysis.py)
