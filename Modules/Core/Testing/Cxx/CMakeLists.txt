@@ -11,6 +11,9 @@ vtk_add_test_cxx(vtkBTFCoreCxxTests tests
   NO_DATA
   TestBTFConcentricMapImage.cxx)
 vtk_test_cxx_executable(vtkBTFCoreCxxTests tests)
+# The image test's render-and-compare step is shared with Rendering/BTF's.
+target_include_directories(vtkBTFCoreCxxTests
+  PRIVATE "${CMAKE_SOURCE_DIR}/Rendering/BTF/Testing/Cxx")
 if (TARGET OpenGL::EGL)
   set_property(TEST "${_vtk_build_test}Cxx-TestBTFConcentricMapImage"
     APPEND PROPERTY ENVIRONMENT "DISPLAY=")

@@ -1,10 +1,10 @@
 // Image test of the rendering harness: the 16 x 16 grid lines of the Omega
 // square drawn on the hemisphere (paper Fig. 5d), s lines green, t lines red,
 // with the 8 x 8 cell centres as points, against a baseline image.
+#include "BTFImageTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
-#include "vtkBTFOffscreenWindow.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkNew.h"
@@ -12,8 +12,6 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 namespace
@@ -84,16 +82,5 @@ int TestBTFConcentricMapImage(int argc, char* argv[])
   camera->SetViewUp(0.0, 0.0, 1.0);
   renderer->ResetCameraClippingRange();
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
-  if (!window)
-  {
-    return EXIT_FAILURE;
-  }
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  const int result = vtkRegressionTestImage(window);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return btfimage::CompareWithBaseline(renderer, argc, argv);
 }

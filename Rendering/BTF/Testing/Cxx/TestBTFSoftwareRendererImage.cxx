@@ -1,9 +1,9 @@
 // The software renderer as a user sees it (paper Fig. 4): the intermediate
 // texture of the `hole` sample on the tiled quadric patch, shown through
 // ordinary VTK texture mapping, against a baseline image.
+#include "BTFImageTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkBTFHeightFieldSource.h"
-#include "vtkBTFOffscreenWindow.h"
 #include "vtkBTFParametricQuadricPatch.h"
 #include "vtkBTFSoftwareRenderer.h"
 #include "vtkBTFSurfaceFrames.h"
@@ -14,8 +14,6 @@
 #include "vtkParametricFunctionSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
 #include "vtkTransformTextureCoords.h"
@@ -79,16 +77,5 @@ int TestBTFSoftwareRendererImage(int argc, char* argv[])
   renderer->SetActiveCamera(camera);
   renderer->SetBackground(0.1, 0.1, 0.15);
   renderer->ResetCameraClippingRange();
-  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
-  if (!window)
-  {
-    return EXIT_FAILURE;
-  }
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  const int result = vtkRegressionTestImage(window);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return btfimage::CompareWithBaseline(renderer, argc, argv);
 }

@@ -5,9 +5,9 @@
 #include "BTFMapperTestUtilities.h"
 #include "BTFVertexShadingTestUtilities.h"
 
+#include "BTFImageTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkBTFHeightFieldSource.h"
-#include "vtkBTFOffscreenWindow.h"
 #include "vtkBTFVertexShading.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
@@ -16,8 +16,6 @@
 #include "vtkParametricTorus.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 int TestBTFVertexShadingImage(int argc, char* argv[])
@@ -65,16 +63,5 @@ int TestBTFVertexShadingImage(int argc, char* argv[])
   renderer->SetActiveCamera(camera);
   renderer->SetBackground(0.1, 0.1, 0.15);
   renderer->ResetCameraClippingRange();
-  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow());
-  if (!window)
-  {
-    return EXIT_FAILURE;
-  }
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  const int result = vtkRegressionTestImage(window);
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return btfimage::CompareWithBaseline(renderer, argc, argv);
 }
