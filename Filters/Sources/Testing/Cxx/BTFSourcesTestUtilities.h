@@ -14,6 +14,7 @@
 #include "vtkSmartPointer.h"
 
 #include <functional>
+#include <iostream>
 #include <string>
 
 namespace btftest
@@ -54,6 +55,19 @@ inline bool Run(vtkAlgorithm* alg, ErrorCatcher* catcher = nullptr)
     alg->GetExecutive()->RemoveObserver(executiveTag);
   }
   return ok != 0;
+}
+
+// True when updating alg fails with an error whose message contains
+// expected; otherwise says on std::cerr what came instead.
+inline bool FailsWith(vtkAlgorithm* alg, const char* expected)
+{
+  vtkNew<ErrorCatcher> errors;
+  if (Run(alg, errors) || errors->Message.find(expected) == std::string::npos)
+  {
+    std::cerr << "expected an error with \"" << expected << "\", got: " << errors->Message << "\n";
+    return false;
+  }
+  return true;
 }
 
 // A 2D image of nx x ny pixels and nc float components, value(x, y, c) at

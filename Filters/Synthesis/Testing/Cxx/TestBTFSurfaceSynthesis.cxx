@@ -365,42 +365,31 @@ bool TestTerms(Fixture& fixture)
   return CheckGeometry(synthesis->GetOutput(), factorize->GetOutput(), 2);
 }
 
-bool Fails(vtkAlgorithm* algorithm, const char* expected)
-{
-  vtkNew<btftest::ErrorCatcher> errors;
-  if (btftest::Run(algorithm, errors) || errors->Message.find(expected) == std::string::npos)
-  {
-    std::cerr << "expected an error with \"" << expected << "\", got: " << errors->Message << "\n";
-    return false;
-  }
-  return true;
-}
-
 bool TestBadInput(Fixture& fixture)
 {
   bool ok = true;
   vtkNew<vtkPolyData> bare;
   bare->DeepCopy(fixture.Mesh);
   bare->GetPointData()->RemoveArray("Tangents");
-  ok = Fails(fixture.Synthesis(bare), "no point array Tangents") && ok;
+  ok = btftest::FailsWith(fixture.Synthesis(bare), "no point array Tangents") && ok;
   auto synthesis = fixture.Synthesis();
   synthesis->SetNumberOfTerms(Terms + 2);
-  ok = Fails(synthesis, "NumberOfTerms 6 but the model has 4 terms") && ok;
+  ok = btftest::FailsWith(synthesis, "NumberOfTerms 6 but the model has 4 terms") && ok;
   synthesis->SetNumberOfTerms(0);
   synthesis->SetScale(0.0);
-  ok = Fails(synthesis, "Scale 0 must be positive and finite") && ok;
+  ok = btftest::FailsWith(synthesis, "Scale 0 must be positive and finite") && ok;
   synthesis->SetScale(100.0);
-  ok = Fails(synthesis, "sample within one triangle") && ok;
+  ok = btftest::FailsWith(synthesis, "sample within one triangle") && ok;
   synthesis->SetScale(1.9);
-  ok = Fails(synthesis, "the neighbourhoods would be empty") && ok;
+  ok = btftest::FailsWith(synthesis, "the neighbourhoods would be empty") && ok;
   synthesis->SetScale(0.1);
-  ok = Fails(synthesis, "less than a texel per triangle") && ok;
+  ok = btftest::FailsWith(synthesis, "less than a texel per triangle") && ok;
   synthesis->SetScale(1.0);
   synthesis->SetNumberOfLevels(2);
-  ok = Fails(synthesis, "NumberOfLevels 2 must be from 3 to 12") && ok;
+  ok = btftest::FailsWith(synthesis, "NumberOfLevels 2 must be from 3 to 12") && ok;
   synthesis->SetNumberOfLevels(3);
   synthesis->SetNumberOfPasses(1);
-  ok = Fails(synthesis, "NumberOfPasses 1 must be from 2 to 64") && ok;
+  ok = btftest::FailsWith(synthesis, "NumberOfPasses 1 must be from 2 to 64") && ok;
   return ok;
 }
 }

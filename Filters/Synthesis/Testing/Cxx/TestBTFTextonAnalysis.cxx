@@ -449,48 +449,37 @@ bool TestDeterminism()
   return true;
 }
 
-bool Fails(vtkAlgorithm* algorithm, const char* expected)
-{
-  vtkNew<btftest::ErrorCatcher> errors;
-  if (btftest::Run(algorithm, errors) || errors->Message.find(expected) == std::string::npos)
-  {
-    std::cerr << "expected an error with \"" << expected << "\", got: " << errors->Message << "\n";
-    return false;
-  }
-  return true;
-}
-
 bool TestBadInput()
 {
   bool ok = true;
   vtkNew<vtkBTFTextonAnalysis> bare;
-  ok = Fails(bare, "has 0 connections") && ok;
+  ok = btftest::FailsWith(bare, "has 0 connections") && ok;
 
   auto source = Source(vtkBTFHeightFieldSource::Tube, 2);
   auto factorize = Factorize(source, 4);
   auto analysis = Analysis(factorize, 0, vtkBTFTextonAnalysis::KMeansTree);
-  ok = Fails(analysis, "NumberOfTextons must be at least 1") && ok;
+  ok = btftest::FailsWith(analysis, "NumberOfTextons must be at least 1") && ok;
   analysis->SetNumberOfTextons(1025);
-  ok = Fails(analysis, "exceeds the number of texels (1024)") && ok;
+  ok = btftest::FailsWith(analysis, "exceeds the number of texels (1024)") && ok;
   analysis->SetNumberOfTextons(4);
   analysis->SetNumberOfTerms(12);
-  ok = Fails(analysis, "the model has 4 terms") && ok;
+  ok = btftest::FailsWith(analysis, "the model has 4 terms") && ok;
   analysis->SetNumberOfTerms(0);
   analysis->SetBranching(1);
-  ok = Fails(analysis, "Branching 1 (at least 2)") && ok;
+  ok = btftest::FailsWith(analysis, "Branching 1 (at least 2)") && ok;
 
   auto onSample = Analysis(source, 4, vtkBTFTextonAnalysis::KMeansTree);
   onSample->SetNumberOfSelectedImages(17);
-  ok = Fails(onSample, "between 1 and the sample's 16 images") && ok;
+  ok = btftest::FailsWith(onSample, "between 1 and the sample's 16 images") && ok;
 
   vtkNew<vtkBTFTextonAnalysis> wrongType;
   vtkNew<vtkPolyData> polyData;
   wrongType->SetInputData(polyData);
-  ok = Fails(wrongType, "not vtkPolyData") && ok;
+  ok = btftest::FailsWith(wrongType, "not vtkPolyData") && ok;
 
   vtkNew<vtkBTFModel> empty;
   wrongType->SetInputData(empty);
-  ok = Fails(wrongType, "the input model is empty") && ok;
+  ok = btftest::FailsWith(wrongType, "the input model is empty") && ok;
   return ok;
 }
 }
