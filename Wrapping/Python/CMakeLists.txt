@@ -3,8 +3,8 @@
 # helpers; bin/vtkbtf runs the command line.
 set(vtkbtf_python_libraries)
 foreach (module IN LISTS vtkbtf_modules)
-  _vtk_module_get_module_property("${module}"
-    PROPERTY "library_name"
+  vtk_module_get_property("${module}"
+    PROPERTY "INTERFACE_vtk_module_library_name"
     VARIABLE library_name)
   list(APPEND vtkbtf_python_libraries "${library_name}")
 endforeach ()
