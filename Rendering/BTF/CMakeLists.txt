@@ -11,9 +11,27 @@ if (OpenGL_EGL_FOUND)
   list(APPEND classes vtkBTFEGLRenderWindow)
 endif ()
 
+# The mapper's GLSL, encoded as C strings (as VTK's Rendering/OpenGL2 does).
+set(shader_files
+  glsl/vtkBTFMapperDeclarations.glsl
+  glsl/vtkBTFMapperPerPixelFS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    EXPORT_HEADER "vtkBTFRenderingModule.h"
+    EXPORT_SYMBOL "VTKBTFRENDERING_NO_EXPORT"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
 vtk_module_add_module(vtkbtf::RenderingBTF
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkBTFSceneLights.h vtkBTFShadingKernel.h)
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS vtkBTFSceneLights.h vtkBTFShadingKernel.h ${shader_headers})
 
 if (OpenGL_EGL_FOUND)
   vtk_module_link(vtkbtf::RenderingBTF PRIVATE OpenGL::EGL)

@@ -4,6 +4,8 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
+#include "vtkBTFMapperDeclarations.h"
+#include "vtkBTFMapperPerPixelFS.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSceneLights.h"
@@ -120,218 +122,6 @@ std::vector<signed char> ToBytes(const std::vector<float>& values)
   }
   return bytes;
 }
-
-// The BTF evaluation of the fragment shader. The G fetches sit outside any
-// branch (their mipmap level needs derivatives); per light, only the PAF
-// fetches are conditional.
-const char* FragmentDeclarations = R"glsl(
-uniform sampler2DArray btfGeometryMaps;
-uniform sampler3D btfPAFs;
-#if BTF_OMEGA != 0
-uniform sampler2D btfOmegaLookup;
-uniform float btfOmegaLookupSize;
-#endif
-uniform int btfNumberOfTerms;
-uniform vec4 btfGrid;
-uniform ivec2 btfPAFBlocks;
-uniform vec4 btfTermScale[BTF_LAYERS];
-uniform int btfNumberOfLights;
-uniform vec3 btfLightVector[BTF_LIGHTS];
-uniform vec3 btfLightColor[BTF_LIGHTS];
-uniform int btfLightPositional[BTF_LIGHTS];
-uniform vec2 btfTiling;
-uniform float btfExposure;
-uniform int btfEncodeSRGB;
-uniform int btfColorModel;
-uniform vec3 btfInverseColor[3];
-uniform int btfLightCosine;
-
-const float btfQuarterPi = 0.78539816339744830962;
-
-// vtkBTFConcentricMap::DiskToSquare
-vec2 btfDiskToSquare(vec2 d)
-{
-  float rho = length(d);
-  if (!(rho > 0.0))
-  {
-    return vec2(0.5);
-  }
-  rho = min(rho, 1.0);
-  float phi = atan(d.y, d.x);
-  if (phi < -btfQuarterPi)
-  {
-    phi += 8.0 * btfQuarterPi;
-  }
-  vec2 ab;
-  if (phi < btfQuarterPi)
-  {
-    ab = vec2(rho, phi * rho / btfQuarterPi);
-  }
-  else if (phi < 3.0 * btfQuarterPi)
-  {
-    ab = vec2(-(phi - 2.0 * btfQuarterPi) * rho / btfQuarterPi, rho);
-  }
-  else if (phi < 5.0 * btfQuarterPi)
-  {
-    ab = vec2(-rho, -(phi - 4.0 * btfQuarterPi) * rho / btfQuarterPi);
-  }
-  else
-  {
-    ab = vec2((phi - 6.0 * btfQuarterPi) * rho / btfQuarterPi, -rho);
-  }
-  return clamp(0.5 * (ab + 1.0), 0.0, 1.0);
-}
-
-#if BTF_OMEGA != 0
-vec2 btfLookup(vec2 p)
-{
-  // texel centres i / (L - 1) span [-1, 1] exactly
-  vec2 u = (0.5 + 0.5 * (p + 1.0) * (btfOmegaLookupSize - 1.0)) / btfOmegaLookupSize;
-  return texture(btfOmegaLookup, u).xy;
-}
-#endif
-
-// Omega^-1 of a direction with z > 0, of any length
-// (vtkBTFConcentricMap::DirectionToSquare).
-vec2 btfDirectionToSquare(vec3 d)
-{
-  d = d / max(length(d), 1e-30);
-#if BTF_OMEGA == 1
-  return btfLookup(d.xy);
-#else
-  float r2 = min(dot(d.xy, d.xy) / (1.0 + max(d.z, 0.0)), 1.0);
-  vec2 disk = d.xy * inversesqrt(2.0 - r2);
-#if BTF_OMEGA == 2
-  return btfLookup(disk);
-#else
-  return btfDiskToSquare(disk);
-#endif
-#endif
-}
-
-// vtkBTFModel::ChannelsToRGB
-vec3 btfChannelsToRGB(vec3 c)
-{
-#if BTF_CHANNELS == 1
-  return vec3(c.x);
-#else
-  vec3 linear = c;
-  if (btfColorModel == 3)
-  {
-    return exp(c) - 1e-5;
-  }
-  if (btfColorModel == 2)
-  {
-    float scale = exp(c.x);
-    linear = vec3(scale - 1e-5, c.y * scale, c.z * scale);
-  }
-  if (btfColorModel == 0)
-  {
-    return linear;
-  }
-  return vec3(dot(btfInverseColor[0], linear), dot(btfInverseColor[1], linear),
-    dot(btfInverseColor[2], linear));
-#endif
-}
-
-vec3 btfLinearToSRGB(vec3 c)
-{
-  c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
-)glsl";
-
-const char* FragmentImplementation = R"glsl(
-  // the local view direction
-  vec3 btfToEye = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : -vertexVC.xyz;
-  vec3 btfV = vec3(dot(btfToEye, btfT), dot(btfToEye, btfB), dot(btfToEye, btfN));
-  vec2 btfViewSquare = btfDirectionToSquare(btfV);
-  vec4 btfN4 = btfGrid;
-  vec2 btfBlockScale = 1.0 / (btfN4.xy * vec2(btfPAFBlocks));
-  float btfDepth = btfN4.z * btfN4.w;
-  // the PAF coordinates inside a block come from the view alone
-#if BTF_NEAREST
-  vec2 btfViewCell = min(floor(btfViewSquare * btfN4.xy), btfN4.xy - 1.0) + 0.5;
-#else
-  vec2 btfViewCell = clamp(btfViewSquare * btfN4.xy, vec2(0.5), btfN4.xy - 0.5);
-#endif
-  vec2 btfViewCoord = btfViewCell * btfBlockScale;
-
-  // per light: the two t_l slabs (z1, z2) and their weight
-  vec2 btfLightCoord[BTF_LIGHTS];
-  float btfLightWeight[BTF_LIGHTS];
-  float btfLightCos[BTF_LIGHTS];
-  bool btfLightOn[BTF_LIGHTS];
-  vec3 btfSum[BTF_LIGHTS];
-  // Loops over the lights have a constant bound (the shader is rebuilt when
-  // the number of lights changes), so that they unroll and the arrays stay
-  // in registers.
-  for (int i = 0; i < BTF_LIGHTS; ++i)
-  {
-    vec3 toLight = btfLightPositional[i] != 0 ? btfLightVector[i] - vertexVC.xyz : btfLightVector[i];
-    vec3 l = vec3(dot(toLight, btfT), dot(toLight, btfB), dot(toLight, btfN));
-    btfLightOn[i] = i < btfNumberOfLights && btfV.z > 0.0 && l.z > 0.0;
-    btfSum[i] = vec3(0.0);
-    btfLightCos[i] = l.z / max(length(l), 1e-30);
-    vec2 sq = btfDirectionToSquare(l);
-#if BTF_NEAREST
-    vec2 u = min(floor(sq * btfN4.zw), btfN4.zw - 1.0) + 0.5;
-#else
-    vec2 u = clamp(sq * btfN4.zw, vec2(0.5), btfN4.zw - 0.5);
-#endif
-    float tl = u.y - 0.5;
-    float i0 = floor(tl);
-    float i1 = min(i0 + 1.0, btfN4.w - 1.0);
-    btfLightWeight[i] = tl - i0;
-    btfLightCoord[i] = vec2((i0 * btfN4.z + u.x) / btfDepth, (i1 * btfN4.z + u.x) / btfDepth);
-  }
-
-  vec2 btfTC = btfTCoordVS * btfTiling;
-  int btfLayersUsed = (btfNumberOfTerms + 3) / 4;
-  for (int c = 0; c < BTF_CHANNELS; ++c)
-  {
-    for (int q = 0; q < btfLayersUsed; ++q)
-    {
-      int g = c * BTF_LAYERS_PER_CHANNEL + q;
-      vec4 mask = clamp(vec4(float(btfNumberOfTerms - 4 * q)) - vec4(0.0, 1.0, 2.0, 3.0), 0.0, 1.0);
-      vec4 geometry = texture(btfGeometryMaps, vec3(btfTC, float(g))) * btfTermScale[g] * mask;
-      vec2 xy = vec2(float(g % btfPAFBlocks.x), float(g / btfPAFBlocks.x)) / vec2(btfPAFBlocks) +
-        btfViewCoord;
-      for (int i = 0; i < BTF_LIGHTS; ++i)
-      {
-        if (btfLightOn[i])
-        {
-          vec4 paf = texture(btfPAFs, vec3(xy, btfLightCoord[i].x));
-          if (btfLightWeight[i] > 0.0)
-          {
-            paf = mix(paf, texture(btfPAFs, vec3(xy, btfLightCoord[i].y)), btfLightWeight[i]);
-          }
-          btfSum[i][c] += dot(geometry, paf);
-        }
-      }
-    }
-  }
-
-  vec3 btfRadiance = vec3(0.0);
-  for (int i = 0; i < BTF_LIGHTS; ++i)
-  {
-    if (btfLightOn[i])
-    {
-      vec3 rgb = btfChannelsToRGB(btfSum[i]);
-      if (btfLightCosine != 0)
-      {
-        rgb *= btfLightCos[i];
-      }
-      btfRadiance += btfLightColor[i] * rgb;
-    }
-  }
-  vec3 btfColor = btfExposure * btfRadiance;
-  if (btfEncodeSRGB != 0)
-  {
-    btfColor = btfLinearToSRGB(btfColor);
-  }
-  gl_FragData[0] = vec4(btfColor, opacity);
-)glsl";
 }
 
 //------------------------------------------------------------------------------
@@ -605,6 +395,265 @@ void vtkBTFPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* actor)
 }
 
 //------------------------------------------------------------------------------
+// What one upload puts in the textures: sizes, the PAF block layout and the
+// texel format.
+struct vtkBTFPolyDataMapper::TextureLayout
+{
+  int Channels = 0;
+  int Terms = 0;      // uploaded per channel
+  int ModelTerms = 0; // the model's (the stride of its arrays)
+  int PerChannel = 0; // layers per channel, ceil(Terms / 4)
+  int Layers = 0;
+  int Width = 0;
+  int Height = 0;
+  int Grid[4] = { 1, 1, 1, 1 };
+  int Blocks[2] = { 1, 1 };
+  bool Bytes = false; // RGBA8_SNORM with the model's per-term scales
+  bool Half = false;
+
+  GLenum InternalFormat() const
+  {
+    return this->Bytes ? GL_RGBA8_SNORM : (this->Half ? GL_RGBA16F : GL_RGBA32F);
+  }
+  const char* FormatName() const
+  {
+    return this->Bytes ? "RGBA8_SNORM" : (this->Half ? "RGBA16F" : "RGBA32F");
+  }
+  // A value as the texture stores it (Int8: in units of its scale).
+  float Stored(double value, double scale) const
+  {
+    if (!this->Bytes)
+    {
+      return static_cast<float>(value);
+    }
+    return scale > 0.0 ? static_cast<float>(value / scale) : 0.0f;
+  }
+};
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::PlanTextures(
+  vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, int terms, TextureLayout& layout)
+{
+  vtkNew<vtkBTFAngularGrid> grid;
+  grid->ReadFrom(model);
+  int* n = layout.Grid;
+  grid->GetResolution(n);
+  layout.Channels = model->GetNumberOfChannels();
+  layout.Terms = terms;
+  layout.ModelTerms = model->GetNumberOfTerms();
+  layout.PerChannel = (terms + 3) / 4;
+  layout.Layers = layout.Channels * layout.PerChannel;
+  layout.Width = model->GetWidth();
+  layout.Height = model->GetHeight();
+  const int layers = layout.Layers;
+
+  GLint maxLayers = 0, max2D = 0;
+  renWin->GetState()->vtkglGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  renWin->GetState()->vtkglGetIntegerv(GL_MAX_TEXTURE_SIZE, &max2D);
+  const int max3D = vtkTextureObject::GetMaximumTextureSize3D(renWin);
+  std::ostringstream problem;
+  if (layers > GetMaximumNumberOfLayers() || layers > maxLayers)
+  {
+    problem << layout.Channels << " channels x " << terms << " terms need " << layers
+            << " texture layers; at most " << std::min(GetMaximumNumberOfLayers(), maxLayers)
+            << " fit in one pass (lower MaximumNumberOfTerms)";
+  }
+  else if (layout.Width > max2D || layout.Height > max2D)
+  {
+    problem << "geometry maps of " << layout.Width << " x " << layout.Height
+            << " texels exceed GL_MAX_TEXTURE_SIZE " << max2D;
+  }
+  layout.Blocks[0] = std::max(1, std::min(layers, max3D / std::max(1, n[0])));
+  layout.Blocks[1] = (layers + layout.Blocks[0] - 1) / layout.Blocks[0];
+  if (problem.str().empty() &&
+    (max3D < n[0] || layout.Blocks[1] * n[1] > max3D || n[2] * n[3] > max3D))
+  {
+    problem << "the PAF volume (" << n[0] << " x " << n[1] << " x " << n[2] * n[3] << " per block, "
+            << layers << " blocks) exceeds GL_MAX_3D_TEXTURE_SIZE " << max3D;
+  }
+  if (!problem.str().empty())
+  {
+    this->ReportError(problem.str());
+    return false;
+  }
+
+  // Int8 models are uploaded as signed normalized bytes when every term has
+  // its scales; their product (times 127^2) goes to the shader.
+  layout.Bytes = model->GetQuantization() == vtkBTFModel::Int8;
+  for (int c = 0; layout.Bytes && c < layout.Channels; ++c)
+  {
+    vtkDoubleArray* gs = model->GetGeometryScales(c);
+    vtkDoubleArray* ps = model->GetPAFScales(c);
+    layout.Bytes = gs && ps && gs->GetNumberOfValues() >= layout.ModelTerms &&
+      ps->GetNumberOfValues() >= layout.ModelTerms;
+  }
+  layout.Half = model->GetQuantization() == vtkBTFModel::Float16;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::ComputeTermScales(vtkBTFModel* model, const TextureLayout& layout)
+{
+  Internals& in = *this->Internal;
+  in.TermScales.assign(static_cast<size_t>(4) * layout.Layers, 0.0f);
+  for (int g = 0; g < layout.Layers; ++g)
+  {
+    const int c = g / layout.PerChannel, q = g % layout.PerChannel;
+    for (int j = 0; j < 4 && 4 * q + j < layout.Terms; ++j)
+    {
+      const int t = 4 * q + j;
+      in.TermScales[4 * g + j] = layout.Bytes
+        ? static_cast<float>(model->GetGeometryScales(c)->GetValue(t) *
+            model->GetPAFScales(c)->GetValue(t) * 127.0 * 127.0)
+        : 1.0f;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::UploadGeometryMaps(
+  vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, const TextureLayout& layout)
+{
+  Internals& in = *this->Internal;
+  const int layers = layout.Layers, width = layout.Width, height = layout.Height;
+  // Level 0, then the mipmaps, as one 2D array texture.
+  std::vector<float> level(static_cast<size_t>(layers) * width * height * 4, 0.0f);
+  for (int g = 0; g < layers; ++g)
+  {
+    const int c = g / layout.PerChannel, q = g % layout.PerChannel;
+    const float* maps = model->GetGeometryMaps(c)->GetPointer(0);
+    for (vtkIdType x = 0; x < static_cast<vtkIdType>(width) * height; ++x)
+    {
+      for (int j = 0; j < 4 && 4 * q + j < layout.Terms; ++j)
+      {
+        const int t = 4 * q + j;
+        level[(static_cast<size_t>(g) * width * height + x) * 4 + j] =
+          layout.Stored(maps[x * layout.ModelTerms + t],
+            layout.Bytes ? model->GetGeometryScales(c)->GetValue(t) : 1);
+      }
+    }
+  }
+  ClearGLErrors();
+  GLuint handle = 0;
+  glGenTextures(1, &handle);
+  in.GeometryHandle = handle;
+  in.GeometryMaps->SetContext(renWin);
+  in.GeometryMaps->AssignToExistingTexture(handle, GL_TEXTURE_2D_ARRAY);
+  in.GeometryMaps->SetAutoParameters(0);
+  in.GeometryMaps->Activate();
+  renWin->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const GLenum type = layout.Bytes ? GL_BYTE : GL_FLOAT;
+  int w = width, h = height, levels = 0;
+  for (;;)
+  {
+    if (layout.Bytes)
+    {
+      const std::vector<signed char> data = ToBytes(level);
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, layout.InternalFormat(), w, h, layers, 0, GL_RGBA,
+        type, data.data());
+    }
+    else
+    {
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, layout.InternalFormat(), w, h, layers, 0, GL_RGBA,
+        type, level.data());
+    }
+    ++levels;
+    if (w == 1 && h == 1)
+    {
+      break;
+    }
+    const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+    level = Downsample(level, layers, w, h, w2, h2);
+    w = w2;
+    h = h2;
+  }
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, levels - 1);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  in.GeometryMaps->Deactivate();
+  in.AppliedFilter = -1;
+  return !ClearGLErrors();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::UploadPAFs(
+  vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, const TextureLayout& layout)
+{
+  Internals& in = *this->Internal;
+  // One n_sv x n_tv block per layer, t_l slabs stacked in z.
+  const int* n = layout.Grid;
+  const int sizeX = n[0] * layout.Blocks[0], sizeY = n[1] * layout.Blocks[1], sizeZ = n[2] * n[3];
+  std::vector<float> volume(static_cast<size_t>(sizeX) * sizeY * sizeZ * 4, 0.0f);
+  for (int g = 0; g < layout.Layers; ++g)
+  {
+    const int c = g / layout.PerChannel, q = g % layout.PerChannel;
+    const int x0 = (g % layout.Blocks[0]) * n[0], y0 = (g / layout.Blocks[0]) * n[1];
+    const float* pafs = model->GetPAFs(c)->GetPointer(0);
+    for (int z = 0; z < sizeZ; ++z)
+      for (int itv = 0; itv < n[1]; ++itv)
+        for (int isv = 0; isv < n[0]; ++isv)
+        {
+          const vtkIdType k = (static_cast<vtkIdType>(z) * n[1] + itv) * n[0] + isv;
+          float* out =
+            &volume[((static_cast<size_t>(z) * sizeY + y0 + itv) * sizeX + x0 + isv) * 4];
+          for (int j = 0; j < 4 && 4 * q + j < layout.Terms; ++j)
+          {
+            const int t = 4 * q + j;
+            out[j] = layout.Stored(pafs[k * layout.ModelTerms + t],
+              layout.Bytes ? model->GetPAFScales(c)->GetValue(t) : 1);
+          }
+        }
+  }
+  in.PAFs->SetContext(renWin);
+  in.PAFs->SetInternalFormat(layout.InternalFormat());
+  in.PAFs->SetFormat(GL_RGBA);
+  in.PAFs->SetDataType(layout.Bytes ? GL_BYTE : GL_FLOAT);
+  in.PAFs->SetWrapS(vtkTextureObject::ClampToEdge);
+  in.PAFs->SetWrapT(vtkTextureObject::ClampToEdge);
+  in.PAFs->SetWrapR(vtkTextureObject::ClampToEdge);
+  in.PAFs->SetMinificationFilter(vtkTextureObject::Linear);
+  in.PAFs->SetMagnificationFilter(vtkTextureObject::Linear);
+  bool created;
+  if (layout.Bytes)
+  {
+    std::vector<signed char> data = ToBytes(volume);
+    created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_SIGNED_CHAR, data.data());
+  }
+  else
+  {
+    created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_FLOAT, volume.data());
+  }
+  return created && !ClearGLErrors();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::UploadOmegaLookup(vtkOpenGLRenderWindow* renWin)
+{
+  Internals& in = *this->Internal;
+  const int size = this->LookupTableSize;
+  vtkNew<vtkFloatArray> table;
+  ComputeInverseOmegaTable(this->InverseOmega, size, table);
+  in.OmegaLookup->ReleaseGraphicsResources(renWin);
+  in.OmegaLookup->SetContext(renWin);
+  in.OmegaLookup->SetInternalFormat(GL_RG32F);
+  in.OmegaLookup->SetFormat(GL_RG);
+  in.OmegaLookup->SetDataType(GL_FLOAT);
+  in.OmegaLookup->SetWrapS(vtkTextureObject::ClampToEdge);
+  in.OmegaLookup->SetWrapT(vtkTextureObject::ClampToEdge);
+  in.OmegaLookup->SetMinificationFilter(vtkTextureObject::Linear);
+  in.OmegaLookup->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!in.OmegaLookup->Create2DFromRaw(size, size, 2, VTK_FLOAT, table->GetPointer(0)))
+  {
+    this->ReportError("the Omega^-1 lookup texture could not be created");
+    return false;
+  }
+  in.LookupSize = size;
+  in.LookupMode = this->InverseOmega;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
 {
   Internals& in = *this->Internal;
@@ -619,194 +668,25 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
       in.ReleaseTextures(in.Context);
     }
     in.Context = renWin;
-
-    vtkNew<vtkBTFAngularGrid> grid;
-    grid->ReadFrom(model);
-    int n[4];
-    grid->GetResolution(n);
-    const int channels = model->GetNumberOfChannels();
-    const int terms = maximumTerms;
-    const int modelTerms = model->GetNumberOfTerms();
-    const int perChannel = (terms + 3) / 4;
-    const int layers = channels * perChannel;
-    const int width = model->GetWidth(), height = model->GetHeight();
-
-    GLint maxLayers = 0, max2D = 0;
-    renWin->GetState()->vtkglGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
-    renWin->GetState()->vtkglGetIntegerv(GL_MAX_TEXTURE_SIZE, &max2D);
-    const int max3D = vtkTextureObject::GetMaximumTextureSize3D(renWin);
-    std::ostringstream problem;
-    if (layers > GetMaximumNumberOfLayers() || layers > maxLayers)
+    TextureLayout layout;
+    if (!this->PlanTextures(renWin, model, maximumTerms, layout))
     {
-      problem << channels << " channels x " << terms << " terms need " << layers
-              << " texture layers; at most " << std::min(GetMaximumNumberOfLayers(), maxLayers)
-              << " fit in one pass (lower MaximumNumberOfTerms)";
-    }
-    else if (width > max2D || height > max2D)
-    {
-      problem << "geometry maps of " << width << " x " << height
-              << " texels exceed GL_MAX_TEXTURE_SIZE " << max2D;
-    }
-    const int blocksX = std::max(1, std::min(layers, max3D / std::max(1, n[0])));
-    const int blocksY = (layers + blocksX - 1) / blocksX;
-    if (problem.str().empty() && (max3D < n[0] || blocksY * n[1] > max3D || n[2] * n[3] > max3D))
-    {
-      problem << "the PAF volume (" << n[0] << " x " << n[1] << " x " << n[2] * n[3]
-              << " per block, " << layers << " blocks) exceeds GL_MAX_3D_TEXTURE_SIZE " << max3D;
-    }
-    if (!problem.str().empty())
-    {
-      this->ReportError(problem.str());
       return false;
     }
-
-    // Int8 models are uploaded as signed normalized bytes when every term
-    // has its scales; their product (times 127^2) goes to the shader.
-    bool bytes = model->GetQuantization() == vtkBTFModel::Int8;
-    for (int c = 0; bytes && c < channels; ++c)
-    {
-      vtkDoubleArray* gs = model->GetGeometryScales(c);
-      vtkDoubleArray* ps = model->GetPAFScales(c);
-      bytes =
-        gs && ps && gs->GetNumberOfValues() >= modelTerms && ps->GetNumberOfValues() >= modelTerms;
-    }
-    const bool half = model->GetQuantization() == vtkBTFModel::Float16;
-    const GLenum internalFormat = bytes ? GL_RGBA8_SNORM : (half ? GL_RGBA16F : GL_RGBA32F);
-    const GLenum type = bytes ? GL_BYTE : GL_FLOAT;
-
-    in.TermScales.assign(static_cast<size_t>(4) * layers, 0.0f);
-    for (int g = 0; g < layers; ++g)
-    {
-      const int c = g / perChannel, q = g % perChannel;
-      for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
-      {
-        const int t = 4 * q + j;
-        in.TermScales[4 * g + j] = bytes
-          ? static_cast<float>(model->GetGeometryScales(c)->GetValue(t) *
-              model->GetPAFScales(c)->GetValue(t) * 127.0 * 127.0)
-          : 1.0f;
-      }
-    }
-    auto stored = [&](double value, double scale)
-    {
-      if (!bytes)
-      {
-        return static_cast<float>(value);
-      }
-      return scale > 0.0 ? static_cast<float>(value / scale) : 0.0f;
-    };
-
-    // Geometry maps: level 0, then the mipmaps, as one 2D array texture.
-    std::vector<float> level(static_cast<size_t>(layers) * width * height * 4, 0.0f);
-    for (int g = 0; g < layers; ++g)
-    {
-      const int c = g / perChannel, q = g % perChannel;
-      const float* maps = model->GetGeometryMaps(c)->GetPointer(0);
-      for (vtkIdType x = 0; x < static_cast<vtkIdType>(width) * height; ++x)
-      {
-        for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
-        {
-          const int t = 4 * q + j;
-          level[(static_cast<size_t>(g) * width * height + x) * 4 + j] =
-            stored(maps[x * modelTerms + t], bytes ? model->GetGeometryScales(c)->GetValue(t) : 1);
-        }
-      }
-    }
-    ClearGLErrors();
-    GLuint handle = 0;
-    glGenTextures(1, &handle);
-    in.GeometryHandle = handle;
-    in.GeometryMaps->SetContext(renWin);
-    in.GeometryMaps->AssignToExistingTexture(handle, GL_TEXTURE_2D_ARRAY);
-    in.GeometryMaps->SetAutoParameters(0);
-    in.GeometryMaps->Activate();
-    renWin->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    int w = width, h = height, levels = 0;
-    for (;;)
-    {
-      if (bytes)
-      {
-        const std::vector<signed char> data = ToBytes(level);
-        glTexImage3D(
-          GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type, data.data());
-      }
-      else
-      {
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, levels, internalFormat, w, h, layers, 0, GL_RGBA, type,
-          level.data());
-      }
-      ++levels;
-      if (w == 1 && h == 1)
-      {
-        break;
-      }
-      const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
-      level = Downsample(level, layers, w, h, w2, h2);
-      w = w2;
-      h = h2;
-    }
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, levels - 1);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    in.GeometryMaps->Deactivate();
-    in.AppliedFilter = -1;
-
-    // PAFs: one n_sv x n_tv block per layer, t_l slabs stacked in z.
-    const int sizeX = n[0] * blocksX, sizeY = n[1] * blocksY, sizeZ = n[2] * n[3];
-    std::vector<float> volume(static_cast<size_t>(sizeX) * sizeY * sizeZ * 4, 0.0f);
-    for (int g = 0; g < layers; ++g)
-    {
-      const int c = g / perChannel, q = g % perChannel;
-      const int x0 = (g % blocksX) * n[0], y0 = (g / blocksX) * n[1];
-      const float* pafs = model->GetPAFs(c)->GetPointer(0);
-      for (int z = 0; z < sizeZ; ++z)
-        for (int itv = 0; itv < n[1]; ++itv)
-          for (int isv = 0; isv < n[0]; ++isv)
-          {
-            const vtkIdType k = (static_cast<vtkIdType>(z) * n[1] + itv) * n[0] + isv;
-            float* out =
-              &volume[((static_cast<size_t>(z) * sizeY + y0 + itv) * sizeX + x0 + isv) * 4];
-            for (int j = 0; j < 4 && 4 * q + j < terms; ++j)
-            {
-              const int t = 4 * q + j;
-              out[j] =
-                stored(pafs[k * modelTerms + t], bytes ? model->GetPAFScales(c)->GetValue(t) : 1);
-            }
-          }
-    }
-    in.PAFs->SetContext(renWin);
-    in.PAFs->SetInternalFormat(internalFormat);
-    in.PAFs->SetFormat(GL_RGBA);
-    in.PAFs->SetDataType(type);
-    in.PAFs->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.PAFs->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.PAFs->SetWrapR(vtkTextureObject::ClampToEdge);
-    in.PAFs->SetMinificationFilter(vtkTextureObject::Linear);
-    in.PAFs->SetMagnificationFilter(vtkTextureObject::Linear);
-    bool created;
-    if (bytes)
-    {
-      std::vector<signed char> data = ToBytes(volume);
-      created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_SIGNED_CHAR, data.data());
-    }
-    else
-    {
-      created = in.PAFs->Create3DFromRaw(sizeX, sizeY, sizeZ, 4, VTK_FLOAT, volume.data());
-    }
-    if (!created || ClearGLErrors())
+    this->ComputeTermScales(model, layout);
+    if (!this->UploadGeometryMaps(renWin, model, layout) ||
+      !this->UploadPAFs(renWin, model, layout))
     {
       in.ReleaseTextures(renWin);
       this->ReportError("the BTF textures could not be created");
       return false;
     }
 
-    in.Terms = terms;
-    in.Channels = channels;
-    in.LayersPerChannel = perChannel;
-    in.Blocks[0] = blocksX;
-    in.Blocks[1] = blocksY;
-    std::copy(n, n + 4, in.Grid);
+    in.Terms = layout.Terms;
+    in.Channels = layout.Channels;
+    in.LayersPerChannel = layout.PerChannel;
+    std::copy(layout.Blocks, layout.Blocks + 2, in.Blocks);
+    std::copy(layout.Grid, layout.Grid + 4, in.Grid);
     in.ColorModel = model->GetColorModel();
     double inverse[9];
     model->GetInverseColorTransform(inverse);
@@ -815,7 +695,7 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
     in.Model = model;
     in.ModelTime = model->GetMTime();
     in.MaximumTerms = maximumTerms;
-    in.Format = bytes ? "RGBA8_SNORM" : (half ? "RGBA16F" : "RGBA32F");
+    in.Format = layout.FormatName();
     ++in.Uploads;
   }
 
@@ -823,25 +703,7 @@ bool vtkBTFPolyDataMapper::UploadTextures(vtkRenderer* ren, vtkBTFModel* model)
   if (this->InverseOmega != Analytic &&
     (in.LookupSize != this->LookupTableSize || in.LookupMode != this->InverseOmega))
   {
-    const int size = this->LookupTableSize;
-    vtkNew<vtkFloatArray> table;
-    ComputeInverseOmegaTable(this->InverseOmega, size, table);
-    in.OmegaLookup->ReleaseGraphicsResources(renWin);
-    in.OmegaLookup->SetContext(renWin);
-    in.OmegaLookup->SetInternalFormat(GL_RG32F);
-    in.OmegaLookup->SetFormat(GL_RG);
-    in.OmegaLookup->SetDataType(GL_FLOAT);
-    in.OmegaLookup->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.OmegaLookup->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.OmegaLookup->SetMinificationFilter(vtkTextureObject::Linear);
-    in.OmegaLookup->SetMagnificationFilter(vtkTextureObject::Linear);
-    if (!in.OmegaLookup->Create2DFromRaw(size, size, 2, VTK_FLOAT, table->GetPointer(0)))
-    {
-      this->ReportError("the Omega^-1 lookup texture could not be created");
-      return false;
-    }
-    in.LookupSize = size;
-    in.LookupMode = this->InverseOmega;
+    return this->UploadOmegaLookup(renWin);
   }
   return true;
 }
@@ -928,7 +790,8 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
   vtkDataArray* bitangents = this->CurrentInput->GetPointData()->GetArray("Bitangents");
   in.Handedness = bitangents && bitangents->GetNumberOfComponents() == 3;
   key << in.Channels << " " << in.LayersPerChannel << " " << in.ShaderLights << " "
-      << this->InverseOmega << " " << this->Interpolate << " " << in.Handedness;
+      << this->InverseOmega << " " << this->Interpolate << " " << in.Handedness << " "
+      << in.ColorModel;
   if (key.str() != in.ShaderKey)
   {
     in.ShaderKey = key.str();
@@ -1095,10 +958,15 @@ void vtkBTFPolyDataMapper::ReplaceShaderLight(
           << "#define BTF_LAYERS " << std::max(1, in.Channels * in.LayersPerChannel) << "\n"
           << "#define BTF_LIGHTS " << in.ShaderLights << "\n"
           << "#define BTF_OMEGA " << this->InverseOmega << "\n"
-          << "#define BTF_NEAREST " << (this->Interpolate ? 0 : 1) << "\n";
+          << "#define BTF_NEAREST " << (this->Interpolate ? 0 : 1) << "\n"
+          << "#define BTF_COLOR_RGB " << vtkBTFModel::RGB << "\n"
+          << "#define BTF_COLOR_LINEAR_TRANSFORM " << vtkBTFModel::LinearTransform << "\n"
+          << "#define BTF_COLOR_LOG_YUV " << vtkBTFModel::LogYUV << "\n"
+          << "#define BTF_COLOR_LOG_RGB " << vtkBTFModel::LogRGB << "\n"
+          << "#define BTF_COLOR_MODEL " << in.ColorModel << "\n";
   vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Dec", defines.str() + FragmentDeclarations + "//VTK::Light::Dec");
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", FragmentImplementation);
+    fs, "//VTK::Light::Dec", defines.str() + vtkBTFMapperDeclarations + "//VTK::Light::Dec");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", vtkBTFMapperPerPixelFS);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
@@ -1132,10 +1000,6 @@ void vtkBTFPolyDataMapper::SetMapperShaderParameters(
   program->SetUniform2f("btfTiling", tiling);
   program->SetUniformf("btfExposure", static_cast<float>(this->Exposure));
   program->SetUniformi("btfEncodeSRGB", this->EncodeSRGB ? 1 : 0);
-  if (program->IsUniformUsed("btfColorModel"))
-  {
-    program->SetUniformi("btfColorModel", in.ColorModel);
-  }
   if (program->IsUniformUsed("btfInverseColor"))
   {
     program->SetUniform3fv("btfInverseColor", 3, in.InverseColor);

@@ -76,6 +76,7 @@
 
 class vtkBTFModel;
 class vtkFloatArray;
+class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 
 class VTKBTFRENDERING_EXPORT vtkBTFPolyDataMapper : public vtkOpenGLPolyDataMapper
@@ -280,7 +281,18 @@ private:
 
   // Checks the input and the model; sets LastError.
   bool CheckInputs(vtkBTFModel* model);
+  // The texture upload's steps: the layout and format (checked against the
+  // GL's limits), the per-term scales, the geometry maps with their mipmaps,
+  // the PAF volume, the Omega^-1 lookup table.
+  struct TextureLayout;
   bool UploadTextures(vtkRenderer* ren, vtkBTFModel* model);
+  bool PlanTextures(
+    vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, int terms, TextureLayout& layout);
+  void ComputeTermScales(vtkBTFModel* model, const TextureLayout& layout);
+  bool UploadGeometryMaps(
+    vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, const TextureLayout& layout);
+  bool UploadPAFs(vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, const TextureLayout& layout);
+  bool UploadOmegaLookup(vtkOpenGLRenderWindow* renWin);
   void UpdateLights(vtkRenderer* ren);
   void ReportError(const std::string& message);
 
