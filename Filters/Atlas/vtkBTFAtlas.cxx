@@ -1,0 +1,1332 @@
+#include "vtkBTFAtlas.h"
+
+#include "vtkBTFCleanSurface.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkBTFAtlas);
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point3 = Kernel::Point_3;
+using Point2 = Kernel::Point_2;
+using Mesh = CGAL::Surface_mesh<Point3>;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+
+using Vec3 = std::array<double, 3>;
+using UV = std::array<double, 2>;
+using Faces = std::vector<vtkIdType>;
+
+// Texels between a chart's extent and the texels it is given, on each side,
+// so that rounding TCoords to float never reaches the gutter.
+constexpr double Margin = 0.05;
+
+Vec3 Sub(const Vec3& a, const Vec3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+Vec3 Unit(const Vec3& a, const Vec3& fallback)
+{
+  const double n = std::sqrt(Dot(a, a));
+  return n > 0.0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : fallback;
+}
+
+std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
+{
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+}
+
+// The cleaned triangle mesh with what the charting needs.
+struct Surface
+{
+  std::vector<Vec3> P;
+  std::vector<std::array<vtkIdType, 3>> T;
+  std::vector<Vec3> N;   // unit face normals
+  std::vector<double> A; // face areas
+  // The face across edge k (corners k, k + 1); -1 on a border. Across is the
+  // same but -1 on seams too: what chart growth may cross.
+  std::vector<std::array<vtkIdType, 3>> Neighbor;
+  std::vector<std::array<vtkIdType, 3>> Across;
+};
+
+void BuildSurface(vtkPolyData* clean, double seamAngle, Surface& s)
+{
+  const vtkIdType np = clean->GetNumberOfPoints();
+  s.P.resize(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    clean->GetPoint(i, s.P[i].data());
+  }
+  vtkCellArray* polys = clean->GetPolys();
+  const vtkIdType nf = polys->GetNumberOfCells();
+  s.T.resize(nf);
+  s.N.resize(nf);
+  s.A.resize(nf);
+  vtkIdType n;
+  const vtkIdType* ids;
+  std::unordered_map<std::uint64_t, std::pair<vtkIdType, int>> halfedges;
+  halfedges.reserve(3 * nf);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    polys->GetCellAtId(f, n, ids);
+    s.T[f] = { ids[0], ids[1], ids[2] };
+    const Vec3 c = Cross(Sub(s.P[ids[1]], s.P[ids[0]]), Sub(s.P[ids[2]], s.P[ids[0]]));
+    s.A[f] = 0.5 * std::sqrt(Dot(c, c));
+    s.N[f] = Unit(c, Vec3{ 0.0, 0.0, 1.0 });
+    for (int k = 0; k < 3; ++k)
+    {
+      halfedges[EdgeKey(ids[k], ids[(k + 1) % 3])] = { f, k };
+    }
+  }
+  const double cosSeam = std::cos(vtkMath::RadiansFromDegrees(seamAngle));
+  s.Neighbor.assign(nf, { -1, -1, -1 });
+  s.Across.assign(nf, { -1, -1, -1 });
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = halfedges.find(EdgeKey(s.T[f][(k + 1) % 3], s.T[f][k]));
+      if (it != halfedges.end())
+      {
+        const vtkIdType g = it->second.first;
+        s.Neighbor[f][k] = g;
+        if (seamAngle >= 180.0 || Dot(s.N[f], s.N[g]) >= cosSeam)
+        {
+          s.Across[f][k] = g;
+        }
+      }
+    }
+  }
+}
+
+// Charts as a face -> chart map, grown and regrown as the class documents.
+struct Charting
+{
+  const Surface& S;
+  double CosCone;
+  std::vector<int> Chart;
+  int Count = 0;
+
+  using Item = std::pair<double, vtkIdType>;
+  using Queue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
+
+  // Grows chart c from seed against its running mean normal.
+  void GrowFrom(vtkIdType seed, int c)
+  {
+    Vec3 sum{ 0.0, 0.0, 0.0 };
+    Queue queue;
+    queue.push({ 0.0, seed });
+    while (!queue.empty())
+    {
+      const vtkIdType f = queue.top().second;
+      queue.pop();
+      if (this->Chart[f] != -1)
+      {
+        continue;
+      }
+      const Vec3 axis = Unit(sum, this->S.N[seed]);
+      if (f != seed && Dot(this->S.N[f], axis) < this->CosCone)
+      {
+        continue;
+      }
+      this->Chart[f] = c;
+      for (int d = 0; d < 3; ++d)
+      {
+        sum[d] += this->S.A[f] * this->S.N[f][d];
+      }
+      const Vec3 now = Unit(sum, this->S.N[seed]);
+      for (vtkIdType g : this->S.Across[f])
+      {
+        if (g >= 0 && this->Chart[g] == -1)
+        {
+          queue.push({ 1.0 - Dot(this->S.N[g], now), g });
+        }
+      }
+    }
+  }
+
+  // New charts for the faces without one, seeded in id order.
+  void GrowLeftovers()
+  {
+    for (vtkIdType f = 0; f < static_cast<vtkIdType>(this->Chart.size()); ++f)
+    {
+      if (this->Chart[f] == -1)
+      {
+        this->GrowFrom(f, this->Count++);
+      }
+    }
+  }
+
+  // Area-weighted mean normals of the charts.
+  std::vector<Vec3> Axes() const
+  {
+    std::vector<Vec3> sums(this->Count, Vec3{ 0.0, 0.0, 0.0 });
+    for (std::size_t f = 0; f < this->Chart.size(); ++f)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        sums[this->Chart[f]][d] += this->S.A[f] * this->S.N[f][d];
+      }
+    }
+    std::vector<Vec3> axes(this->Count);
+    for (int c = 0; c < this->Count; ++c)
+    {
+      axes[c] = Unit(sums[c], Vec3{ 0.0, 0.0, 1.0 });
+    }
+    return axes;
+  }
+
+  // One Lloyd iteration: reseed every chart at its most central face, then
+  // regrow all together against their fixed axes; leftovers seed new charts.
+  void Lloyd()
+  {
+    const std::size_t nf = this->Chart.size();
+    const std::vector<Vec3> axes = this->Axes();
+    std::vector<int> depth(nf, -1);
+    std::deque<vtkIdType> front;
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      for (vtkIdType g : this->S.Neighbor[f])
+      {
+        if (g < 0 || this->Chart[g] != this->Chart[f])
+        {
+          depth[f] = 0;
+          front.push_back(static_cast<vtkIdType>(f));
+          break;
+        }
+      }
+    }
+    while (!front.empty())
+    {
+      const vtkIdType f = front.front();
+      front.pop_front();
+      for (vtkIdType g : this->S.Neighbor[f])
+      {
+        if (g >= 0 && depth[g] == -1)
+        {
+          depth[g] = depth[f] + 1;
+          front.push_back(g);
+        }
+      }
+    }
+    std::vector<vtkIdType> seeds(this->Count, -1);
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      const int c = this->Chart[f];
+      const vtkIdType s = seeds[c];
+      if (s < 0 || depth[f] > depth[s] ||
+        (depth[f] == depth[s] && Dot(this->S.N[f], axes[c]) > Dot(this->S.N[s], axes[c])))
+      {
+        seeds[c] = static_cast<vtkIdType>(f);
+      }
+    }
+    std::fill(this->Chart.begin(), this->Chart.end(), -1);
+    using Entry = std::tuple<double, vtkIdType, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (int c = 0; c < this->Count; ++c)
+    {
+      this->Chart[seeds[c]] = c;
+    }
+    auto pushAround = [&](vtkIdType f, int c)
+    {
+      for (vtkIdType g : this->S.Across[f])
+      {
+        if (g >= 0 && this->Chart[g] == -1)
+        {
+          queue.push(Entry{ 1.0 - Dot(this->S.N[g], axes[c]), g, c });
+        }
+      }
+    };
+    for (int c = 0; c < this->Count; ++c)
+    {
+      pushAround(seeds[c], c);
+    }
+    while (!queue.empty())
+    {
+      const vtkIdType f = std::get<1>(queue.top());
+      const int c = std::get<2>(queue.top());
+      queue.pop();
+      if (this->Chart[f] != -1 || Dot(this->S.N[f], axes[c]) < this->CosCone)
+      {
+        continue;
+      }
+      this->Chart[f] = c;
+      pushAround(f, c);
+    }
+    this->GrowLeftovers();
+  }
+
+  // Merges neighbouring charts while the union keeps its normal cone.
+  void Merge()
+  {
+    const std::size_t nf = this->Chart.size();
+    for (int pass = 0; pass < 30; ++pass)
+    {
+      std::vector<Faces> faces(this->Count);
+      std::vector<Vec3> sums(this->Count, Vec3{ 0.0, 0.0, 0.0 });
+      std::vector<double> areas(this->Count, 0.0);
+      std::vector<std::map<int, double>> shared(this->Count);
+      for (std::size_t f = 0; f < nf; ++f)
+      {
+        const int c = this->Chart[f];
+        faces[c].push_back(static_cast<vtkIdType>(f));
+        areas[c] += this->S.A[f];
+        for (int d = 0; d < 3; ++d)
+        {
+          sums[c][d] += this->S.A[f] * this->S.N[f][d];
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType g = this->S.Across[f][k];
+          if (g >= 0 && this->Chart[g] != c)
+          {
+            const Vec3 e = Sub(this->S.P[this->S.T[f][(k + 1) % 3]], this->S.P[this->S.T[f][k]]);
+            shared[c][this->Chart[g]] += std::sqrt(Dot(e, e));
+          }
+        }
+      }
+      std::vector<int> order(this->Count);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(
+        order.begin(), order.end(), [&](int a, int b) { return areas[a] < areas[b]; });
+      std::vector<int> into(this->Count, -1);
+      std::vector<bool> changed(this->Count, false);
+      bool merged = false;
+      for (int c : order)
+      {
+        if (changed[c])
+        {
+          continue;
+        }
+        std::vector<std::pair<double, int>> candidates;
+        for (const auto& entry : shared[c])
+        {
+          candidates.push_back({ -entry.second, entry.first });
+        }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto& candidate : candidates)
+        {
+          const int d = candidate.second;
+          if (changed[d])
+          {
+            continue;
+          }
+          const Vec3 axis =
+            Unit(Vec3{ sums[c][0] + sums[d][0], sums[c][1] + sums[d][1], sums[c][2] + sums[d][2] },
+              Vec3{ 0.0, 0.0, 1.0 });
+          auto inCone = [&](vtkIdType f) { return Dot(this->S.N[f], axis) >= this->CosCone; };
+          if (std::all_of(faces[c].begin(), faces[c].end(), inCone) &&
+            std::all_of(faces[d].begin(), faces[d].end(), inCone))
+          {
+            into[c] = d;
+            changed[c] = changed[d] = true;
+            merged = true;
+            break;
+          }
+        }
+      }
+      if (!merged)
+      {
+        break;
+      }
+      std::vector<int> number(this->Count, -1);
+      int count = 0;
+      for (int c = 0; c < this->Count; ++c)
+      {
+        if (into[c] == -1)
+        {
+          number[c] = count++;
+        }
+      }
+      for (int& c : this->Chart)
+      {
+        c = number[into[c] == -1 ? c : into[c]];
+      }
+      this->Count = count;
+    }
+  }
+};
+
+// The local vertices of a set of faces, in order of first use, and the
+// faces on them.
+struct Patch
+{
+  std::vector<vtkIdType> Vertices;
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+};
+
+Patch MakePatch(const Surface& s, const Faces& faces)
+{
+  Patch patch;
+  std::unordered_map<vtkIdType, vtkIdType> local;
+  for (vtkIdType f : faces)
+  {
+    std::array<vtkIdType, 3> t;
+    for (int k = 0; k < 3; ++k)
+    {
+      auto found = local.emplace(s.T[f][k], static_cast<vtkIdType>(patch.Vertices.size()));
+      if (found.second)
+      {
+        patch.Vertices.push_back(s.T[f][k]);
+      }
+      t[k] = found.first->second;
+    }
+    patch.Triangles.push_back(t);
+  }
+  return patch;
+}
+
+// Faces reached by hops across shared edges from start (-1: not reached).
+std::vector<int> Hops(const Surface& s, const std::unordered_map<vtkIdType, int>& in,
+  const std::vector<vtkIdType>& from)
+{
+  std::vector<int> hops(in.size(), -1);
+  std::deque<vtkIdType> front;
+  for (vtkIdType f : from)
+  {
+    hops[in.at(f)] = 0;
+    front.push_back(f);
+  }
+  while (!front.empty())
+  {
+    const vtkIdType f = front.front();
+    front.pop_front();
+    for (vtkIdType g : s.Neighbor[f])
+    {
+      auto it = g >= 0 ? in.find(g) : in.end();
+      if (it != in.end() && hops[it->second] == -1)
+      {
+        hops[it->second] = hops[in.at(f)] + 1;
+        front.push_back(g);
+      }
+    }
+  }
+  return hops;
+}
+
+// Whether the faces form a topological disk: edge-connected, V - E + F = 1,
+// one boundary loop that visits each of its vertices once.
+bool IsDisk(const Surface& s, const Faces& faces)
+{
+  std::unordered_map<vtkIdType, int> in;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    in[faces[i]] = static_cast<int>(i);
+  }
+  const std::vector<int> hops = Hops(s, in, { faces[0] });
+  if (std::find(hops.begin(), hops.end(), -1) != hops.end())
+  {
+    return false;
+  }
+  std::unordered_map<std::uint64_t, int> edges;
+  std::unordered_map<vtkIdType, int> vertices;
+  for (vtkIdType f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = s.T[f][k], b = s.T[f][(k + 1) % 3];
+      ++edges[EdgeKey(std::min(a, b), std::max(a, b))];
+      vertices[a] = 0;
+    }
+  }
+  const long chi = static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) +
+    static_cast<long>(faces.size());
+  if (chi != 1)
+  {
+    return false;
+  }
+  std::unordered_map<vtkIdType, vtkIdType> next;
+  for (vtkIdType f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = s.T[f][k], b = s.T[f][(k + 1) % 3];
+      if (edges[EdgeKey(std::min(a, b), std::max(a, b))] == 1 && !next.emplace(a, b).second)
+      {
+        return false;
+      }
+    }
+  }
+  if (next.empty())
+  {
+    return false;
+  }
+  std::size_t steps = 0;
+  const vtkIdType start = next.begin()->first;
+  vtkIdType v = start;
+  do
+  {
+    auto it = next.find(v);
+    if (it == next.end())
+    {
+      return false;
+    }
+    v = it->second;
+    ++steps;
+  } while (v != start && steps <= next.size());
+  return v == start && steps == next.size();
+}
+
+// Splits faces (at least two) in two: those nearer (in hops) to one or the
+// other of two most distant faces; a face-disconnected set is split into the
+// part reached from its first face and the rest.
+std::pair<Faces, Faces> Split(const Surface& s, const Faces& faces)
+{
+  std::unordered_map<vtkIdType, int> in;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    in[faces[i]] = static_cast<int>(i);
+  }
+  std::pair<Faces, Faces> parts;
+  std::vector<int> hops = Hops(s, in, { faces[0] });
+  if (std::find(hops.begin(), hops.end(), -1) != hops.end())
+  {
+    for (std::size_t i = 0; i < faces.size(); ++i)
+    {
+      (hops[i] >= 0 ? parts.first : parts.second).push_back(faces[i]);
+    }
+    return parts;
+  }
+  auto farthest = [&](const std::vector<int>& h)
+  { return faces[std::max_element(h.begin(), h.end()) - h.begin()]; };
+  const vtkIdType a = farthest(hops);
+  const std::vector<int> fromA = Hops(s, in, { a });
+  const vtkIdType b = farthest(fromA);
+  const std::vector<int> fromB = Hops(s, in, { b });
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    const bool first = fromA[i] < fromB[i] || (fromA[i] == fromB[i] && faces[i] < b);
+    (first ? parts.first : parts.second).push_back(faces[i]);
+  }
+  return parts;
+}
+
+// Sander et al.'s stretch of one triangle: false when its texture area is
+// not positive. a2: texture area; l2: (G^2 + g^2) / 2; linf: G.
+bool TriangleStretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const UV& p1, const UV& p2,
+  const UV& p3, double& a2, double& l2, double& linf)
+{
+  a2 = 0.5 * ((p2[0] - p1[0]) * (p3[1] - p1[1]) - (p3[0] - p1[0]) * (p2[1] - p1[1]));
+  if (!(a2 > 0.0))
+  {
+    return false;
+  }
+  Vec3 ss, st;
+  for (int d = 0; d < 3; ++d)
+  {
+    ss[d] =
+      (q1[d] * (p2[1] - p3[1]) + q2[d] * (p3[1] - p1[1]) + q3[d] * (p1[1] - p2[1])) / (2 * a2);
+    st[d] =
+      (q1[d] * (p3[0] - p2[0]) + q2[d] * (p1[0] - p3[0]) + q3[d] * (p2[0] - p1[0])) / (2 * a2);
+  }
+  const double a = Dot(ss, ss), b = Dot(ss, st), c = Dot(st, st);
+  l2 = 0.5 * (a + c);
+  linf = std::sqrt(0.5 * ((a + c) + std::sqrt((a - c) * (a - c) + 4 * b * b)));
+  return std::isfinite(l2) && std::isfinite(linf);
+}
+
+// Stretch sums over triangles: sum A3, sum A2, sum A3 L2^2, max Linf.
+struct StretchSum
+{
+  double A3 = 0.0, A2 = 0.0, L2 = 0.0, LInf = 0.0;
+  vtkIdType Flipped = 0;
+  void Add(const Vec3& q1, const Vec3& q2, const Vec3& q3, const UV& p1, const UV& p2, const UV& p3,
+    double a3)
+  {
+    double a2, l2, linf;
+    if (!TriangleStretch(q1, q2, q3, p1, p2, p3, a2, l2, linf))
+    {
+      ++this->Flipped;
+      return;
+    }
+    this->A3 += a3;
+    this->A2 += a2;
+    this->L2 += a3 * l2;
+    this->LInf = std::max(this->LInf, linf);
+  }
+  double NormalizedL2() const { return std::sqrt(this->L2 / this->A3 * this->A2 / this->A3); }
+  double NormalizedLInf() const { return this->LInf * std::sqrt(this->A2 / this->A3); }
+};
+
+// A flattened chart: texture coordinates per patch vertex.
+struct Flat
+{
+  std::vector<UV> UVs;
+  double L2 = std::numeric_limits<double>::infinity();
+  bool Ok = false;
+};
+
+void Measure(const Surface& s, const Patch& patch, Flat& flat)
+{
+  // Orient the chart counter-clockwise (a free-border method may mirror it).
+  double signedArea = 0.0;
+  for (const auto& t : patch.Triangles)
+  {
+    const UV &p1 = flat.UVs[t[0]], &p2 = flat.UVs[t[1]], &p3 = flat.UVs[t[2]];
+    signedArea += (p2[0] - p1[0]) * (p3[1] - p1[1]) - (p3[0] - p1[0]) * (p2[1] - p1[1]);
+  }
+  if (signedArea < 0.0)
+  {
+    for (UV& p : flat.UVs)
+    {
+      p[0] = -p[0];
+    }
+  }
+  StretchSum sum;
+  for (const auto& t : patch.Triangles)
+  {
+    const Vec3 &q1 = s.P[patch.Vertices[t[0]]], &q2 = s.P[patch.Vertices[t[1]]],
+               &q3 = s.P[patch.Vertices[t[2]]];
+    const Vec3 c = Cross(Sub(q2, q1), Sub(q3, q1));
+    sum.Add(q1, q2, q3, flat.UVs[t[0]], flat.UVs[t[1]], flat.UVs[t[2]], 0.5 * std::sqrt(Dot(c, c)));
+  }
+  flat.Ok = sum.Flipped == 0 && sum.A3 > 0.0;
+  flat.L2 = flat.Ok ? sum.NormalizedL2() : std::numeric_limits<double>::infinity();
+  flat.Ok = flat.Ok && std::isfinite(flat.L2);
+}
+
+// Flattens a disk patch with CGAL (method LSCM or ARAP).
+Flat Flatten(const Surface& s, const Patch& patch, int method)
+{
+  Flat flat;
+  if (patch.Triangles.size() == 1)
+  {
+    // One triangle: laid down isometrically.
+    const Vec3 &q1 = s.P[patch.Vertices[0]], &q2 = s.P[patch.Vertices[1]],
+               &q3 = s.P[patch.Vertices[2]];
+    const Vec3 e1 = Sub(q2, q1), e2 = Sub(q3, q1);
+    const double l1 = std::sqrt(Dot(e1, e1));
+    const double x = Dot(e1, e2) / l1;
+    const Vec3 c = Cross(e1, e2);
+    flat.UVs = { UV{ 0.0, 0.0 }, UV{ l1, 0.0 }, UV{ x, std::sqrt(Dot(c, c)) / l1 } };
+    Measure(s, patch, flat);
+    return flat;
+  }
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vertices;
+  vertices.reserve(patch.Vertices.size());
+  for (vtkIdType v : patch.Vertices)
+  {
+    vertices.push_back(mesh.add_vertex(Point3(s.P[v][0], s.P[v][1], s.P[v][2])));
+  }
+  for (const auto& t : patch.Triangles)
+  {
+    if (mesh.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]) == Mesh::null_face())
+    {
+      return flat;
+    }
+  }
+  const auto border = CGAL::Polygon_mesh_processing::longest_border(mesh).first;
+  if (border == Mesh::null_halfedge())
+  {
+    return flat;
+  }
+  auto uvmap = mesh.add_property_map<Mesh::Vertex_index, Point2>("v:uv").first;
+  SMP::Error_code error = SMP::ERROR_EMPTY_MESH;
+  try
+  {
+    if (method == vtkBTFAtlas::LSCM)
+    {
+      error = SMP::parameterize(mesh, SMP::LSCM_parameterizer_3<Mesh>(), border, uvmap);
+    }
+    else
+    {
+      error = SMP::parameterize(mesh, SMP::ARAP_parameterizer_3<Mesh>(), border, uvmap);
+    }
+  }
+  catch (...)
+  {
+    return flat;
+  }
+  if (error != SMP::OK)
+  {
+    return flat;
+  }
+  flat.UVs.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    flat.UVs[i] = { uvmap[vertices[i]].x(), uvmap[vertices[i]].y() };
+  }
+  Measure(s, patch, flat);
+  return flat;
+}
+
+// A chart ready for packing: its patch, its texture coordinates scaled to
+// its 3D area and rotated into its minimum-area bounding rectangle
+// [0, Width] x [0, Height].
+struct Chart
+{
+  Faces Faces_;
+  Patch Patch_;
+  std::vector<UV> UVs;
+  double Width = 0.0, Height = 0.0;
+  int Method = vtkBTFAtlas::LSCM;
+};
+
+double CrossZ(const UV& o, const UV& a, const UV& b)
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+void Frame(const Surface& s, Chart& chart)
+{
+  double a2 = 0.0, a3 = 0.0;
+  for (std::size_t i = 0; i < chart.Patch_.Triangles.size(); ++i)
+  {
+    const auto& t = chart.Patch_.Triangles[i];
+    a2 += 0.5 * CrossZ(chart.UVs[t[0]], chart.UVs[t[1]], chart.UVs[t[2]]);
+    a3 += s.A[chart.Faces_[i]];
+  }
+  const double scale = std::sqrt(a3 / a2);
+  for (UV& p : chart.UVs)
+  {
+    p = { p[0] * scale, p[1] * scale };
+  }
+  // Convex hull (monotone chain), then the hull edge whose direction gives
+  // the smallest bounding rectangle.
+  std::vector<UV> points = chart.UVs;
+  std::sort(points.begin(), points.end());
+  std::vector<UV> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    while (k >= 2 && CrossZ(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
+    {
+      --k;
+    }
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i)
+  {
+    while (k >= lower && CrossZ(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0)
+    {
+      --k;
+    }
+    hull[k++] = points[i - 1];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  double bestArea = std::numeric_limits<double>::infinity();
+  double bestCos = 1.0, bestSin = 0.0;
+  for (std::size_t i = 0; i < hull.size(); ++i)
+  {
+    const UV& a = hull[i];
+    const UV& b = hull[(i + 1) % hull.size()];
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    const double length = std::sqrt(dx * dx + dy * dy);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double c = dx / length, sn = dy / length;
+    double lo[2] = { std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity() };
+    double hi[2] = { -lo[0], -lo[1] };
+    for (const UV& p : hull)
+    {
+      const double x = c * p[0] + sn * p[1], y = -sn * p[0] + c * p[1];
+      lo[0] = std::min(lo[0], x);
+      hi[0] = std::max(hi[0], x);
+      lo[1] = std::min(lo[1], y);
+      hi[1] = std::max(hi[1], y);
+    }
+    const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+    if (area < bestArea)
+    {
+      bestArea = area;
+      bestCos = c;
+      bestSin = sn;
+    }
+  }
+  double lo[2] = { std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  double hi[2] = { -lo[0], -lo[1] };
+  for (UV& p : chart.UVs)
+  {
+    p = { bestCos * p[0] + bestSin * p[1], -bestSin * p[0] + bestCos * p[1] };
+    lo[0] = std::min(lo[0], p[0]);
+    hi[0] = std::max(hi[0], p[0]);
+    lo[1] = std::min(lo[1], p[1]);
+    hi[1] = std::max(hi[1], p[1]);
+  }
+  for (UV& p : chart.UVs)
+  {
+    p = { p[0] - lo[0], p[1] - lo[1] };
+  }
+  chart.Width = hi[0] - lo[0];
+  chart.Height = hi[1] - lo[1];
+}
+
+// Where the packing puts a chart: its rectangle's texel corner, and whether
+// it is turned by 90 degrees.
+struct Place
+{
+  int X = 0, Y = 0;
+  bool Turned = false;
+};
+
+// Bottom-left skyline packing of rectangles (w, h) into [0, W) x [0, H).
+bool Skyline(
+  const std::vector<std::array<int, 2>>& sizes, int width, int height, std::vector<Place>& places)
+{
+  struct Segment
+  {
+    int X, Y, W;
+  };
+  std::vector<std::size_t> order(sizes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b)
+    {
+      const int ma = std::max(sizes[a][0], sizes[a][1]), mb = std::max(sizes[b][0], sizes[b][1]);
+      if (ma != mb)
+      {
+        return ma > mb;
+      }
+      return sizes[a][0] * static_cast<long>(sizes[a][1]) >
+        sizes[b][0] * static_cast<long>(sizes[b][1]);
+    });
+  places.assign(sizes.size(), Place());
+  std::vector<Segment> skyline{ { 0, 0, width } };
+  for (std::size_t r : order)
+  {
+    long bestTop = std::numeric_limits<long>::max();
+    int bestX = 0, bestY = 0, bestW = 0, bestH = 0;
+    bool bestTurned = false, found = false;
+    for (int turn = 0; turn < 2; ++turn)
+    {
+      const int w = turn ? sizes[r][1] : sizes[r][0];
+      const int h = turn ? sizes[r][0] : sizes[r][1];
+      for (std::size_t i = 0; i < skyline.size(); ++i)
+      {
+        const int x = skyline[i].X;
+        if (x + w > width)
+        {
+          break;
+        }
+        int y = 0;
+        for (std::size_t j = i; j < skyline.size() && skyline[j].X < x + w; ++j)
+        {
+          y = std::max(y, skyline[j].Y);
+        }
+        if (y + h <= height && (y + h < bestTop || (y + h == bestTop && x < bestX)))
+        {
+          bestTop = y + h;
+          bestX = x;
+          bestY = y;
+          bestW = w;
+          bestH = h;
+          bestTurned = turn != 0;
+          found = true;
+        }
+      }
+    }
+    if (!found)
+    {
+      return false;
+    }
+    places[r] = { bestX, bestY, bestTurned };
+    // The new segment replaces what it covers.
+    std::vector<Segment> next;
+    next.reserve(skyline.size() + 2);
+    bool inserted = false;
+    for (const Segment& s : skyline)
+    {
+      const int end = s.X + s.W;
+      if (end <= bestX || s.X >= bestX + bestW)
+      {
+        if (!inserted && s.X >= bestX + bestW)
+        {
+          next.push_back({ bestX, bestY + bestH, bestW });
+          inserted = true;
+        }
+        next.push_back(s);
+        continue;
+      }
+      if (s.X < bestX)
+      {
+        next.push_back({ s.X, s.Y, bestX - s.X });
+      }
+      if (!inserted)
+      {
+        next.push_back({ bestX, bestY + bestH, bestW });
+        inserted = true;
+      }
+      if (end > bestX + bestW)
+      {
+        next.push_back({ bestX + bestW, s.Y, end - bestX - bestW });
+      }
+    }
+    if (!inserted)
+    {
+      next.push_back({ bestX, bestY + bestH, bestW });
+    }
+    skyline.clear();
+    for (const Segment& s : next)
+    {
+      if (!skyline.empty() && skyline.back().Y == s.Y)
+      {
+        skyline.back().W += s.W;
+      }
+      else
+      {
+        skyline.push_back(s);
+      }
+    }
+  }
+  return true;
+}
+
+// Texels a chart of extent (w, h) is given at k texels per unit length,
+// with its gutter.
+std::array<int, 2> RectangleSize(const Chart& chart, double k, int gutter)
+{
+  return { static_cast<int>(std::ceil(k * chart.Width + 2 * Margin)) + gutter,
+    static_cast<int>(std::ceil(k * chart.Height + 2 * Margin)) + gutter };
+}
+
+// The packing of the charts into a texture of size texels: the largest
+// scale k (texels per unit length) that fits, or 0 when none does.
+double PackScale(
+  const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
+{
+  const int room = size - gutter;
+  if (room <= 0)
+  {
+    return 0.0;
+  }
+  auto fits = [&](double k, std::vector<Place>& out)
+  {
+    std::vector<std::array<int, 2>> sizes(charts.size());
+    for (std::size_t c = 0; c < charts.size(); ++c)
+    {
+      sizes[c] = RectangleSize(charts[c], k, gutter);
+    }
+    return Skyline(sizes, room, room, out);
+  };
+  if (!fits(0.0, places))
+  {
+    return 0.0;
+  }
+  double lo = 0.0, hi = room / std::sqrt(area);
+  std::vector<Place> trial;
+  for (int i = 0; i < 40 && hi - lo > 1e-6 * hi; ++i)
+  {
+    const double mid = 0.5 * (lo + hi);
+    if (fits(mid, trial))
+    {
+      lo = mid;
+      places = trial;
+    }
+    else
+    {
+      hi = mid;
+    }
+  }
+  if (lo == 0.0)
+  {
+    // Even the smallest positive scale tried did not fit.
+    return 0.0;
+  }
+  fits(lo, places);
+  return lo;
+}
+
+std::vector<double> ComponentAreas(const Surface& s, std::vector<vtkIdType>& componentFaces)
+{
+  const std::size_t nf = s.T.size();
+  std::vector<int> component(nf, -1);
+  std::vector<double> areas;
+  for (std::size_t f0 = 0; f0 < nf; ++f0)
+  {
+    if (component[f0] != -1)
+    {
+      continue;
+    }
+    const int c = static_cast<int>(areas.size());
+    areas.push_back(0.0);
+    componentFaces.push_back(0);
+    std::deque<vtkIdType> front{ static_cast<vtkIdType>(f0) };
+    component[f0] = c;
+    while (!front.empty())
+    {
+      const vtkIdType f = front.front();
+      front.pop_front();
+      areas[c] += s.A[f];
+      ++componentFaces[c];
+      for (vtkIdType g : s.Neighbor[f])
+      {
+        if (g >= 0 && component[g] == -1)
+        {
+          component[g] = c;
+          front.push_back(g);
+        }
+      }
+    }
+  }
+  return areas;
+}
+
+double Seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+vtkSmartPointer<vtkDoubleArray> Value(const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  return array;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFAtlas::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+
+  if (this->TextureSize < 1 || this->TextureSize > 32768)
+  {
+    vtkErrorMacro("TextureSize is " << this->TextureSize << ", expected 1 to 32768");
+    return 0;
+  }
+  if (this->Gutter < 0 || this->Gutter > 64)
+  {
+    vtkErrorMacro("Gutter is " << this->Gutter << ", expected 0 to 64 texels");
+    return 0;
+  }
+  if (!(this->MaximumChartAngle > 0.0 && this->MaximumChartAngle < 90.0))
+  {
+    vtkErrorMacro(
+      "MaximumChartAngle is " << this->MaximumChartAngle << ", expected (0, 90) degrees");
+    return 0;
+  }
+  if (!(this->SeamAngle > 0.0 && this->SeamAngle <= 180.0))
+  {
+    vtkErrorMacro("SeamAngle is " << this->SeamAngle << ", expected (0, 180] degrees");
+    return 0;
+  }
+  if (this->NumberOfLloydIterations < 0 || this->NumberOfLloydIterations > 20)
+  {
+    vtkErrorMacro(
+      "NumberOfLloydIterations is " << this->NumberOfLloydIterations << ", expected 0 to 20");
+    return 0;
+  }
+  if (!input)
+  {
+    vtkErrorMacro("no input surface");
+    return 0;
+  }
+
+  // Clean a copy that carries the input point ids.
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(input);
+  vtkNew<vtkIdTypeArray> inputIds;
+  inputIds->SetName(ORIGINAL_POINT_IDS());
+  inputIds->SetNumberOfTuples(input->GetNumberOfPoints());
+  std::iota(inputIds->GetPointer(0), inputIds->GetPointer(0) + input->GetNumberOfPoints(),
+    static_cast<vtkIdType>(0));
+  copy->GetPointData()->RemoveArray(ORIGINAL_POINT_IDS());
+  copy->GetPointData()->AddArray(inputIds);
+  vtkNew<vtkBTFCleanSurface> cleaner;
+  vtkNew<vtkPolyData> clean;
+  if (!cleaner->CleanSurface(copy, clean))
+  {
+    vtkErrorMacro(<< cleaner->GetProblem());
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  Surface surface;
+  BuildSurface(clean, this->SeamAngle, surface);
+  const vtkIdType nf = static_cast<vtkIdType>(surface.T.size());
+
+  // Charts.
+  Charting charting{ surface, std::cos(vtkMath::RadiansFromDegrees(this->MaximumChartAngle)),
+    std::vector<int>(nf, -1) };
+  charting.GrowLeftovers();
+  for (int i = 0; i < this->NumberOfLloydIterations; ++i)
+  {
+    charting.Lloyd();
+    if (this->GetAbortExecute())
+    {
+      return 0;
+    }
+  }
+  charting.Merge();
+  this->UpdateProgress(0.2);
+
+  // Disks, flattened; what is not a disk or flips is split.
+  std::deque<Faces> work(charting.Count);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    work[charting.Chart[f]].push_back(f);
+  }
+  std::vector<Chart> charts;
+  vtkIdType splits = 0;
+  int byMethod[3] = { 0, 0, 0 };
+  while (!work.empty())
+  {
+    Faces faces = std::move(work.front());
+    work.pop_front();
+    if (this->GetAbortExecute())
+    {
+      return 0;
+    }
+    Chart chart;
+    bool done = false;
+    if (IsDisk(surface, faces))
+    {
+      chart.Patch_ = MakePatch(surface, faces);
+      Flat best;
+      for (int method : { LSCM, ARAP })
+      {
+        if (this->Method != BEST && this->Method != method)
+        {
+          continue;
+        }
+        Flat flat = Flatten(surface, chart.Patch_, method);
+        if (flat.Ok && (!best.Ok || flat.L2 < best.L2))
+        {
+          best = std::move(flat);
+          chart.Method = method;
+        }
+      }
+      if (best.Ok || faces.size() == 1)
+      {
+        if (!best.Ok)
+        {
+          // One triangle too thin for doubles: kept (counted as flipped).
+          best = Flatten(surface, chart.Patch_, LSCM);
+        }
+        chart.UVs = std::move(best.UVs);
+        done = true;
+      }
+    }
+    if (done)
+    {
+      chart.Faces_ = std::move(faces);
+      ++byMethod[chart.Method];
+      charts.push_back(std::move(chart));
+    }
+    else
+    {
+      auto parts = Split(surface, faces);
+      work.push_back(std::move(parts.first));
+      work.push_back(std::move(parts.second));
+      ++splits;
+    }
+    this->UpdateProgress(
+      0.2 + 0.6 * static_cast<double>(charts.size()) / (charts.size() + work.size()));
+  }
+  for (Chart& chart : charts)
+  {
+    Frame(surface, chart);
+  }
+
+  // Packing, and the smallest texture size that works when this one fails.
+  double totalArea = 0.0;
+  for (double a : surface.A)
+  {
+    totalArea += a;
+  }
+  std::vector<vtkIdType> componentFaces;
+  const std::vector<double> componentAreas = ComponentAreas(surface, componentFaces);
+  const std::size_t smallest =
+    std::min_element(componentAreas.begin(), componentAreas.end()) - componentAreas.begin();
+  std::vector<Place> places;
+  auto works = [&](int size, std::vector<Place>& out)
+  {
+    const double k = PackScale(charts, totalArea, size, this->Gutter, out);
+    return k > 0.0 && k * k * componentAreas[smallest] >= 1.0 ? k : 0.0;
+  };
+  const double k = PackScale(charts, totalArea, this->TextureSize, this->Gutter, places);
+  if (!(k > 0.0 && k * k * componentAreas[smallest] >= 1.0))
+  {
+    std::vector<Place> scratch;
+    long lo = this->TextureSize, hi = 2L * this->TextureSize;
+    while (hi <= (1L << 20) && works(static_cast<int>(hi), scratch) == 0.0)
+    {
+      lo = hi;
+      hi *= 2;
+    }
+    std::ostringstream smallestSize;
+    if (hi > (1L << 20))
+    {
+      smallestSize << "none up to " << (1L << 20) << " works";
+    }
+    else
+    {
+      while (hi - lo > 1)
+      {
+        const long mid = (lo + hi) / 2;
+        (works(static_cast<int>(mid), scratch) > 0.0 ? hi : lo) = mid;
+      }
+      smallestSize << "the smallest that works is " << hi;
+    }
+    if (k == 0.0)
+    {
+      vtkErrorMacro("TextureSize " << this->TextureSize << " is too small for " << charts.size()
+                                   << " charts with a gutter of " << this->Gutter
+                                   << " texels: " << smallestSize.str());
+    }
+    else
+    {
+      vtkErrorMacro("a connected component of "
+        << componentFaces[smallest] << " triangles covers " << k * k * componentAreas[smallest]
+        << " texels at TextureSize " << this->TextureSize
+        << ", less than one texel; for one texel TextureSize " << smallestSize.str());
+    }
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+
+  // The cut mesh.
+  vtkIdType outPoints = 0;
+  for (const Chart& chart : charts)
+  {
+    outPoints += static_cast<vtkIdType>(chart.Patch_.Vertices.size());
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataType(clean->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(outPoints);
+  vtkPointData* outPD = output->GetPointData();
+  vtkPointData* cleanPD = clean->GetPointData();
+  outPD->CopyTCoordsOff();
+  outPD->CopyAllocate(cleanPD, outPoints);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName(TCOORDS());
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(outPoints);
+  std::vector<std::array<vtkIdType, 3>> cells(nf);
+  std::vector<int> chartOf(nf);
+  std::vector<UV> finalUV(outPoints);
+  const double size = this->TextureSize;
+  vtkIdType next = 0;
+  for (std::size_t c = 0; c < charts.size(); ++c)
+  {
+    const Chart& chart = charts[c];
+    const Place& place = places[c];
+    const vtkIdType first = next;
+    for (std::size_t i = 0; i < chart.Patch_.Vertices.size(); ++i, ++next)
+    {
+      const vtkIdType v = chart.Patch_.Vertices[i];
+      points->SetPoint(next, surface.P[v].data());
+      outPD->CopyData(cleanPD, v, next);
+      const UV& p = chart.UVs[i];
+      const double x = place.Turned ? chart.Height - p[1] : p[0];
+      const double y = place.Turned ? p[0] : p[1];
+      finalUV[next] = { (this->Gutter + place.X + Margin + k * x) / size,
+        (this->Gutter + place.Y + Margin + k * y) / size };
+      tcoords->SetTypedTuple(next,
+        std::array<float, 2>{
+          static_cast<float>(finalUV[next][0]), static_cast<float>(finalUV[next][1]) }
+          .data());
+    }
+    for (std::size_t i = 0; i < chart.Faces_.size(); ++i)
+    {
+      const auto& t = chart.Patch_.Triangles[i];
+      cells[chart.Faces_[i]] = { first + t[0], first + t[1], first + t[2] };
+      chartOf[chart.Faces_[i]] = static_cast<int>(c);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> chartIds;
+  chartIds->SetName(CHART_ID());
+  chartIds->SetNumberOfTuples(nf);
+  StretchSum stretch;
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    polys->InsertNextCell(3, cells[f].data());
+    chartIds->SetValue(f, chartOf[f]);
+    stretch.Add(surface.P[surface.T[f][0]], surface.P[surface.T[f][1]], surface.P[surface.T[f][2]],
+      finalUV[cells[f][0]], finalUV[cells[f][1]], finalUV[cells[f][2]], surface.A[f]);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  outPD->SetTCoords(tcoords);
+  output->GetCellData()->AddArray(chartIds);
+  output->GetFieldData()->ShallowCopy(clean->GetFieldData());
+  vtkFieldData* fd = output->GetFieldData();
+  fd->AddArray(Value(CHARTS(), static_cast<double>(charts.size())));
+  fd->AddArray(Value(UTILIZATION(), stretch.A2));
+  fd->AddArray(Value(STRETCH_L2(), stretch.NormalizedL2()));
+  fd->AddArray(Value(STRETCH_LINF(), stretch.NormalizedLInf()));
+  fd->AddArray(Value(TEXELS_PER_UNIT_LENGTH(), k));
+  fd->AddArray(Value(LSCM_CHARTS(), byMethod[LSCM]));
+  fd->AddArray(Value(ARAP_CHARTS(), byMethod[ARAP]));
+  fd->AddArray(Value(SPLIT_CHARTS(), static_cast<double>(splits)));
+  fd->AddArray(Value(FLIPPED_TRIANGLES(), static_cast<double>(stretch.Flipped)));
+  fd->AddArray(Value(SECONDS(), Seconds(start)));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFAtlas::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TextureSize: " << this->TextureSize << "\n";
+  os << indent << "Gutter: " << this->Gutter << "\n";
+  os << indent << "MaximumChartAngle: " << this->MaximumChartAngle << "\n";
+  os << indent << "SeamAngle: " << this->SeamAngle << "\n";
+  os << indent << "NumberOfLloydIterations: " << this->NumberOfLloydIterations << "\n";
+  os << indent << "Method: "
+     << (this->Method == LSCM      ? "LSCM"
+            : this->Method == ARAP ? "ARAP"
+                                   : "BEST")
+     << "\n";
+}

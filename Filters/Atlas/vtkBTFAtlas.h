@@ -1,0 +1,208 @@
+/**
+ * @class   vtkBTFAtlas
+ * @brief   Automatic texture atlas of a triangle mesh: disk charts, each
+ *          parameterized with CGAL and packed into [0, 1]^2 with a gutter.
+ *
+ * The input is a vtkPolyData surface. It first goes through
+ * vtkBTFCleanSurface::CleanSurface: what that refuses (an empty input,
+ * coordinates that are not finite, non-manifold edges, a surface that cannot
+ * be oriented) this filter refuses with the same one-line message, and what
+ * it repairs (isolated vertices dropped, points merged, zero-area and
+ * duplicate triangles removed, orientation made consistent, non-manifold
+ * vertices split) is repaired and counted in the output's Clean* field data
+ * arrays (see vtkBTFCleanSurface).
+ *
+ * Charts:
+ * 1. Seams: an edge whose two triangles' normals differ by more than
+ *    SeamAngle (degrees) is never crossed by a chart, nor is a border edge.
+ * 2. Growth: a chart grows from a seed triangle over the edges that are not
+ *    seams, cheapest first (cost 1 - n.N, N the chart's area-weighted mean
+ *    normal), taking a triangle only if its normal is within
+ *    MaximumChartAngle of N (a normal cone). Triangles left over seed new
+ *    charts, in id order.
+ * 3. NumberOfLloydIterations times (as in D-charts / variational shape
+ *    approximation): every chart is reseeded at its most central triangle
+ *    (deepest from its boundary, then closest to its mean normal) and all
+ *    charts regrow together against their fixed mean normals.
+ * 4. Merging: neighbouring charts are merged, smallest first and into the
+ *    neighbour with the longest shared (non-seam) boundary, while all the
+ *    triangles of the union stay within MaximumChartAngle of its mean normal.
+ * 5. Disks: a chart is kept only if it is a topological disk (edge-connected,
+ *    Euler characteristic V - E + F = 1, one boundary loop that passes each
+ *    of its vertices once); any other chart is split in two (triangles
+ *    assigned to the nearer of its two most distant triangles, by hops across
+ *    its edges) until every piece is a disk.
+ *
+ * Parameterization: each chart is flattened with CGAL's
+ * Surface_mesh_parameterization, by Method: LSCM (LSCM_parameterizer_3,
+ * free border on two far vertices), ARAP (ARAP_parameterizer_3, lambda 1000,
+ * 50 iterations) or BEST (default: both, keeping the one with the smaller
+ * chart L2 stretch; a method that flips a triangle or fails loses). A chart
+ * that neither method flattens without flipped triangles is split in two
+ * (as above) and tried again (counted in AtlasSplitCharts).
+ *
+ * Packing: every chart is scaled so that its area in the plane equals its
+ * 3D area (a uniform texel density), rotated to its minimum-area bounding
+ * rectangle, and the rectangles (each chart's texels plus Gutter texels) are
+ * packed by a bottom-left skyline (largest first, each in the better of two
+ * orientations) into a TextureSize x TextureSize texture with Gutter texels
+ * kept free at the texture's border, at the largest common scale that fits
+ * (bisection). Between the texels that two charts touch there are then at
+ * least Gutter texels that no chart touches.
+ *
+ * Refused (an error and a failed RequestData, with an empty output): what
+ * vtkBTFCleanSurface refuses; a TextureSize too small for the charts and the
+ * gutter (the message gives the smallest TextureSize that works); a
+ * connected component that would cover less than one texel (the message
+ * gives its triangle count, its texel area and the smallest TextureSize that
+ * gives it one); parameters out of range.
+ *
+ * Output: the cleaned mesh cut along the chart seams: one output point per
+ * (chart, cleaned point) pair, the points of chart 0 first; the triangles in
+ * the cleaned mesh's order, on the points of their chart. Point data: the
+ * cleaned mesh's (from the point each output point stands for), the texture
+ * coordinates TCOORDS() (float, 2 components, in [0, 1]^2, set as the active
+ * TCoords) and ORIGINAL_POINT_IDS() (vtkIdTypeArray): for each output point
+ * the id of the input point it stands for (for merged points, the lowest id
+ * of those merged). Cell data: CHART_ID() (vtkIntArray, 0 to charts - 1).
+ * Field data: the input's, the cleaning counts, and one-value
+ * vtkDoubleArrays named by the constants below.
+ *
+ * Stretch (Sander et al. 2001): for a triangle with Jacobian J of the map
+ * from texture to surface, L2 = sqrt((G^2 + g^2) / 2) and Linf = G, G >= g
+ * the singular values of J; over the mesh L2 = sqrt(sum A L2^2 / sum A)
+ * weighted by 3D area A, Linf the largest; both multiplied by
+ * sqrt(total texture area / total 3D area), so that a map that is an
+ * isometry up to one global scale gives 1 (and L2 >= 1 for any map).
+ */
+
+#ifndef vtkBTFAtlas_h
+#define vtkBTFAtlas_h
+
+#include "vtkBTFAtlasModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKBTFATLAS_EXPORT vtkBTFAtlas : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBTFAtlas* New();
+  vtkTypeMacro(vtkBTFAtlas, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Names of the output's arrays: point texture coordinates, the input point
+   * of each output point, the chart of each triangle.
+   */
+  static const char* TCOORDS() { return "TCoords"; }
+  static const char* ORIGINAL_POINT_IDS() { return "OriginalPointIds"; }
+  static const char* CHART_ID() { return "ChartId"; }
+  ///@}
+
+  ///@{
+  /**
+   * Names of the output's field data arrays (one value each):
+   * - CHARTS: the number of charts;
+   * - UTILIZATION: the charts' area in texels over the texture's
+   *   (TextureSize^2);
+   * - STRETCH_L2, STRETCH_LINF: Sander et al.'s stretch (see above);
+   * - TEXELS_PER_UNIT_LENGTH: texels per unit of length on the surface
+   *   (the same in every chart);
+   * - LSCM_CHARTS, ARAP_CHARTS: charts flattened by each method;
+   * - SPLIT_CHARTS: splits of charts that were not disks or could not be
+   *   flattened without flipped triangles;
+   * - FLIPPED_TRIANGLES: triangles of negative or zero area in texture
+   *   space (0 unless a chart of one triangle degenerates);
+   * - SECONDS: the wall-clock time of the whole filter.
+   */
+  static const char* CHARTS() { return "AtlasCharts"; }
+  static const char* UTILIZATION() { return "AtlasUtilization"; }
+  static const char* STRETCH_L2() { return "AtlasStretchL2"; }
+  static const char* STRETCH_LINF() { return "AtlasStretchLInf"; }
+  static const char* TEXELS_PER_UNIT_LENGTH() { return "AtlasTexelsPerUnitLength"; }
+  static const char* LSCM_CHARTS() { return "AtlasLSCMCharts"; }
+  static const char* ARAP_CHARTS() { return "AtlasARAPCharts"; }
+  static const char* SPLIT_CHARTS() { return "AtlasSplitCharts"; }
+  static const char* FLIPPED_TRIANGLES() { return "AtlasFlippedTriangles"; }
+  static const char* SECONDS() { return "AtlasSeconds"; }
+  ///@}
+
+  enum
+  {
+    BEST = 0,
+    LSCM = 1,
+    ARAP = 2
+  };
+
+  ///@{
+  /**
+   * The texture's width and height in texels. 1 to 32768; default 1024.
+   */
+  vtkSetMacro(TextureSize, int);
+  vtkGetMacro(TextureSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Texels kept free between charts and at the texture's border. 0 to 64;
+   * default 2.
+   */
+  vtkSetMacro(Gutter, int);
+  vtkGetMacro(Gutter, int);
+  ///@}
+
+  ///@{
+  /**
+   * Half-angle (degrees) of a chart's normal cone. In (0, 90); default 60.
+   */
+  vtkSetMacro(MaximumChartAngle, double);
+  vtkGetMacro(MaximumChartAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Edges whose triangles' normals differ by more than this (degrees) are
+   * seams. In (0, 180]; default 90 (180: no seams but the borders).
+   */
+  vtkSetMacro(SeamAngle, double);
+  vtkGetMacro(SeamAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Reseed-and-regrow iterations of the charting. 0 to 20; default 3.
+   */
+  vtkSetMacro(NumberOfLloydIterations, int);
+  vtkGetMacro(NumberOfLloydIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * How charts are flattened: BEST (default), LSCM or ARAP.
+   */
+  vtkSetClampMacro(Method, int, BEST, ARAP);
+  vtkGetMacro(Method, int);
+  void SetMethodToBest() { this->SetMethod(BEST); }
+  void SetMethodToLSCM() { this->SetMethod(LSCM); }
+  void SetMethodToARAP() { this->SetMethod(ARAP); }
+  ///@}
+
+protected:
+  vtkBTFAtlas() = default;
+  ~vtkBTFAtlas() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int TextureSize = 1024;
+  int Gutter = 2;
+  double MaximumChartAngle = 60.0;
+  double SeamAngle = 90.0;
+  int NumberOfLloydIterations = 3;
+  int Method = BEST;
+
+private:
+  vtkBTFAtlas(const vtkBTFAtlas&) = delete;
+  void operator=(const vtkBTFAtlas&) = delete;
+};
+
+#endif
