@@ -142,7 +142,12 @@ struct vtkBTFPolyDataMapper::Internals
   int LayersPerChannel = 0;
   int Blocks[2] = { 1, 1 };
   int Grid[4] = { 1, 1, 1, 1 };
-  std::vector<float> TermScales;
+  std::vector<float> TermScales; // per uploaded term, 4 per layer
+
+  // The layers the shader evaluates this frame and their scales.
+  int LayerCount = 0;
+  std::vector<int> LayerList; // padded to a multiple of 4
+  std::vector<float> LayerScales;
   int ColorModel = 0;
   float InverseColor[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   bool LightCosine = false;
@@ -253,6 +258,12 @@ int vtkBTFPolyDataMapper::GetNumberOfUploadedTerms() const
 int vtkBTFPolyDataMapper::GetNumberOfTextureUploads() const
 {
   return this->Internal->Uploads;
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFPolyDataMapper::GetNumberOfEvaluatedLayers() const
+{
+  return this->Internal->Model ? this->Internal->LayerCount : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -496,18 +507,63 @@ void vtkBTFPolyDataMapper::ComputeTermScales(vtkBTFModel* model, const TextureLa
 {
   Internals& in = *this->Internal;
   in.TermScales.assign(static_cast<size_t>(4) * layout.Layers, 0.0f);
+  // A term whose geometry maps or PAFs are all zero adds nothing: scale 0,
+  // so that a layer of such terms is not evaluated.
+  auto zero = [&](vtkFloatArray* values, int t)
+  {
+    const float* v = values->GetPointer(0);
+    for (vtkIdType k = 0; k < values->GetNumberOfTuples(); ++k)
+    {
+      if (v[k * layout.ModelTerms + t] != 0.0f)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   for (int g = 0; g < layout.Layers; ++g)
   {
     const int c = g / layout.PerChannel, q = g % layout.PerChannel;
     for (int j = 0; j < 4 && 4 * q + j < layout.Terms; ++j)
     {
       const int t = 4 * q + j;
+      if (zero(model->GetGeometryMaps(c), t) || zero(model->GetPAFs(c), t))
+      {
+        continue;
+      }
       in.TermScales[4 * g + j] = layout.Bytes
         ? static_cast<float>(model->GetGeometryScales(c)->GetValue(t) *
             model->GetPAFScales(c)->GetValue(t) * 127.0 * 127.0)
         : 1.0f;
     }
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFPolyDataMapper::UpdateLayerList()
+{
+  Internals& in = *this->Internal;
+  const int terms = std::min(this->NumberOfTerms, in.Terms);
+  in.LayerList.clear();
+  in.LayerScales.clear();
+  for (int g = 0; g < in.Channels * in.LayersPerChannel; ++g)
+  {
+    const int q = g % in.LayersPerChannel;
+    float scale[4];
+    bool any = false;
+    for (int j = 0; j < 4; ++j)
+    {
+      scale[j] = 4 * q + j < terms ? in.TermScales[4 * g + j] : 0.0f;
+      any = any || scale[j] != 0.0f;
+    }
+    if (any)
+    {
+      in.LayerList.push_back(g);
+      in.LayerScales.insert(in.LayerScales.end(), scale, scale + 4);
+    }
+  }
+  in.LayerCount = static_cast<int>(in.LayerList.size());
+  in.LayerList.resize((in.LayerList.size() + 3) / 4 * 4, 0);
 }
 
 //------------------------------------------------------------------------------
@@ -783,6 +839,7 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
     return;
   }
   this->UpdateLights(ren);
+  this->UpdateLayerList();
 
   // What the shader compiles in; a change rebuilds it.
   in.ShaderLights = std::max(1, in.NumberOfLights);
@@ -988,13 +1045,17 @@ void vtkBTFPolyDataMapper::SetMapperShaderParameters(
     program->SetUniformi("btfOmegaLookup", in.OmegaLookup->GetTextureUnit());
     program->SetUniformf("btfOmegaLookupSize", static_cast<float>(in.LookupSize));
   }
-  program->SetUniformi("btfNumberOfTerms", std::min(this->NumberOfTerms, in.Terms));
+  program->SetUniformi("btfLayerCount", in.LayerCount);
+  if (in.LayerCount > 0)
+  {
+    glUniform4iv(program->FindUniform("btfLayerList"),
+      static_cast<GLsizei>(in.LayerList.size() / 4), in.LayerList.data());
+    program->SetUniform4fv("btfLayerScale", in.LayerCount, in.LayerScales.data());
+  }
   const float grid[4] = { static_cast<float>(in.Grid[0]), static_cast<float>(in.Grid[1]),
     static_cast<float>(in.Grid[2]), static_cast<float>(in.Grid[3]) };
   program->SetUniform4f("btfGrid", grid);
   program->SetUniform2i("btfPAFBlocks", in.Blocks);
-  program->SetUniform4fv(
-    "btfTermScale", static_cast<int>(in.TermScales.size() / 4), in.TermScales.data());
   const float tiling[2] = { static_cast<float>(this->TilingFactor[0]),
     static_cast<float>(this->TilingFactor[1]) };
   program->SetUniform2f("btfTiling", tiling);

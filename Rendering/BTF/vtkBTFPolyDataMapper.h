@@ -54,8 +54,9 @@
  * them re-uploads nothing and recompiles nothing (they do not change the
  * mapper's MTime, which would make the superclass rebuild its buffers).
  *
- * **Limits.** One pass evaluates every term: the shader loops over
- * C * ceil(N / 4) layers. N is limited by GL_MAX_ARRAY_TEXTURE_LAYERS
+ * **Limits.** One pass evaluates every term: the shader loops over the
+ * layers that hold a term below N of non-zero scale (at most C * ceil(N /
+ * 4), see GetNumberOfEvaluatedLayers). N is limited by GL_MAX_ARRAY_TEXTURE_LAYERS
  * (C * Q layers; at least 256 by the OpenGL 3.3 minimum: N <= 340 for three
  * channels), by GL_MAX_3D_TEXTURE_SIZE for the PAF blocks (floor(size /
  * n_sv) * floor(size / n_tv) blocks) and by the uniform array of per-layer
@@ -173,6 +174,15 @@ public:
    */
   int GetNumberOfTextureUploads() const;
   const char* GetTextureFormat() const;
+
+  /**
+   * The texture layers (four terms of one channel each) the last render
+   * evaluated per fragment: those holding a term below NumberOfTerms whose
+   * scale, geometry maps and PAFs are not all zero (0 before the first
+   * render). Layers of terms beyond N, or of terms that are zero (an Int8
+   * term of scale 0, a zero singular value), cost nothing.
+   */
+  int GetNumberOfEvaluatedLayers() const;
 
   ///@{
   /**
@@ -294,6 +304,8 @@ private:
   bool UploadPAFs(vtkOpenGLRenderWindow* renWin, vtkBTFModel* model, const TextureLayout& layout);
   bool UploadOmegaLookup(vtkOpenGLRenderWindow* renWin);
   void UpdateLights(vtkRenderer* ren);
+  // The layers to evaluate at the current NumberOfTerms, and their scales.
+  void UpdateLayerList();
   void ReportError(const std::string& message);
 
   struct Internals;

@@ -2,6 +2,7 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBTFOffscreenWindow.cxx
   TestBTFPolyDataMapperColorModels.cxx
+  TestBTFPolyDataMapperLayers.cxx
   TestBTFPolyDataMapperRequestedTerms.cxx
   TestBTFSoftwareRenderer.cxx
   TestBTFVertexShading.cxx)
