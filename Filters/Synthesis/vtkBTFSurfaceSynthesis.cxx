@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <random>
@@ -112,6 +113,7 @@ struct Level
   std::vector<std::pair<int, int>> Grid;
   std::vector<float> Vectors;
   std::unique_ptr<FlannIndex> Index;
+  std::unique_ptr<FlannIndex> Linear;          // the brute-force scan, with CompareSearch
   std::vector<int> Similar;                    // texel x KCoherence
   std::vector<std::vector<vtkIdType>> Colours; // level-local vertices
 };
@@ -235,10 +237,11 @@ void Neighbourhoods(
   }
 }
 
-// The sample's grid neighbourhood vectors of a level, their FLANN index and
-// the k most similar texels of every texel.
-void SampleNeighbourhoods(
-  Level& level, const Sample& sample, double radius, int k, int checks, unsigned int seed)
+// The sample's grid neighbourhood offsets of a level; with search, also
+// their vectors, FLANN index (and linear scan) and the k most similar
+// texels of every texel.
+void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int k, int checks,
+  unsigned int seed, bool search, bool linear)
 {
   const int r = static_cast<int>(std::floor(radius));
   level.Grid.clear();
@@ -251,6 +254,10 @@ void SampleNeighbourhoods(
         level.Grid.emplace_back(gx, gy);
       }
     }
+  }
+  if (!search)
+  {
+    return;
   }
   const int texels = sample.Width * sample.Height;
   const int e = sample.EmbeddingSize;
@@ -273,6 +280,11 @@ void SampleNeighbourhoods(
   level.Index.reset(
     new FlannIndex(dataset, flann::KMeansIndexParams(16, 11, flann::FLANN_CENTERS_KMEANSPP)));
   level.Index->buildIndex();
+  if (linear)
+  {
+    level.Linear.reset(new FlannIndex(dataset, flann::LinearIndexParams()));
+    level.Linear->buildIndex();
+  }
   level.Similar.assign(static_cast<size_t>(texels) * k, 0);
   if (k == 0)
   {
@@ -323,6 +335,136 @@ double Cost(const Level& level, const Sample& sample, vtkIdType i, const std::ve
   }
   return sum / static_cast<double>(end - begin);
 }
+// The current textons of the neighbours of local vertex i.
+void NeighbourLabels(const Level& level, const Sample& sample, vtkIdType i,
+  const std::vector<double>& coordinates, std::vector<int>& labels)
+{
+  const vtkIdType begin = level.Start[i];
+  const vtkIdType end = level.Start[i + 1];
+  labels.resize(end - begin);
+  for (vtkIdType j = begin; j < end; ++j)
+  {
+    const vtkIdType nb = level.Neighbours[j];
+    labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
+  }
+}
+
+// The final cost of every local vertex for the sample coordinates given.
+std::vector<double> Costs(
+  const Level& level, const Sample& sample, const std::vector<double>& coordinates)
+{
+  const vtkIdType n = static_cast<vtkIdType>(level.Vertices.size());
+  std::vector<double> costs(n);
+  std::vector<int> labels;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    NeighbourLabels(level, sample, i, coordinates, labels);
+    costs[i] = Cost(level, sample, i, labels, coordinates[2 * i], coordinates[2 * i + 1]);
+  }
+  return costs;
+}
+
+// The 95th percentile (nearest rank) of values.
+double Percentile95(std::vector<double> values)
+{
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(values.size()))) - 1;
+  std::nth_element(values.begin(), values.begin() + rank, values.end());
+  return values[rank];
+}
+
+// The texton histogram of the sample coordinates given, normalized.
+std::vector<double> Histogram(const Sample& sample, const std::vector<double>& coordinates)
+{
+  std::vector<double> histogram(sample.Textons, 0.0);
+  const size_t n = coordinates.size() / 2;
+  for (size_t i = 0; i < n; ++i)
+  {
+    histogram[sample.Label(coordinates[2 * i], coordinates[2 * i + 1])] += 1.0 / n;
+  }
+  return histogram;
+}
+
+// 0.5 sum_t (h_t - g_t)^2 / (h_t + g_t) of two normalized histograms.
+double ChiSquared(const std::vector<double>& h, const std::vector<double>& g)
+{
+  double sum = 0.0;
+  for (size_t t = 0; t < h.size(); ++t)
+  {
+    if (h[t] + g[t] > 0.0)
+    {
+      sum += (h[t] - g[t]) * (h[t] - g[t]) / (h[t] + g[t]);
+    }
+  }
+  return 0.5 * sum;
+}
+
+// The sample's own neighbourhood error of every texel (see the class
+// description): the least mean texton distance between its grid
+// neighbourhood at the finest level and that of a texel farther than
+// radius, by a scan of all texels that drops a texel as soon as its partial
+// sum exceeds the best (exact; the k most similar texels first, for an
+// early bound).
+std::vector<double> SampleErrors(const Level& finest, const Sample& sample, double radius, int k)
+{
+  const int width = sample.Width;
+  const int height = sample.Height;
+  const int texels = width * height;
+  const size_t g = finest.Grid.size();
+  std::vector<int> table(static_cast<size_t>(texels) * g);
+  for (int q = 0; q < texels; ++q)
+  {
+    for (size_t o = 0; o < g; ++o)
+    {
+      table[q * g + o] =
+        sample.Label(q % width + finest.Grid[o].first, q / width + finest.Grid[o].second);
+    }
+  }
+  const bool similar = finest.Similar.size() == static_cast<size_t>(texels) * k && k > 0;
+  std::vector<double> errors(texels, std::numeric_limits<double>::quiet_NaN());
+  vtkSMPTools::For(0, texels,
+    [&](int first, int last)
+    {
+      for (int q = first; q < last; ++q)
+      {
+        const int* mine = table.data() + q * g;
+        const int qx = q % width;
+        const int qy = q / width;
+        double best = std::numeric_limits<double>::infinity();
+        auto consider = [&](int p)
+        {
+          int dx = std::abs(p % width - qx);
+          int dy = std::abs(p / width - qy);
+          dx = std::min(dx, width - dx);
+          dy = std::min(dy, height - dy);
+          if (dx * dx + dy * dy <= radius * radius)
+          {
+            return;
+          }
+          const int* theirs = table.data() + p * g;
+          double sum = 0.0;
+          for (size_t o = 0; o < g && sum <= best; ++o)
+          {
+            sum += sample.Dist(mine[o], theirs[o]);
+          }
+          best = std::min(best, sum);
+        };
+        for (int s = 0; similar && s < k; ++s)
+        {
+          consider(finest.Similar[static_cast<size_t>(q) * k + s]);
+        }
+        for (int p = 0; p < texels; ++p)
+        {
+          consider(p);
+        }
+        if (best < std::numeric_limits<double>::infinity())
+        {
+          errors[q] = best / static_cast<double>(g);
+        }
+      }
+    });
+  return errors;
+}
+
 struct Scratch
 {
   std::vector<int> Labels;
@@ -330,7 +472,91 @@ struct Scratch
   std::vector<float> Query;
   std::vector<size_t> Indices;
   std::vector<float> Distances;
+  std::vector<size_t> LinearIndices;
+  std::vector<float> LinearDistances;
+  // The searches of this thread: count, seconds, and with a linear scan
+  // beside, its seconds and the searches with its texels and distances.
+  vtkIdType Searches = 0;
+  double SearchSeconds = 0.0;
+  double LinearSeconds = 0.0;
+  vtkIdType Identical = 0;
+  vtkIdType EqualDistance = 0;
 };
+
+double Since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The approximate search of one query, and with level.Linear the linear
+// scan beside it, counted in scratch; the approximate results are in
+// scratch.Indices, and their number is returned.
+int Search(
+  const Level& level, int want, size_t dim, const flann::SearchParams& params, Scratch& scratch)
+{
+  flann::Matrix<float> queryMatrix(scratch.Query.data(), 1, dim);
+  flann::Matrix<size_t> indexMatrix(scratch.Indices.data(), 1, want);
+  flann::Matrix<float> distanceMatrix(scratch.Distances.data(), 1, want);
+  auto start = std::chrono::steady_clock::now();
+  const int got = level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
+  scratch.SearchSeconds += Since(start);
+  ++scratch.Searches;
+  if (level.Linear)
+  {
+    scratch.LinearIndices.resize(want);
+    scratch.LinearDistances.resize(want);
+    flann::Matrix<size_t> linearIndices(scratch.LinearIndices.data(), 1, want);
+    flann::Matrix<float> linearDistances(scratch.LinearDistances.data(), 1, want);
+    start = std::chrono::steady_clock::now();
+    const int exact =
+      level.Linear->knnSearch(queryMatrix, linearIndices, linearDistances, want, params);
+    scratch.LinearSeconds += Since(start);
+    std::vector<size_t> a(scratch.Indices.begin(), scratch.Indices.begin() + got);
+    std::vector<size_t> b(scratch.LinearIndices.begin(), scratch.LinearIndices.begin() + exact);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    scratch.Identical += a == b ? 1 : 0;
+    bool equal = got == exact;
+    for (int s = 0; s < got && equal; ++s)
+    {
+      equal = scratch.Distances[s] <=
+        scratch.LinearDistances[s] + 1e-6f * std::abs(scratch.LinearDistances[s]);
+    }
+    scratch.EqualDistance += equal ? 1 : 0;
+  }
+  return got;
+}
+
+// With CandidateMode Exhaustive: vertex i (level-local) takes the best of
+// its current coordinate and every texel.
+void VisitExhaustive(const Level& level, const Sample& sample, vtkIdType i,
+  std::vector<double>& coordinates, Scratch& scratch)
+{
+  if (level.Start[i] == level.Start[i + 1])
+  {
+    return;
+  }
+  std::vector<int>& labels = scratch.Labels;
+  NeighbourLabels(level, sample, i, coordinates, labels);
+  double bestX = coordinates[2 * i];
+  double bestY = coordinates[2 * i + 1];
+  double bestCost = Cost(level, sample, i, labels, bestX, bestY);
+  for (int y = 0; y < sample.Height; ++y)
+  {
+    for (int x = 0; x < sample.Width; ++x)
+    {
+      const double cost = Cost(level, sample, i, labels, x, y);
+      if (cost < bestCost)
+      {
+        bestCost = cost;
+        bestX = x;
+        bestY = y;
+      }
+    }
+  }
+  coordinates[2 * i] = bestX;
+  coordinates[2 * i + 1] = bestY;
+}
 
 // Vertex i (level-local) takes the best of its candidates (see the class
 // description).
@@ -341,26 +567,20 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
   std::vector<double>& candidates = scratch.Candidates;
   std::vector<float>& query = scratch.Query;
   std::vector<size_t>& indices = scratch.Indices;
-  std::vector<float>& distances = scratch.Distances;
   const int width = sample.Width;
   const int height = sample.Height;
   const int e = sample.EmbeddingSize;
   const size_t dim = level.Grid.size() * e;
   query.resize(dim);
   indices.resize(std::max(1, flannNeighbours));
-  distances.resize(indices.size());
+  scratch.Distances.resize(indices.size());
   const vtkIdType begin = level.Start[i];
   const vtkIdType end = level.Start[i + 1];
   if (begin == end)
   {
     return;
   }
-  labels.resize(end - begin);
-  for (vtkIdType j = begin; j < end; ++j)
-  {
-    const vtkIdType nb = level.Neighbours[j];
-    labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
-  }
+  NeighbourLabels(level, sample, i, coordinates, labels);
   candidates.assign(coordinates.begin() + 2 * i, coordinates.begin() + 2 * i + 2);
   for (vtkIdType j = begin; j < end; ++j)
   {
@@ -402,11 +622,7 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
                                          : sample.MeanEmbedding.data();
       std::copy(source, source + e, query.begin() + g * e);
     }
-    const int want = std::min(flannNeighbours, width * height);
-    flann::Matrix<float> queryMatrix(query.data(), 1, dim);
-    flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
-    flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
-    const int got = level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
+    const int got = Search(level, std::min(flannNeighbours, width * height), dim, params, scratch);
     for (int s = 0; s < got; ++s)
     {
       candidates.push_back(static_cast<double>(indices[s] % width));
@@ -491,6 +707,9 @@ void vtkBTFSurfaceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FLANNNeighbours: " << this->FLANNNeighbours << "\n";
   os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "CandidateMode: "
+     << (this->CandidateMode == Exhaustive ? "Exhaustive" : "KCoherenceAndFLANN") << "\n";
+  os << indent << "CompareSearch: " << (this->CompareSearch ? "on" : "off") << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -822,8 +1041,10 @@ int vtkBTFSurfaceSynthesis::RequestData(
     Neighbourhoods(
       level, points, frames, this->NeighbourhoodRadius * level.Spread / this->Scale, this->Scale);
     Colour(level, rng);
-    SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius, this->KCoherence, this->Checks,
-      this->Seed + static_cast<unsigned int>(l));
+    const bool exhaustive = this->CandidateMode == Exhaustive;
+    SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius,
+      exhaustive ? 0 : this->KCoherence, this->Checks, this->Seed + static_cast<unsigned int>(l),
+      !exhaustive, this->CompareSearch);
     if (this->GetAbortExecute())
     {
       output->Initialize();
@@ -886,8 +1107,15 @@ int vtkBTFSurfaceSynthesis::RequestData(
             Scratch& local = scratch.Local();
             for (vtkIdType m = first; m < last; ++m)
             {
-              Visit(
-                level, sample, members[m], k, this->FLANNNeighbours, params, coordinates, local);
+              if (this->CandidateMode == Exhaustive)
+              {
+                VisitExhaustive(level, sample, members[m], coordinates, local);
+              }
+              else
+              {
+                Visit(
+                  level, sample, members[m], k, this->FLANNNeighbours, params, coordinates, local);
+              }
             }
           });
       }
@@ -895,19 +1123,14 @@ int vtkBTFSurfaceSynthesis::RequestData(
   }
 
   // Metrics on the finest level (all vertices, local = mesh ids).
+  const auto measureStarted = std::chrono::steady_clock::now();
   const Level& finest = levels[nl - 1];
-  std::vector<int> labels;
-  std::vector<double> costs(nv);
   vtkIdType pairs = 0, coherent = 0;
   for (vtkIdType i = 0; i < nv; ++i)
   {
-    const vtkIdType begin = finest.Start[i];
-    const vtkIdType end = finest.Start[i + 1];
-    labels.resize(end - begin);
-    for (vtkIdType j = begin; j < end; ++j)
+    for (vtkIdType j = finest.Start[i]; j < finest.Start[i + 1]; ++j)
     {
       const vtkIdType nb = finest.Neighbours[j];
-      labels[j - begin] = sample.Label(coordinates[2 * nb], coordinates[2 * nb + 1]);
       double dx = coordinates[2 * nb] - coordinates[2 * i] - finest.Offsets[2 * j];
       double dy = coordinates[2 * nb + 1] - coordinates[2 * i + 1] - finest.Offsets[2 * j + 1];
       dx -= width * std::round(dx / width);
@@ -915,13 +1138,48 @@ int vtkBTFSurfaceSynthesis::RequestData(
       coherent += (std::abs(dx) <= 0.5 && std::abs(dy) <= 0.5) ? 1 : 0;
       ++pairs;
     }
-    costs[i] = Cost(finest, sample, i, labels, coordinates[2 * i], coordinates[2 * i + 1]);
   }
+  const std::vector<double> costs = Costs(finest, sample, coordinates);
   const double meanCost = std::accumulate(costs.begin(), costs.end(), 0.0) / nv;
-  std::vector<double> sorted(costs);
-  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(nv))) - 1;
-  std::nth_element(sorted.begin(), sorted.begin() + rank, sorted.end());
-  const double p95 = sorted[rank];
+  const double p95 = Percentile95(costs);
+  // A random assignment of the finest level, from its own generator.
+  std::vector<double> random(2 * static_cast<size_t>(nv));
+  {
+    std::mt19937_64 randomRng(this->Seed ^ 0x9e3779b97f4a7c15ULL);
+    for (vtkIdType i = 0; i < nv; ++i)
+    {
+      random[2 * i] = WrapCoordinate(Uniform(randomRng) * width, width);
+      random[2 * i + 1] = WrapCoordinate(Uniform(randomRng) * height, height);
+    }
+  }
+  const std::vector<double> randomCosts = Costs(finest, sample, random);
+  // The sample's own error and histogram.
+  std::vector<double> sampleErrors =
+    SampleErrors(finest, sample, this->NeighbourhoodRadius, this->KCoherence);
+  sampleErrors.erase(std::remove_if(sampleErrors.begin(), sampleErrors.end(),
+                       [](double x) { return std::isnan(x); }),
+    sampleErrors.end());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double sampleMean = sampleErrors.empty()
+    ? nan
+    : std::accumulate(sampleErrors.begin(), sampleErrors.end(), 0.0) / sampleErrors.size();
+  const double sampleP95 = sampleErrors.empty() ? nan : Percentile95(sampleErrors);
+  std::vector<double> sampleHistogram(nt, 0.0);
+  for (int q = 0; q < width * height; ++q)
+  {
+    sampleHistogram[sample.Labels[q]] += 1.0 / (width * height);
+  }
+  vtkIdType searches = 0, identical = 0, equalDistance = 0;
+  double searchSeconds = 0.0, linearSeconds = 0.0;
+  for (Scratch& local : scratch)
+  {
+    searches += local.Searches;
+    identical += local.Identical;
+    equalDistance += local.EqualDistance;
+    searchSeconds += local.SearchSeconds;
+    linearSeconds += local.LinearSeconds;
+  }
+  const double measureSeconds = Since(measureStarted);
 
   // Outputs.
   vtkNew<vtkDoubleArray> sampleCoordinates;
@@ -936,6 +1194,10 @@ int vtkBTFSurfaceSynthesis::RequestData(
   geometry->SetName(GEOMETRY_MAPS());
   geometry->SetNumberOfComponents(channels * terms);
   geometry->SetNumberOfTuples(nv);
+  vtkNew<vtkDoubleArray> errors;
+  errors->SetName(NEIGHBOURHOOD_ERROR());
+  errors->SetNumberOfTuples(nv);
+  std::copy(costs.begin(), costs.end(), errors->GetPointer(0));
   std::vector<const float*> maps(channels);
   for (int c = 0; c < channels; ++c)
   {
@@ -974,6 +1236,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
   output->GetPointData()->AddArray(sampleCoordinates);
   output->GetPointData()->AddArray(textonLabels);
   output->GetPointData()->AddArray(geometry);
+  output->GetPointData()->AddArray(errors);
 
   auto addValue = [output](const char* name, double value)
   {
@@ -985,6 +1248,28 @@ int vtkBTFSurfaceSynthesis::RequestData(
   addValue(NEIGHBOURHOOD_ERROR_MEAN(), meanCost);
   addValue(NEIGHBOURHOOD_ERROR_P95(), p95);
   addValue(COHERENCE(), pairs > 0 ? static_cast<double>(coherent) / pairs : 0.0);
+  addValue(SAMPLE_ERROR_MEAN(), sampleMean);
+  addValue(SAMPLE_ERROR_P95(), sampleP95);
+  addValue(RANDOM_ERROR_MEAN(),
+    std::accumulate(randomCosts.begin(), randomCosts.end(), 0.0) / static_cast<double>(nv));
+  addValue(RANDOM_ERROR_P95(), Percentile95(randomCosts));
+  addValue(HISTOGRAM_CHI_SQUARED(), ChiSquared(Histogram(sample, coordinates), sampleHistogram));
+  addValue(RANDOM_HISTOGRAM_CHI_SQUARED(), ChiSquared(Histogram(sample, random), sampleHistogram));
+  {
+    vtkNew<vtkIdTypeArray> count;
+    count->SetName(SEARCHES());
+    count->InsertNextValue(searches);
+    output->GetFieldData()->AddArray(count);
+  }
+  addValue(SEARCH_SECONDS(), searchSeconds);
+  if (this->CompareSearch)
+  {
+    addValue(LINEAR_SEARCH_SECONDS(), linearSeconds);
+    addValue(
+      SEARCH_IDENTICAL_SHARE(), searches > 0 ? static_cast<double>(identical) / searches : nan);
+    addValue(SEARCH_EQUAL_DISTANCE_SHARE(),
+      searches > 0 ? static_cast<double>(equalDistance) / searches : nan);
+  }
   vtkNew<vtkIdTypeArray> sizes;
   sizes->SetName(LEVEL_SIZES());
   sizes->SetNumberOfComponents(nl);
@@ -1001,8 +1286,8 @@ int vtkBTFSurfaceSynthesis::RequestData(
     array->InsertNextValue(name == LEVELS() ? nl : this->NumberOfPasses);
     output->GetFieldData()->AddArray(array);
   }
-  addValue(
-    SECONDS(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  addValue(MEASURE_SECONDS(), measureSeconds);
+  addValue(SECONDS(), Since(started));
   this->UpdateProgress(1.0);
   return 1;
 }

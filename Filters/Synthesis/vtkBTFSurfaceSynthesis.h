@@ -66,7 +66,10 @@
  *   vertex's neighbourhood resampled on that grid (at each grid offset the
  *   texton of the neighbour nearest to it, within 0.75 2^k texels, else
  *   the mean embedding of the sample's textons).
- * Ties keep the first candidate in this order. The result is deterministic:
+ * Ties keep the first candidate in this order. With CandidateMode
+ * Exhaustive, the candidates are instead the current coordinate and every
+ * texel of the sample (Wei and Levoy 2001's exhaustive search, the
+ * baseline of k-coherence), each at its full cost. The result is deterministic:
  * it depends on the inputs, the parameters and Seed only (FLANN's random
  * numbers are seeded from Seed), not on the number of threads: a vertex's
  * update reads only vertices of other colours.
@@ -76,10 +79,43 @@
  * - `TextonLabels` (int): t_in(s(x));
  * - `GeometryMaps` (float, C N components): G'(x), component c N + i being
  *   term i of channel c (N = NumberOfTerms, or all of the model's);
+ * - `NeighbourhoodError` (double): the vertex's final cost at the finest
+ *   level, the mean texton distance from its neighbourhood to the sample
+ *   neighbourhood it copies;
  * and field arrays (one tuple each)
  * - `SynthesisNeighbourhoodErrorMean`, `SynthesisNeighbourhoodErrorP95`:
  *   the mean and the 95th percentile (nearest rank) over the finest
  *   level's vertices of their final cost;
+ * - `SynthesisSampleErrorMean`, `SynthesisSampleErrorP95`: the same
+ *   figures for the sample itself: for every texel q, the least mean
+ *   texton distance between its finest-level grid neighbourhood (the
+ *   textons at the integer offsets g, 0 < |g| <= NeighbourhoodRadius) and
+ *   that of another texel p, over all p farther than NeighbourhoodRadius
+ *   from q (periodic; itself and the texels whose neighbourhoods overlap
+ *   it most are excluded), found exactly (a branch-and-bound scan of all
+ *   texels); NaN if no texel is that far;
+ * - `SynthesisRandomErrorMean`, `SynthesisRandomErrorP95`: the same
+ *   figures as the neighbourhood error for a random assignment (uniform
+ *   sample coordinates, from Seed) of the finest level;
+ * - `SynthesisTextonHistogramChiSquared`: the chi-squared distance
+ *   0.5 sum_t (h_t - g_t)^2 / (h_t + g_t) (from 0 to 1) between the
+ *   histogram h of the output's TextonLabels over the vertices and the
+ *   sample's texton histogram g (both normalized to sum 1);
+ *   `SynthesisRandomTextonHistogramChiSquared`: the same for the random
+ *   assignment (near 0, a random assignment copies the sample's histogram:
+ *   the histogram alone does not tell a synthesis from noise);
+ * - `SynthesisSearches` (vtkIdType): the FLANN searches made;
+ *   `SynthesisSearchSeconds`: their time summed over threads;
+ * - with CompareSearch on, `SynthesisLinearSearchSeconds`: the time of the
+ *   same searches as a linear scan (FLANN's brute-force index), summed
+ *   over threads; `SynthesisSearchIdenticalShare`: the share of searches
+ *   whose results are the linear scan's texels (as a set);
+ *   `SynthesisSearchEqualDistanceShare`: the share whose result distances
+ *   all equal the linear scan's (the periodic sample has many equally
+ *   near texels, so this is the share of exact answers) (NaN without
+ *   searches);
+ * - `SynthesisMeasureSeconds`: the time of the quality figures above (part
+ *   of SynthesisSeconds);
  * - `SynthesisCoherence`: the share of the finest level's neighbour pairs
  *   (v, n) whose sample coordinates differ by the offset o_n within half a
  *   texel (periodic);
@@ -92,6 +128,7 @@
 #define vtkBTFSurfaceSynthesis_h
 
 #include "vtkBTFSynthesisModule.h" // For export macro
+#include "vtkBTFVocabulary.h"      // For the array names
 #include "vtkPolyDataAlgorithm.h"
 
 class VTKBTFSYNTHESIS_EXPORT vtkBTFSurfaceSynthesis : public vtkPolyDataAlgorithm
@@ -105,9 +142,10 @@ public:
   /**
    * Names of the output's arrays (see the class description).
    */
-  static const char* SAMPLE_COORDINATES() { return "SampleCoordinates"; }
-  static const char* TEXTON_LABELS() { return "TextonLabels"; }
-  static const char* GEOMETRY_MAPS() { return "GeometryMaps"; }
+  static const char* SAMPLE_COORDINATES() { return vtkBTFVocabulary::SampleCoordinatesArray; }
+  static const char* TEXTON_LABELS() { return vtkBTFVocabulary::TextonLabelsArray; }
+  static const char* GEOMETRY_MAPS() { return vtkBTFVocabulary::GeometryMapsArray; }
+  static const char* NEIGHBOURHOOD_ERROR() { return "NeighbourhoodError"; }
   static const char* NEIGHBOURHOOD_ERROR_MEAN() { return "SynthesisNeighbourhoodErrorMean"; }
   static const char* NEIGHBOURHOOD_ERROR_P95() { return "SynthesisNeighbourhoodErrorP95"; }
   static const char* COHERENCE() { return "SynthesisCoherence"; }
@@ -115,6 +153,21 @@ public:
   static const char* LEVELS() { return "SynthesisLevels"; }
   static const char* PASSES() { return "SynthesisPasses"; }
   static const char* SECONDS() { return "SynthesisSeconds"; }
+  static const char* SAMPLE_ERROR_MEAN() { return "SynthesisSampleErrorMean"; }
+  static const char* SAMPLE_ERROR_P95() { return "SynthesisSampleErrorP95"; }
+  static const char* RANDOM_ERROR_MEAN() { return "SynthesisRandomErrorMean"; }
+  static const char* RANDOM_ERROR_P95() { return "SynthesisRandomErrorP95"; }
+  static const char* HISTOGRAM_CHI_SQUARED() { return "SynthesisTextonHistogramChiSquared"; }
+  static const char* RANDOM_HISTOGRAM_CHI_SQUARED()
+  {
+    return "SynthesisRandomTextonHistogramChiSquared";
+  }
+  static const char* SEARCHES() { return "SynthesisSearches"; }
+  static const char* SEARCH_SECONDS() { return "SynthesisSearchSeconds"; }
+  static const char* LINEAR_SEARCH_SECONDS() { return "SynthesisLinearSearchSeconds"; }
+  static const char* SEARCH_IDENTICAL_SHARE() { return "SynthesisSearchIdenticalShare"; }
+  static const char* SEARCH_EQUAL_DISTANCE_SHARE() { return "SynthesisSearchEqualDistanceShare"; }
+  static const char* MEASURE_SECONDS() { return "SynthesisMeasureSeconds"; }
   ///@}
 
   ///@{
@@ -182,6 +235,36 @@ public:
   vtkGetMacro(FLANNNeighbours, int);
   ///@}
 
+  enum CandidateModes
+  {
+    KCoherenceAndFLANN = 0,
+    Exhaustive = 1
+  };
+
+  ///@{
+  /**
+   * The candidates of a vertex (see Passes in the class description):
+   * KCoherenceAndFLANN (default) or Exhaustive, every texel of the sample
+   * (the baseline that k-coherence replaces; slower by about the sample's
+   * texels over the k-coherence candidates).
+   */
+  vtkSetClampMacro(CandidateMode, int, KCoherenceAndFLANN, Exhaustive);
+  vtkGetMacro(CandidateMode, int);
+  void SetCandidateModeToKCoherenceAndFLANN() { this->SetCandidateMode(KCoherenceAndFLANN); }
+  void SetCandidateModeToExhaustive() { this->SetCandidateMode(Exhaustive); }
+  ///@}
+
+  ///@{
+  /**
+   * Whether every FLANN search is repeated as a linear scan, to measure the
+   * approximate search (its share of exact answers and its speed-up; see
+   * the field arrays). Results are the same as without. Default off.
+   */
+  vtkSetMacro(CompareSearch, bool);
+  vtkGetMacro(CompareSearch, bool);
+  vtkBooleanMacro(CompareSearch, bool);
+  ///@}
+
   ///@{
   /**
    * Terms N of every channel in G'; 0 takes all of the model's. Default 0.
@@ -217,6 +300,8 @@ protected:
   int FLANNNeighbours = 2;
   int NumberOfTerms = 0;
   unsigned int Seed = 1;
+  int CandidateMode = KCoherenceAndFLANN;
+  bool CompareSearch = false;
 
 private:
   vtkBTFSurfaceSynthesis(const vtkBTFSurfaceSynthesis&) = delete;

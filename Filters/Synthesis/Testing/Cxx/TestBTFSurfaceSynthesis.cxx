@@ -5,6 +5,11 @@
 // against the filter's field values and a random assignment; the labels
 // and G' = G(s) (bilinear, periodic) at every vertex; the hierarchy; the
 // terms request; determinism over runs and thread counts; bad input.
+// Quality figures: the per-vertex error, the sample's own error (a plain
+// scan here), the random assignment's error against its expectation from
+// the sample's histogram, the texton histograms' chi-squared; the
+// exhaustive candidate mode; the search comparison (exact with enough
+// checks, results unchanged).
 #include "vtkBTFFactorize.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFModel.h"
@@ -25,6 +30,7 @@
 
 #include "BTFSourcesTestUtilities.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -55,26 +61,32 @@ struct Fixture
     this->Analysis->SetInputConnection(this->Factorize->GetOutputPort());
     this->Analysis->SetNumberOfTextons(12);
     this->Analysis->Update();
-    // A plane of 51 x 51 vertices, 1 apart, in triangles; T = x, so that
-    // B = N x T = y and the flattened offsets are (dx, dy).
+    this->Mesh = Plane(51);
+  }
+
+  // A plane of n x n vertices, 1 apart, in triangles; T = x, so that
+  // B = N x T = y and the flattened offsets are (dx, dy).
+  static vtkSmartPointer<vtkPolyData> Plane(int n)
+  {
     vtkNew<vtkPlaneSource> plane;
     plane->SetOrigin(0, 0, 0);
-    plane->SetPoint1(50, 0, 0);
-    plane->SetPoint2(0, 50, 0);
-    plane->SetResolution(50, 50);
+    plane->SetPoint1(n - 1, 0, 0);
+    plane->SetPoint2(0, n - 1, 0);
+    plane->SetResolution(n - 1, n - 1);
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputConnection(plane->GetOutputPort());
     triangles->Update();
-    this->Mesh = triangles->GetOutput();
+    vtkSmartPointer<vtkPolyData> mesh = triangles->GetOutput();
     vtkNew<vtkFloatArray> tangents;
     tangents->SetName("Tangents");
     tangents->SetNumberOfComponents(3);
-    tangents->SetNumberOfTuples(this->Mesh->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < this->Mesh->GetNumberOfPoints(); ++i)
+    tangents->SetNumberOfTuples(mesh->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
     {
       tangents->SetTuple3(i, 1, 0, 0);
     }
-    this->Mesh->GetPointData()->AddArray(tangents);
+    mesh->GetPointData()->AddArray(tangents);
+    return mesh;
   }
 
   vtkSmartPointer<vtkBTFSurfaceSynthesis> Synthesis(vtkPolyData* mesh = nullptr)
@@ -103,10 +115,13 @@ int Nearest(double x, int n)
 }
 
 // Coherence and mean neighbourhood error of sample coordinates s (2 per
-// vertex) on the plane, from all vertex pairs within radius 2.
+// vertex) on the plane, from all vertex pairs within radius 2; the error of
+// every vertex in errors.
 void Measure(vtkPolyData* mesh, const std::vector<double>& s, const int* labels,
-  const std::vector<double>& distance, int textons, double& coherence, double& error)
+  const std::vector<double>& distance, int textons, double& coherence, double& error,
+  std::vector<double>& errors)
 {
+  errors.assign(mesh->GetNumberOfPoints(), 0.0);
   const vtkIdType n = mesh->GetNumberOfPoints();
   vtkIdType pairs = 0, coherent = 0;
   double errorSum = 0.0;
@@ -138,7 +153,8 @@ void Measure(vtkPolyData* mesh, const std::vector<double>& s, const int* labels,
       sum += distance[mine * textons + theirs];
       ++count;
     }
-    errorSum += count ? sum / count : 0.0;
+    errors[i] = count ? sum / count : 0.0;
+    errorSum += errors[i];
   }
   coherence = static_cast<double>(coherent) / pairs;
   error = errorSum / n;
@@ -186,6 +202,132 @@ bool CheckGeometry(vtkPolyData* output, vtkBTFModel* model, int terms)
     return false;
   }
   return true;
+}
+
+double Percentile95(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(std::ceil(0.95 * values.size())) - 1];
+}
+
+// The quality figures of output against the ones computed here: the
+// per-vertex error; the sample's own error by a plain scan of all texels
+// farther than the radius 2; the random assignment's mean error against
+// its expectation sum_ab g_a g_b dist(a, b) (g the sample's histogram);
+// the chi-squared of the output's and the random's texton histograms.
+bool CheckQuality(vtkPolyData* output, const std::vector<double>& errors, const int* sampleLabels,
+  const std::vector<double>& distance, int nt)
+{
+  bool ok = true;
+  vtkDataArray* array =
+    output->GetPointData()->GetArray(vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR());
+  double worst = 0.0;
+  for (vtkIdType i = 0; array && i < output->GetNumberOfPoints(); ++i)
+  {
+    worst = std::max(worst, std::abs(array->GetTuple1(i) - errors[i]));
+  }
+  if (!array || !(worst < 1e-9) ||
+    std::abs(Percentile95(errors) -
+      Field(output, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_P95())) > 1e-9)
+  {
+    std::cerr << "the per-vertex NeighbourhoodError or its 95th percentile is wrong\n";
+    ok = false;
+  }
+
+  std::vector<std::pair<int, int>> grid;
+  for (int gy = -2; gy <= 2; ++gy)
+  {
+    for (int gx = -2; gx <= 2; ++gx)
+    {
+      if ((gx || gy) && gx * gx + gy * gy <= 4)
+      {
+        grid.emplace_back(gx, gy);
+      }
+    }
+  }
+  auto label = [&](int x, int y)
+  { return sampleLabels[Nearest(x, Size) + Size * Nearest(y, Size)]; };
+  std::vector<double> own(Size * Size);
+  for (int q = 0; q < Size * Size; ++q)
+  {
+    double best = 1e300;
+    for (int p = 0; p < Size * Size; ++p)
+    {
+      int dx = std::abs(p % Size - q % Size), dy = std::abs(p / Size - q / Size);
+      dx = std::min(dx, Size - dx);
+      dy = std::min(dy, Size - dy);
+      if (dx * dx + dy * dy <= 4)
+      {
+        continue;
+      }
+      double sum = 0.0;
+      for (const auto& g : grid)
+      {
+        sum += distance[label(q % Size + g.first, q / Size + g.second) * nt +
+          label(p % Size + g.first, p / Size + g.second)];
+      }
+      best = std::min(best, sum / grid.size());
+    }
+    own[q] = best;
+  }
+  double ownMean = 0.0;
+  for (double e : own)
+  {
+    ownMean += e / own.size();
+  }
+  const double fieldOwn = Field(output, vtkBTFSurfaceSynthesis::SAMPLE_ERROR_MEAN());
+  const double fieldOwnP95 = Field(output, vtkBTFSurfaceSynthesis::SAMPLE_ERROR_P95());
+  std::vector<double> histogram(nt, 0.0), synthesized(nt, 0.0);
+  for (int q = 0; q < Size * Size; ++q)
+  {
+    histogram[sampleLabels[q]] += 1.0 / (Size * Size);
+  }
+  auto* labels = vtkIntArray::SafeDownCast(
+    output->GetPointData()->GetArray(vtkBTFSurfaceSynthesis::TEXTON_LABELS()));
+  const vtkIdType n = output->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    synthesized[labels->GetValue(i)] += 1.0 / n;
+  }
+  double expected = 0.0, chi2 = 0.0;
+  for (int a = 0; a < nt; ++a)
+  {
+    for (int b = 0; b < nt; ++b)
+    {
+      expected += histogram[a] * histogram[b] * distance[a * nt + b];
+    }
+    if (histogram[a] + synthesized[a] > 0)
+    {
+      chi2 += 0.5 * (histogram[a] - synthesized[a]) * (histogram[a] - synthesized[a]) /
+        (histogram[a] + synthesized[a]);
+    }
+  }
+  const double randomMean = Field(output, vtkBTFSurfaceSynthesis::RANDOM_ERROR_MEAN());
+  const double randomChi2 = Field(output, vtkBTFSurfaceSynthesis::RANDOM_HISTOGRAM_CHI_SQUARED());
+  std::cout << "sample's own error " << ownMean << " (filter " << fieldOwn << ", p95 "
+            << fieldOwnP95 << "); random error " << randomMean << " (expected " << expected
+            << ", p95 " << Field(output, vtkBTFSurfaceSynthesis::RANDOM_ERROR_P95())
+            << "); histogram chi-squared " << chi2 << " (filter "
+            << Field(output, vtkBTFSurfaceSynthesis::HISTOGRAM_CHI_SQUARED()) << ", random "
+            << randomChi2 << ")\n";
+  if (std::abs(fieldOwn - ownMean) > 1e-9 || std::abs(fieldOwnP95 - Percentile95(own)) > 1e-9)
+  {
+    std::cerr << "the sample's own error differs from a plain scan\n";
+    ok = false;
+  }
+  if (!(std::abs(randomMean - expected) < 0.05 * expected) ||
+    !(Field(output, vtkBTFSurfaceSynthesis::RANDOM_ERROR_P95()) >= randomMean))
+  {
+    std::cerr << "the random assignment's error is not its expectation\n";
+    ok = false;
+  }
+  if (std::abs(Field(output, vtkBTFSurfaceSynthesis::HISTOGRAM_CHI_SQUARED()) - chi2) > 1e-12 ||
+    !(randomChi2 >= 0.0 && randomChi2 < 0.01))
+  {
+    std::cerr << "the histogram chi-squared is wrong, or the random one not near 0\n";
+    ok = false;
+  }
+  return ok;
 }
 
 bool TestSynthesis(Fixture& fixture)
@@ -243,14 +385,16 @@ bool TestSynthesis(Fixture& fixture)
 
   // Coherence and error, against a random assignment.
   double coherence, error, randomCoherence, randomError;
-  Measure(fixture.Mesh, coordinates, sampleLabels, distance, nt, coherence, error);
+  std::vector<double> errors, randomErrors;
+  Measure(fixture.Mesh, coordinates, sampleLabels, distance, nt, coherence, error, errors);
   std::mt19937_64 rng(7);
   std::vector<double> random(2 * n);
   for (double& r : random)
   {
     r = std::uniform_real_distribution<double>(0.0, Size)(rng);
   }
-  Measure(fixture.Mesh, random, sampleLabels, distance, nt, randomCoherence, randomError);
+  Measure(
+    fixture.Mesh, random, sampleLabels, distance, nt, randomCoherence, randomError, randomErrors);
   const double fieldCoherence = Field(output, vtkBTFSurfaceSynthesis::COHERENCE());
   const double fieldError = Field(output, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_MEAN());
   const double p95 = Field(output, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_P95());
@@ -273,6 +417,7 @@ bool TestSynthesis(Fixture& fixture)
     std::cerr << "the filter's metrics differ from the ones computed here\n";
     ok = false;
   }
+  ok = CheckQuality(output, errors, sampleLabels, distance, nt) && ok;
 
   // The hierarchy: coarse to fine, shrinking by roughly 4 per level.
   auto* sizes = vtkIdTypeArray::SafeDownCast(
@@ -365,6 +510,83 @@ bool TestTerms(Fixture& fixture)
   return CheckGeometry(synthesis->GetOutput(), factorize->GetOutput(), 2);
 }
 
+// On a 26 x 26 vertex plane: exhaustive candidates, no searches, an error
+// far below a random assignment's, and integer sample coordinates (every
+// texel a candidate; k-coherence keeps the fractional parts of the random
+// start); the search comparison: the same output, the shares consistent,
+// every answer exact when FLANN checks every leaf.
+bool TestModes(Fixture& fixture)
+{
+  bool ok = true;
+  vtkSmartPointer<vtkPolyData> small = Fixture::Plane(26);
+  auto integers = [](vtkPolyData* output)
+  {
+    vtkDataArray* s =
+      output->GetPointData()->GetArray(vtkBTFSurfaceSynthesis::SAMPLE_COORDINATES());
+    vtkIdType count = 0;
+    for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+    {
+      count += (s->GetComponent(i, 0) == std::floor(s->GetComponent(i, 0)) &&
+                 s->GetComponent(i, 1) == std::floor(s->GetComponent(i, 1)))
+        ? 1
+        : 0;
+    }
+    return static_cast<double>(count) / s->GetNumberOfTuples();
+  };
+  auto fast = fixture.Synthesis(small);
+  fast->Update();
+  auto exhaustive = fixture.Synthesis(small);
+  exhaustive->SetCandidateModeToExhaustive();
+  exhaustive->Update();
+  vtkPolyData* full = exhaustive->GetOutput();
+  const double fastError =
+    Field(fast->GetOutput(), vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_MEAN());
+  const double fullError = Field(full, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_MEAN());
+  const double randomError = Field(full, vtkBTFSurfaceSynthesis::RANDOM_ERROR_MEAN());
+  std::cout << "exhaustive: error " << fullError << " (k-coherence " << fastError << ", random "
+            << randomError << "), integer coordinates " << integers(full) << " (k-coherence "
+            << integers(fast->GetOutput()) << "), "
+            << Field(full, vtkBTFSurfaceSynthesis::SECONDS()) << " s (k-coherence "
+            << Field(fast->GetOutput(), vtkBTFSurfaceSynthesis::SECONDS()) << " s)\n";
+  if (Field(full, vtkBTFSurfaceSynthesis::SEARCHES()) != 0 ||
+    !(Field(fast->GetOutput(), vtkBTFSurfaceSynthesis::SEARCHES()) > 0) ||
+    !(fullError < randomError / 3) || !(integers(full) > 0.9) ||
+    !(integers(fast->GetOutput()) < 0.5))
+  {
+    std::cerr << "the exhaustive mode searched, is not far below random or kept fractions\n";
+    ok = false;
+  }
+
+  auto compared = fixture.Synthesis(small);
+  compared->CompareSearchOn();
+  compared->Update();
+  vtkPolyData* out = compared->GetOutput();
+  const double identical = Field(out, vtkBTFSurfaceSynthesis::SEARCH_IDENTICAL_SHARE());
+  const double equal = Field(out, vtkBTFSurfaceSynthesis::SEARCH_EQUAL_DISTANCE_SHARE());
+  std::cout << "search: " << Field(out, vtkBTFSurfaceSynthesis::SEARCHES()) << " searches, "
+            << Field(out, vtkBTFSurfaceSynthesis::SEARCH_SECONDS()) << " s (linear "
+            << Field(out, vtkBTFSurfaceSynthesis::LINEAR_SEARCH_SECONDS())
+            << " s), identical share " << identical << ", equal distances " << equal << "\n";
+  if (!SameBytes(out, fast->GetOutput()) || !(identical >= 0.0 && identical <= equal) ||
+    !(equal <= 1.0) ||
+    Field(out, vtkBTFSurfaceSynthesis::SEARCHES()) !=
+      Field(fast->GetOutput(), vtkBTFSurfaceSynthesis::SEARCHES()))
+  {
+    std::cerr << "the search comparison changed the output or its shares are inconsistent\n";
+    ok = false;
+  }
+  auto exact = fixture.Synthesis(small);
+  exact->CompareSearchOn();
+  exact->SetChecks(Size * Size);
+  exact->Update();
+  if (Field(exact->GetOutput(), vtkBTFSurfaceSynthesis::SEARCH_EQUAL_DISTANCE_SHARE()) != 1.0)
+  {
+    std::cerr << "FLANN checking every leaf does not find the linear scan's distances\n";
+    ok = false;
+  }
+  return ok;
+}
+
 bool TestBadInput(Fixture& fixture)
 {
   bool ok = true;
@@ -401,6 +623,7 @@ int TestBTFSurfaceSynthesis(int, char*[])
   ok = TestSynthesis(fixture) && ok;
   ok = TestDeterminism(fixture) && ok;
   ok = TestTerms(fixture) && ok;
+  ok = TestModes(fixture) && ok;
   ok = TestBadInput(fixture) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

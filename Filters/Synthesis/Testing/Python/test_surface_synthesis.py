@@ -13,25 +13,16 @@ from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkFiltersCore import vtkPolyDataTangents, vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource, vtkPlaneSource
 
+import synthesis_samples
 import vtkbtf
 
 Synthesis = vtkbtf.vtkBTFSurfaceSynthesis
-SIZE = 32
+SIZE = synthesis_samples.SIZE
 
 
 @pytest.fixture(scope="module")
 def pipeline():
-    source = vtkbtf.vtkBTFHeightFieldSource()
-    source.SetPatternToWeave()
-    source.SetTextureSize(SIZE, SIZE)
-    source.SetAngularResolution(4, 4, 4, 4)
-    source.SetRaysPerTexel(1)
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputConnection(source.GetOutputPort())
-    factorize.SetNumberOfTerms(3)
-    analysis = vtkbtf.vtkBTFTextonAnalysis()
-    analysis.SetInputConnection(factorize.GetOutputPort())
-    analysis.SetNumberOfTextons(12)
+    _, factorize, analysis = synthesis_samples.weave(3)
     plane = vtkPlaneSource()
     plane.SetOrigin(0, 0, 0)
     plane.SetPoint1(40, 0, 0)
