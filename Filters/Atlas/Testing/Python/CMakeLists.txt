@@ -1,0 +1,2 @@
+vtkbtf_add_python_tests(
+  test_atlas.py)
