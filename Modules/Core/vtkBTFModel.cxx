@@ -114,6 +114,46 @@ bool vtkBTFModel::Allocate(int width, int height, vtkIdType m, int n, int channe
 }
 
 //------------------------------------------------------------------------------
+bool vtkBTFModel::AllocateSharingPAFs(vtkBTFModel* source, int width, int height)
+{
+  if (!source || source == this || width < 1 || height < 1 || source->GetNumberOfChannels() < 1)
+  {
+    this->Initialize();
+    return false;
+  }
+  this->ShallowCopy(source);
+  try
+  {
+    const int n = this->NumberOfTerms;
+    for (int c = 0; c < this->GetNumberOfChannels(); ++c)
+    {
+      auto maps =
+        NewArray<vtkFloatArray>("GeometryMaps", static_cast<vtkIdType>(width) * height, n);
+      if (!maps)
+      {
+        this->Initialize();
+        return false;
+      }
+      this->GeometryMaps[c] = maps;
+      this->GeometryScales[c] = NewArray<vtkDoubleArray>("GeometryScales", n, 1);
+      this->GeometryScales[c]->FillValue(1.0);
+      this->PAFScales[c] = NewArray<vtkDoubleArray>("PAFScales", n, 1);
+      this->PAFScales[c]->FillValue(1.0);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Initialize();
+    return false;
+  }
+  this->Width = width;
+  this->Height = height;
+  this->Quantization = Float32;
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkFloatArray* vtkBTFModel::GetGeometryMaps(int c)
 {
   return c >= 0 && c < this->GetNumberOfChannels() ? this->GeometryMaps[c].Get() : nullptr;

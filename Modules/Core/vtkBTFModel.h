@@ -62,6 +62,18 @@ public:
    */
   bool Allocate(int width, int height, vtkIdType m, int n, int channels = 3);
 
+  /**
+   * Make this a model of a width x height texture that shares the source's
+   * PAFs, spectra, field data, colour model, tiling and light cosine factor
+   * (the same arrays, not copies), with new zeroed geometry maps of the
+   * source's terms and channels. The new maps are not quantized: the
+   * quantization becomes Float32 and the scales 1 (new arrays; a quantized
+   * source's PAFs keep their values, which are exact in float). Returns
+   * false (and leaves this model empty) if a size is below 1, the source has
+   * no channels, or an allocation fails.
+   */
+  bool AllocateSharingPAFs(vtkBTFModel* source, int width, int height);
+
   void Initialize() override;
 
   vtkGetMacro(Width, int);

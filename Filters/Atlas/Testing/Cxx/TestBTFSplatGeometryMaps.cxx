@@ -1,0 +1,519 @@
+// vtkBTFSplatGeometryMaps on atlases whose texture coordinates are known:
+// the unit square cut at x = 1/2 into two charts (the right one turned by
+// 180 degrees in the texture) and two disjoint squares. The retiled mesh is
+// a jittered grid over the square with an analytic G' (a smooth function of
+// position). Checked: the readback error, computed here from the known
+// texture coordinates and against the filter's own figure, small for both
+// kernels and falling with the texture size for the Gaussian; a constant G' exactly
+// constant in every texel after normalization and pull-push; no texel of
+// one chart taking values of another; the seam jump against the interior
+// neighbours' jump, and both charts' values at the seam against G'; the
+// model's PAFs, spectra and field data shared; refusals (a retiled mesh off
+// the atlas surface, with the distance named; missing or mismatched
+// arrays).
+#include "vtkBTFModel.h"
+#include "vtkBTFSample.h"
+#include "vtkBTFSplatGeometryMaps.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include "BTFSourcesTestUtilities.h"
+#include "BTFSurfaceTestUtilities.h"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int Channels = 3;
+constexpr int SynthesizedTerms = 2;
+constexpr int ModelTerms = 3;
+constexpr int K = Channels * SynthesizedTerms;
+
+using btftest::Check;
+
+using Field = std::function<double(double, double, int)>;
+
+double Smooth(double x, double y, int k)
+{
+  return 1.0 + 0.3 * k + 0.5 * std::sin(2.0 * vtkMath::Pi() * x + k) * std::cos(vtkMath::Pi() * y);
+}
+
+// Texture coordinates of a point (x, y) of the unit square in the two-chart
+// atlas: the left half (chart 0) at 0.8 texture units per unit, the right
+// half (chart 1) turned by 180 degrees.
+void TwoChartUV(double x, double y, int chart, double uv[2])
+{
+  if (chart == 0)
+  {
+    uv[0] = 0.05 + 0.8 * x;
+    uv[1] = 0.05 + 0.8 * y;
+  }
+  else
+  {
+    uv[0] = 0.95 - 0.8 * (x - 0.5);
+    uv[1] = 0.85 - 0.8 * y;
+  }
+}
+
+// The unit square cut at x = 1/2 into two charts, n x n cells per unit
+// (n even), points along the cut duplicated, ChartId on the cells.
+vtkSmartPointer<vtkPolyData> TwoChartAtlas(int n, bool chartIds = true)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TCoords");
+  tcoords->SetNumberOfComponents(2);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("ChartId");
+  const int half = n / 2;
+  for (int chart = 0; chart < 2; ++chart)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= half; ++i)
+      {
+        const double x = (chart * half + i) / static_cast<double>(n),
+                     y = j / static_cast<double>(n);
+        points->InsertNextPoint(x, y, 0.0);
+        double uv[2];
+        TwoChartUV(x, y, chart, uv);
+        tcoords->InsertNextTuple(uv);
+      }
+    }
+    auto id = [&](int i, int j) { return first + j * (half + 1) + i; };
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < half; ++i)
+      {
+        const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
+        const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
+        polys->InsertNextCell(3, a);
+        polys->InsertNextCell(3, b);
+        ids->InsertNextValue(chart);
+        ids->InsertNextValue(chart);
+      }
+    }
+  }
+  auto atlas = vtkSmartPointer<vtkPolyData>::New();
+  atlas->SetPoints(points);
+  atlas->SetPolys(polys);
+  atlas->GetPointData()->SetTCoords(tcoords);
+  if (chartIds)
+  {
+    atlas->GetCellData()->AddArray(ids);
+  }
+  return atlas;
+}
+
+// An m x m grid over [x0, x0 + 1] x [0, 1] at height z, interior points
+// jittered by up to a fifth of the spacing, with G' = f at its points.
+vtkSmartPointer<vtkPolyData> Retiled(int m, const Field& f, double x0 = 0.0, double z = 0.0)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> g;
+  g->SetName("GeometryMaps");
+  g->SetNumberOfComponents(K);
+  for (int j = 0; j <= m; ++j)
+  {
+    for (int i = 0; i <= m; ++i)
+    {
+      double x = i / static_cast<double>(m), y = j / static_cast<double>(m);
+      if (i > 0 && i < m && j > 0 && j < m)
+      {
+        x += 0.2 / m * std::sin(12.9898 * i + 78.233 * j);
+        y += 0.2 / m * std::cos(39.3468 * i + 11.135 * j);
+      }
+      points->InsertNextPoint(x0 + x, y, z);
+      for (int k = 0; k < K; ++k)
+      {
+        g->InsertNextValue(static_cast<float>(f(x, y, k)));
+      }
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j < m; ++j)
+  {
+    for (int i = 0; i < m; ++i)
+    {
+      const vtkIdType p = j * (m + 1) + i;
+      const vtkIdType a[3] = { p, p + 1, p + m + 2 };
+      const vtkIdType b[3] = { p, p + m + 2, p + m + 1 };
+      polys->InsertNextCell(3, a);
+      polys->InsertNextCell(3, b);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  mesh->GetPointData()->AddArray(g);
+  return mesh;
+}
+
+vtkSmartPointer<vtkBTFModel> Model()
+{
+  auto model = vtkSmartPointer<vtkBTFModel>::New();
+  model->Allocate(8, 8, 16, ModelTerms, Channels);
+  for (int c = 0; c < Channels; ++c)
+  {
+    vtkFloatArray* pafs = model->GetPAFs(c);
+    for (vtkIdType i = 0; i < pafs->GetNumberOfValues(); ++i)
+    {
+      pafs->SetValue(i, static_cast<float>(std::sin(0.37 * i + c)));
+    }
+    model->GetSpectrum(c)->InsertNextValue(3.0);
+  }
+  vtkNew<vtkDoubleArray> views;
+  views->SetName(vtkBTFSample::VIEW_DIRECTIONS());
+  views->SetNumberOfComponents(3);
+  views->SetNumberOfTuples(16);
+  views->Fill(0.0);
+  model->GetFieldData()->AddArray(views);
+  return model;
+}
+
+// The output's value of component k (channel k / N_g, term k % N_g) read
+// bilinearly, repeated, at (u, v).
+double Read(vtkBTFModel* model, double u, double v, int k)
+{
+  const int w = model->GetWidth(), h = model->GetHeight(), n = model->GetNumberOfTerms();
+  const float* maps = model->GetGeometryMaps(k / SynthesizedTerms)->GetPointer(0);
+  const double x = u * w - 0.5, y = v * h - 0.5;
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  double sum = 0.0;
+  for (int j = 0; j < 2; ++j)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      const int xi = ((x0 + i) % w + w) % w, yj = ((y0 + j) % h + h) % h;
+      const double weight = (i ? x - x0 : 1 - (x - x0)) * (j ? y - y0 : 1 - (y - y0));
+      sum += weight * maps[(xi + w * yj) * n + k % SynthesizedTerms];
+    }
+  }
+  return sum;
+}
+
+double FieldValue(vtkBTFModel* model, const char* name)
+{
+  vtkDataArray* a = model->GetFieldData()->GetArray(name);
+  return a ? a->GetComponent(0, 0) : -1.0;
+}
+
+vtkSmartPointer<vtkBTFModel> Splat(vtkPolyData* retiled, vtkPolyData* atlas, vtkBTFModel* model,
+  int size, int kernel = vtkBTFSplatGeometryMaps::Gaussian)
+{
+  vtkNew<vtkBTFSplatGeometryMaps> splat;
+  splat->SetInputData(retiled);
+  splat->SetAtlasData(atlas);
+  splat->SetModelData(model);
+  splat->SetTextureSize(size, size);
+  splat->SetKernel(kernel);
+  if (!btftest::Run(splat))
+  {
+    return nullptr;
+  }
+  auto out = vtkSmartPointer<vtkBTFModel>::New();
+  out->ShallowCopy(splat->GetOutput());
+  return out;
+}
+
+// The relative RMSE of the maps read back at the retiled vertices (through
+// the known texture coordinates) against G'.
+double ReadbackError(vtkBTFModel* out, vtkPolyData* retiled)
+{
+  vtkDataArray* g = retiled->GetPointData()->GetArray("GeometryMaps");
+  double error = 0.0, norm = 0.0;
+  for (vtkIdType v = 0; v < retiled->GetNumberOfPoints(); ++v)
+  {
+    double p[3], uv[2];
+    retiled->GetPoint(v, p);
+    TwoChartUV(p[0], p[1], p[0] <= 0.5 ? 0 : 1, uv);
+    for (int k = 0; k < K; ++k)
+    {
+      const double d = Read(out, uv[0], uv[1], k) - g->GetComponent(v, k);
+      error += d * d;
+      norm += g->GetComponent(v, k) * g->GetComponent(v, k);
+    }
+  }
+  return std::sqrt(error / norm);
+}
+
+void TestAccuracy()
+{
+  auto model = Model();
+  auto atlas = TwoChartAtlas(16);
+  auto retiled = Retiled(60, Smooth);
+  for (int kernel : { vtkBTFSplatGeometryMaps::Gaussian, vtkBTFSplatGeometryMaps::WindowedSinc })
+  {
+    double previous = 1.0;
+    for (int size : { 32, 64, 128, 256 })
+    {
+      auto out = Splat(retiled, atlas, model, size, kernel);
+      Check(out != nullptr, "splatting failed");
+      if (!out)
+      {
+        return;
+      }
+      const double mine = ReadbackError(out, retiled);
+      const double theirs = FieldValue(out, vtkBTFSplatGeometryMaps::READBACK_ERROR());
+      std::cout << "kernel " << kernel << " size " << size << ": readback error " << mine
+                << " (filter " << theirs << "), seam jump "
+                << FieldValue(out, vtkBTFSplatGeometryMaps::SEAM_JUMP()) << ", interior jump "
+                << FieldValue(out, vtkBTFSplatGeometryMaps::INTERIOR_JUMP()) << ", coverage "
+                << FieldValue(out, vtkBTFSplatGeometryMaps::COVERAGE()) << "\n";
+      Check(std::abs(mine - theirs) <= 0.05 * mine + 1e-6,
+        "readback error " + std::to_string(mine) + " here, " + std::to_string(theirs) +
+          " by the filter");
+      // The Gaussian's error falls with the texture size; the windowed
+      // sinc's levels off near 0.2 % (its lobes on the jittered vertices).
+      if (kernel == vtkBTFSplatGeometryMaps::Gaussian)
+      {
+        Check(mine < previous, "the readback error did not fall at " + std::to_string(size));
+      }
+      previous = mine;
+      Check(mine <= (size >= 128 ? 0.005 : 0.02),
+        "readback error " + std::to_string(mine) + " at " + std::to_string(size));
+      if (size == 128 && kernel == vtkBTFSplatGeometryMaps::Gaussian)
+      {
+        // Seams: both charts' values at points of the cut, against G' there
+        // and against each other, and the filter's seam figure against the
+        // interior one.
+        double worst = 0.0;
+        for (int j = 0; j <= 20; ++j)
+        {
+          const double y = 0.05 + 0.9 * j / 20.0;
+          double a[2], b[2];
+          TwoChartUV(0.5, y, 0, a);
+          TwoChartUV(0.5, y, 1, b);
+          for (int k = 0; k < K; ++k)
+          {
+            const double ra = Read(out, a[0], a[1], k), rb = Read(out, b[0], b[1], k);
+            worst = std::max(
+              { worst, std::abs(ra - Smooth(0.5, y, k)), std::abs(rb - Smooth(0.5, y, k)) });
+          }
+        }
+        Check(worst <= 0.02,
+          "a chart's value at the seam is " + std::to_string(worst) + " from G' there");
+        const double seam = FieldValue(out, vtkBTFSplatGeometryMaps::SEAM_JUMP());
+        const double interior = FieldValue(out, vtkBTFSplatGeometryMaps::INTERIOR_JUMP());
+        Check(seam > 0.0 && interior > 0.0 && seam <= 0.5 * interior,
+          "seam jump " + std::to_string(seam) + " against interior jump " +
+            std::to_string(interior));
+      }
+    }
+  }
+}
+
+void TestConstantAndSharing()
+{
+  auto model = Model();
+  auto atlas = TwoChartAtlas(16);
+  const double constants[K] = { 0.7, -1.25, 3.0, 1e-3, 12.5, -0.1 };
+  auto retiled = Retiled(30, [&](double, double, int k) { return constants[k]; });
+  for (int kernel : { vtkBTFSplatGeometryMaps::Gaussian, vtkBTFSplatGeometryMaps::WindowedSinc })
+  {
+    auto out = Splat(retiled, atlas, model, 96, kernel);
+    Check(out != nullptr, "splatting a constant failed");
+    if (!out)
+    {
+      return;
+    }
+    vtkIdType wrong = 0;
+    for (int c = 0; c < Channels; ++c)
+    {
+      const float* maps = out->GetGeometryMaps(c)->GetPointer(0);
+      for (vtkIdType t = 0; t < 96 * 96; ++t)
+      {
+        for (int i = 0; i < ModelTerms; ++i)
+        {
+          const float expected =
+            i < SynthesizedTerms ? static_cast<float>(constants[c * SynthesizedTerms + i]) : 0.0f;
+          wrong += maps[t * ModelTerms + i] != expected;
+        }
+      }
+    }
+    Check(wrong == 0, std::to_string(wrong) + " texel values differ from the constant G'");
+    Check(out->GetWidth() == 96 && out->GetHeight() == 96, "output size");
+    Check(out->GetNumberOfTerms() == ModelTerms && out->GetNumberOfChannels() == Channels,
+      "output terms and channels");
+    for (int c = 0; c < Channels; ++c)
+    {
+      Check(out->GetPAFs(c) == model->GetPAFs(c),
+        "the PAFs of channel " + std::to_string(c) + " are not the model's array");
+      Check(out->GetSpectrum(c) == model->GetSpectrum(c), "the spectrum is not shared");
+      Check(out->GetGeometryMaps(c) != model->GetGeometryMaps(c), "the geometry maps are shared");
+    }
+    Check(out->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS()) ==
+        model->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS()),
+      "the view directions are not the model's array");
+    Check(!model->GetFieldData()->GetArray(vtkBTFSplatGeometryMaps::SECONDS()),
+      "the measurements went into the input model's field data");
+  }
+}
+
+// Two squares far apart, one chart each (no ChartId: connected components),
+// with constant G' a and b: every texel is a or b, and a chart's texels and
+// a gutter's half next to it hold its own constant.
+void TestChartsDoNotMix()
+{
+  auto model = Model();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  vtkNew<vtkCellArray> polys;
+  const int n = 8;
+  for (int square = 0; square < 2; ++square)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        points->InsertNextPoint(2.0 * square + i / double(n), j / double(n), 0.0);
+        tcoords->InsertNextTuple2(0.1 + 0.5 * square + 0.3 * i / n, 0.1 + 0.3 * j / n);
+      }
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType p = first + j * (n + 1) + i;
+        const vtkIdType a[3] = { p, p + 1, p + n + 2 };
+        const vtkIdType b[3] = { p, p + n + 2, p + n + 1 };
+        polys->InsertNextCell(3, a);
+        polys->InsertNextCell(3, b);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> atlas;
+  atlas->SetPoints(points);
+  atlas->SetPolys(polys);
+  atlas->GetPointData()->SetTCoords(tcoords);
+  auto left = Retiled(24, [](double, double, int) { return 1.5; });
+  auto right = Retiled(
+    24, [](double, double, int) { return -4.0; }, 2.0);
+  vtkNew<vtkPolyData> both;
+  {
+    vtkNew<vtkPoints> p;
+    p->SetDataTypeToDouble();
+    vtkNew<vtkFloatArray> g;
+    g->SetName("GeometryMaps");
+    g->SetNumberOfComponents(K);
+    vtkNew<vtkCellArray> cells;
+    for (vtkPolyData* part : { left.Get(), right.Get() })
+    {
+      const vtkIdType offset = p->GetNumberOfPoints();
+      for (vtkIdType i = 0; i < part->GetNumberOfPoints(); ++i)
+      {
+        p->InsertNextPoint(part->GetPoint(i));
+        g->InsertNextTuple(part->GetPointData()->GetArray("GeometryMaps")->GetTuple(i));
+      }
+      const vtkIdType* ids;
+      vtkIdType count;
+      for (part->GetPolys()->InitTraversal(); part->GetPolys()->GetNextCell(count, ids);)
+      {
+        const vtkIdType shifted[3] = { ids[0] + offset, ids[1] + offset, ids[2] + offset };
+        cells->InsertNextCell(3, shifted);
+      }
+    }
+    both->SetPoints(p);
+    both->SetPolys(cells);
+    both->GetPointData()->AddArray(g);
+  }
+  const int size = 64;
+  auto out = Splat(both, atlas, model, size);
+  Check(out != nullptr, "splatting two squares failed");
+  if (!out)
+  {
+    return;
+  }
+  vtkIdType mixed = 0, wrongSide = 0;
+  const float* maps = out->GetGeometryMaps(0)->GetPointer(0);
+  for (int y = 0; y < size; ++y)
+  {
+    for (int x = 0; x < size; ++x)
+    {
+      const float value = maps[(x + size * y) * ModelTerms];
+      mixed += value != 1.5f && value != -4.0f;
+      const double u = (x + 0.5) / size, v = (y + 0.5) / size;
+      const double gap = 2.0 / size; // two texels around each chart
+      const bool nearLeft = u > 0.1 - gap && u < 0.4 + gap && v > 0.1 - gap && v < 0.4 + gap;
+      const bool nearRight = u > 0.6 - gap && u < 0.9 + gap && v > 0.1 - gap && v < 0.4 + gap;
+      wrongSide += (nearLeft && value != 1.5f) || (nearRight && value != -4.0f);
+    }
+  }
+  Check(mixed == 0, std::to_string(mixed) + " texels mix the two charts' values");
+  Check(wrongSide == 0, std::to_string(wrongSide) + " texels near a chart hold the other's value");
+}
+
+void TestRefusals()
+{
+  auto model = Model();
+  auto atlas = TwoChartAtlas(8);
+  vtkNew<vtkBTFSplatGeometryMaps> splat;
+  splat->SetAtlasData(atlas);
+  splat->SetModelData(model);
+  splat->SetTextureSize(32, 32);
+
+  auto lifted = Retiled(10, Smooth, 0.0, 0.05);
+  splat->SetInputData(lifted);
+  Check(btftest::FailsWith(splat, "does not lie on the atlas surface"), "off-surface mesh");
+  Check(btftest::FailsWith(splat, " is 0.05 from it"), "the distance is not named");
+  Check(splat->GetOutput()->GetNumberOfChannels() == 0, "a refusal left an output");
+  splat->SetMaximumDistance(0.1);
+  Check(btftest::Run(splat), "a mesh within a looser MaximumDistance was refused");
+  splat->SetMaximumDistance(0.001);
+
+  auto retiled = Retiled(10, Smooth);
+  splat->SetInputData(retiled);
+  splat->SetGeometryMapsArrayName("Nothing");
+  Check(btftest::FailsWith(splat, "has no point array Nothing"), "missing geometry maps");
+  splat->SetGeometryMapsArrayName("GeometryMaps");
+
+  vtkNew<vtkPolyData> five;
+  five->ShallowCopy(retiled);
+  vtkNew<vtkFloatArray> g;
+  g->SetName("GeometryMaps");
+  g->SetNumberOfComponents(5);
+  g->SetNumberOfTuples(retiled->GetNumberOfPoints());
+  g->Fill(1.0);
+  five->GetPointData()->AddArray(g);
+  splat->SetInputData(five);
+  Check(btftest::FailsWith(splat, "components, not C N_g"), "mismatched components");
+
+  splat->SetInputData(retiled);
+  vtkNew<vtkPolyData> bare;
+  bare->SetPoints(atlas->GetPoints());
+  bare->SetPolys(atlas->GetPolys());
+  splat->SetAtlasData(bare);
+  Check(btftest::FailsWith(splat, "no point texture coordinates"), "missing TCoords");
+
+  splat->SetAtlasData(atlas);
+  Check(btftest::Run(splat), "valid inputs after refusals");
+}
+}
+
+int TestBTFSplatGeometryMaps(int, char*[])
+{
+  TestAccuracy();
+  TestConstantAndSharing();
+  TestChartsDoNotMix();
+  TestRefusals();
+  return btftest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
