@@ -5,7 +5,7 @@ execute_process(
   COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${PREFIX}/${PYTHON_DESTINATION}"
           "${PYTHON}" -c
           "import vtkbtf, os, sys
-import vtkbtf.__main__, vtkbtf.evaluation, vtkbtf.plots, vtkbtf.rendering, vtkbtf.sheets
+import vtkbtf.__main__, vtkbtf.evaluation, vtkbtf.rendering, vtkbtf.sheets, vtkbtf.synthesis
 assert os.path.realpath(vtkbtf.__file__).startswith(os.path.realpath('${PREFIX}')), vtkbtf.__file__
 classes = [getattr(vtkbtf, n) for n in dir(vtkbtf) if n.startswith('vtkBTF') and isinstance(getattr(vtkbtf, n), type)]
 made = 0

@@ -27,7 +27,9 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbtf
-from vtkbtf import evaluation, plots
+from vtkbtf import evaluation
+
+import plots  # beside this script
 
 TERMS = (1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 32, 40)
 QUANTIZATIONS = (("float32", "Float32"), ("float16", "Float16"), ("int8", "Int8"))
@@ -234,7 +236,7 @@ def trade_off(sample, surface, references, name, scratch):
                     image, mask = evaluation.software_render(stored, surface, setting, n)
                     reference, reference_mask = references[setting[0]]
                     psnrs[setting[0]] = evaluation.psnr(reference, image, reference_mask)
-                size = evaluation.storage_bytes(stored)
+                size = plots.storage_bytes(stored)
                 writer = vtkbtf.vtkBTFModelWriter()
                 writer.SetInputData(stored)
                 writer.SetFileName(os.path.join(scratch, "model.exr"))
@@ -250,8 +252,8 @@ def trade_off(sample, surface, references, name, scratch):
                 })
             # Equal size, terms where the energy is: 3 N terms split among
             # the channels by their singular values (float32).
-            counts = evaluation.allocate_terms(full, 3 * n)
-            allocated = evaluation.keep_terms(full, counts)
+            counts = plots.allocate_terms(full, 3 * n)
+            allocated = plots.keep_terms(full, counts)
             error.Compute(sample, allocated, max(counts))
             size = sum(counts) * (dims[0] * dims[1] + dims[2]) * 4
             rows.append({

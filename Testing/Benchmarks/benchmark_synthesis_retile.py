@@ -38,7 +38,9 @@ import numpy as np
 from vtkmodules.util import numpy_support
 
 import vtkbtf
-from vtkbtf import meshes, plots
+from vtkbtf import meshes
+
+import plots  # beside this script
 
 ARCHIVE = "/usr/share/doc/libcgal-dev/data.tar.gz"
 BUNNY = "data/meshes/bunny00.off"

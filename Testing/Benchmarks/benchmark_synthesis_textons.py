@@ -41,7 +41,8 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkSMPTools
 
 import vtkbtf
-from vtkbtf import plots
+
+import plots  # beside this script
 
 Analysis = vtkbtf.vtkBTFTextonAnalysis
 SEARCHES = {"kmeans_tree": "KMeansTree", "kdtree_forest": "KDTreeForest", "linear": "Linear"}

@@ -25,11 +25,11 @@ set(vtkbtf_python_files
   evaluation.py
   main_job.py
   meshes.py
-  plots.py
   progress.py
   pyvista.py
   rendering.py
-  sheets.py)
+  sheets.py
+  synthesis.py)
 foreach (file IN LISTS vtkbtf_python_files)
   configure_file(
     "${CMAKE_CURRENT_SOURCE_DIR}/vtkbtf/${file}"
@@ -65,7 +65,8 @@ if (BUILD_TESTING)
     Testing/test_cli.py
     Testing/test_arrays.py
     Testing/test_import_check.py
-    Testing/test_pyvista.py)
+    Testing/test_pyvista.py
+    Testing/test_synthesize.py)
   set_property(TEST vtkbtfPython-test_cli vtkbtfPython-test_import_check APPEND PROPERTY
     ENVIRONMENT "VTKBTF_SCRIPT=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkbtf")
   # Without pyvista (never a dependency) pytest skips the whole file and

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGWriter
 
 import vtkbtf
 from vtkbtf import cli, commands, meshes, progress, rendering
@@ -57,16 +57,6 @@ def read_sample(path):
 
 def read_model(path):
     return commands.read_model(str(path), progress.Monitor("off"))
-
-
-def read_png(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
-    return pixels.reshape(height, width, -1)
 
 
 @pytest.fixture(scope="module")
@@ -199,7 +189,7 @@ def test_ubo2014_files_and_image_folders(tmp_path, capsys):
     assert info["images"] == 2 and info["ignored_files"] == 1
 
 
-def test_render_is_the_mapper_frame(files):
+def test_render_is_the_mapper_frame(files, read_png):
     folder, _, model_path = files
     path = folder / "patch.png"
     out = ok(run("render", model_path, path, "--surface", "patch", "--size", "64", "48",
@@ -248,7 +238,7 @@ OFF = """OFF
 """
 
 
-def test_render_meshes(files, tmp_path, capsys):
+def test_render_meshes(files, tmp_path, capsys, read_png):
     _, _, model_path = files
     (tmp_path / "quads.obj").write_text(OBJ)
     (tmp_path / "quads.off").write_text(OFF)

@@ -1,5 +1,6 @@
-"""The main job's command line on a tiny sample: the files it writes (named
-after the arguments) and what its report says."""
+"""The main job's command line on a tiny sample and a coarsely retiled
+bunny: the files it writes (named after the arguments) and what its report
+says."""
 
 import json
 import os
@@ -19,7 +20,9 @@ def png_size(path):
 def test_main_job_on_a_tiny_sample(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "vtkbtf", "main", "--output", str(tmp_path), "--size", "16",
-         "--grid", "4", "--rays", "1", "--patterns", "hole", "tube", "--factorize", "tube"],
+         "--grid", "4", "--rays", "1", "--patterns", "hole", "tube", "--factorize", "tube",
+         "--synthesis-vertices", "3000", "--synthesis-hausdorff", "0.05", "--synthesis-terms", "4",
+         "--synthesis-textons", "16"],
         capture_output=True, text=True, env=os.environ, timeout=300)
     assert result.returncode == 0, result.stderr
     assert "Table 1 (R channel)" in result.stdout
@@ -53,3 +56,21 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     assert (width, height) == (3 * 300 + 4 * 4, 2 * (300 + 8) + 4)
     width, height = png_size(tmp_path / real_time["progressive_strip"])
     assert (width, height) == (4 * 300 + 5 * 4, 300 + 8)
+    # The synthesis on the bunny: hole (the only default --synthesize
+    # sample generated here), factorized once for both its uses.
+    hole = report["samples"][0]
+    assert hole["factorized_terms"] == 12 and hole["seconds_factorize"] > 0.0
+    synthesis = report["synthesis"]
+    mesh = synthesis["mesh"]
+    assert mesh["input_vertices"] == 37706 and abs(mesh["vertices"] - 3000) <= 300
+    assert mesh["retile"]["RetileHausdorffDistance"] < 0.05
+    assert [p["pattern"] for p in synthesis["patterns"]] == ["hole"]
+    entry = synthesis["patterns"][0]
+    assert entry["terms"] == 4
+    assert set(entry["seconds"]) == {"factorize", "textons", "synthesis", "vertex_shading", "write"}
+    assert set(mesh["seconds"]) == {"read", "clean", "retile", "orientation_field"}
+    width, height = png_size(tmp_path / entry["vertex_lights"])
+    assert (width, height) == (3 * 400 + 4 * 4, 400 + 8)
+    assert (tmp_path / entry["textons_picture"]).stat().st_size > 1000
+    assert (tmp_path / entry["synthesized_mesh"]).stat().st_size > 1000
+    assert not (tmp_path / "data").exists()  # the bunny is not left behind

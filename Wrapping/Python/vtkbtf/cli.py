@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 import vtkbtf
-from vtkbtf import commands, meshes, progress
+from vtkbtf import commands, meshes, progress, synthesis
 from vtkbtf.rendering import SURFACES
 
 # vtkBTFHeightFieldSource::Seed and vtkBTFFactorize::Seed are unsigned int.
@@ -55,6 +55,7 @@ EXAMPLES = """examples:
   %(prog)s factorize weave.exr weave-model.exr --terms 12 --quantization int8
   %(prog)s render weave-model.exr torus.png --surface torus --terms 8
   %(prog)s inspect weave-model.exr --json
+  %(prog)s synthesize bunny00.off --pattern hole --output bunny-hole
   %(prog)s main --output build/main
 
 '%(prog)s COMMAND --help' lists a command's arguments and their defaults."""
@@ -74,6 +75,13 @@ def positive_int(text):
     value = _int(text)
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
+
+
+def non_negative_int(text):
+    value = _int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative, not {value}")
     return value
 
 
@@ -303,6 +311,64 @@ def build_parser(prog):
     inspect.add_argument("file", type=input_path, help="the file or folder")
     inspect.add_argument("--json", action="store_true", help="print JSON instead of text")
 
+    synthesize = commands_.add_parser(
+        "synthesize", parents=[common], formatter_class=Formatter,
+        help="synthesize a built-in pattern's BTF over a mesh without texture coordinates",
+        description="Synthesize a built-in pattern's BTF over a mesh (paper section 3.3): "
+        "clean it (vtkBTFCleanSurface), retile it (vtkBTFRetile), give it an orientation "
+        "field (vtkBTFOrientationField), ray trace and factorize the pattern's sample, find "
+        "its 3D textons (vtkBTFTextonAnalysis), synthesize the surface texton map and the "
+        "per-vertex geometry maps (vtkBTFSurfaceSynthesis) and shade the vertices under "
+        "three lights (vtkBTFVertexShading). Writes PATTERN_vertex_lights.png, "
+        "PATTERN_textons.png, PATTERN_synthesized.vtp and report.json into --output.")
+    synthesize.add_argument("mesh", type=mesh_file,
+                            help="the mesh (" + ", ".join(meshes.EXTENSIONS) + ")")
+    synthesize.add_argument("--output", type=output_folder, required=True,
+                            help="folder for the pictures, the mesh and report.json")
+    synthesize.add_argument("--pattern", choices=patterns, default="hole",
+                            help="the built-in height field whose BTF is synthesized")
+    target = synthesize.add_mutually_exclusive_group()
+    target.add_argument("--vertices", type=non_negative_int, default=250000,
+                        help="retile to about this many vertices (0: keep the cleaned mesh's)")
+    target.add_argument("--edge-length", type=positive_float, default=None,
+                        help="instead of --vertices: retile to this edge length (mesh units)")
+    synthesize.add_argument("--max-hausdorff", type=positive_float, default=0.001,
+                            help="the largest Hausdorff distance between the retiled and the "
+                            "input mesh, as a fraction of the bounding-box diagonal")
+    synthesize.add_argument("--direction", type=coordinate, nargs=3, metavar=("X", "Y", "Z"),
+                            default=list(synthesis.VIEW_UP),
+                            help="the user direction the orientation field follows")
+    synthesize.add_argument("--terms", type=positive_int, default=12,
+                            help="terms N per channel of the factorization (the geometry maps "
+                            "the textons are found on and the vertices carry)")
+    synthesize.add_argument("--textons", type=positive_int, default=64,
+                            help="the number of 3D textons")
+    synthesize.add_argument("--scale", type=positive_float, default=None,
+                            help="sample texels per unit length on the mesh (default: one texel "
+                            "per mean edge of the retiled mesh)")
+    synthesize.add_argument("--levels", type=positive_int, default=None,
+                            help="levels of the synthesis's mesh hierarchy, 3 to 12 (default: "
+                            "the fewest whose coarsest neighbourhood spans a quarter of the "
+                            "sample: 5 for 128 texels)")
+    synthesize.add_argument("--size", type=positive_int, default=128,
+                            help="texels per side of the sample")
+    synthesize.add_argument("--grid", type=positive_int, default=8,
+                            help="samples per angular dimension of the sample")
+    synthesize.add_argument("--rays", type=positive_int, default=4, help="jittered rays per texel")
+    synthesize.add_argument("--seed", type=seed, default=1,
+                            help="seed of the rays, the factorization, the textons and the "
+                            "synthesis")
+    synthesize.add_argument("--view", type=coordinate, nargs=3, metavar=("X", "Y", "Z"),
+                            default=list(synthesis.VIEW_FROM),
+                            help="direction from the mesh toward the camera of the pictures")
+    synthesize.add_argument("--view-up", type=coordinate, nargs=3, metavar=("X", "Y", "Z"),
+                            default=list(synthesis.VIEW_UP), help="camera up direction")
+    synthesize.add_argument("--exposure", type=positive_float, default=3.0,
+                            help="radiance scale before sRGB encoding")
+    synthesize.add_argument("--image-size", type=positive_int, nargs=2,
+                            metavar=("WIDTH", "HEIGHT"), default=[400, 400],
+                            help="size of each picture in pixels")
+
     main = commands_.add_parser(
         "main", parents=[common], formatter_class=Formatter,
         help="the main job: the built-in samples, their sheets and figures",
@@ -324,6 +390,21 @@ def build_parser(prog):
     main.add_argument("--terms", type=positive_int, default=12, help="terms of the GPU renderings")
     main.add_argument("--factorize", default="hole", choices=patterns + ("none",), action=Given,
                       help="the generated sample to factorize for Table 1 and Figs. 1 and 9")
+    main.add_argument("--synthesize", nargs="*", default=["hole", "bean", "weave"],
+                      choices=patterns, action=Given,
+                      help="the generated samples synthesized on libcgal-demo's bunny00.off "
+                      "(none: --synthesize)")
+    main.add_argument("--synthesis-vertices", type=positive_int, default=250000,
+                      help="the bunny is retiled to about this many vertices (once, for all "
+                      "the --synthesize samples)")
+    main.add_argument("--synthesis-hausdorff", type=positive_float, default=0.001,
+                      help="the largest Hausdorff distance of the retiled bunny to the input, "
+                      "as a fraction of its bounding-box diagonal")
+    main.add_argument("--synthesis-terms", type=positive_int, default=12,
+                      help="terms of the geometry maps the textons are found on and the "
+                      "vertices carry")
+    main.add_argument("--synthesis-textons", type=positive_int, default=64,
+                      help="3D textons of each synthesized sample")
     parser.set_defaults(given=frozenset())
     return parser
 
@@ -359,6 +440,13 @@ def check(parser, args):
     if args.command == "inspect" and commands.input_kind(args.file) is None:
         fail(f"argument file: {args.file}: is neither a vtkbtf sample or model file, a UBO2014 "
              ".btf file nor a folder")
+    if args.command == "synthesize":
+        for name in ("direction", "view", "view_up"):
+            if not any(getattr(args, name)):
+                fail(f"argument --{name.replace('_', '-')}: must not be zero")
+        if np.linalg.norm(np.cross(args.view, args.view_up)) < 1e-9 * np.linalg.norm(
+                args.view) * np.linalg.norm(args.view_up):
+            fail("argument --view-up: parallel to --view")
     if args.command == "main":
         # The defaults name samples that may not be generated; a sample
         # named on the command line must be.
@@ -370,10 +458,14 @@ def check(parser, args):
         if missing and "render" in args.given:
             fail(f"argument --render: {', '.join(missing)} not among --patterns")
         args.render = [p for p in args.render if p in args.patterns]
+        missing = [p for p in args.synthesize if p not in args.patterns]
+        if missing and "synthesize" in args.given:
+            fail(f"argument --synthesize: {', '.join(missing)} not among --patterns")
+        args.synthesize = [p for p in args.synthesize if p in args.patterns]
 
 
 RUN = {"generate": commands.generate, "factorize": commands.factorize, "render": commands.render,
-       "inspect": commands.inspect}
+       "inspect": commands.inspect, "synthesize": commands.synthesize}
 
 
 def main(argv=None, prog="python3 -m vtkbtf"):

@@ -1,5 +1,5 @@
-"""The work of the command line's subcommands: generate, factorize, render
-and inspect. Each takes the parsed (and already checked) arguments and a
+"""The work of the command line's subcommands: generate, factorize, render,
+inspect and synthesize. Each takes the parsed (and already checked) arguments and a
 progress.Monitor, prints what it did to stdout, and raises
 progress.StageError when a VTK algorithm fails."""
 
@@ -10,7 +10,7 @@ import time
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 import vtkbtf
-from vtkbtf import arrays, evaluation, meshes, sheets
+from vtkbtf import arrays, evaluation, meshes, sheets, synthesis
 from vtkbtf.progress import StageError
 
 Source = vtkbtf.vtkBTFHeightFieldSource
@@ -347,3 +347,32 @@ def inspect(args, monitor):
         say(json.dumps(info, indent=2))
     else:
         say("\n".join(text_lines(info)))
+
+
+def synthesize(args, monitor):
+    os.makedirs(args.output, exist_ok=True)
+    timer = synthesis.Timer()
+    start = time.perf_counter()
+    name = os.path.basename(args.mesh)
+    mesh = synthesis.read_surface(args.mesh, monitor)
+    timer.add("read", time.perf_counter() - start)
+    prepared, mesh_report = synthesis.prepare_mesh(
+        mesh, name, args.vertices, args.edge_length, args.max_hausdorff, args.direction,
+        monitor, timer)
+    say(f"{args.mesh}: {mesh_report['input_vertices']} vertices; retiled and oriented: "
+        f"{mesh_report['vertices']} vertices, mean edge {mesh_report['mean_edge_length']:.4g}")
+    report = synthesis.synthesize_pattern(args.pattern, prepared, mesh_report, args, args.output,
+                                          monitor, timer)
+    report = {"mesh": {"file": args.mesh, **mesh_report}, **report}
+    path = os.path.join(args.output, "report.json")
+    with open(path, "w") as stream:
+        json.dump(report, stream, indent=2)
+    metrics = report["synthesis"]
+    say(f"{args.pattern} on {name}: {args.terms} terms, {args.textons} textons, "
+        f"{report['texels_per_edge']:.3g} texels per edge; neighbourhood error mean "
+        f"{metrics[vtkbtf.vtkBTFSurfaceSynthesis.NEIGHBOURHOOD_ERROR_MEAN()]:.4g}, coherence "
+        f"{metrics[vtkbtf.vtkBTFSurfaceSynthesis.COHERENCE()]:.3f}")
+    say("seconds: " + ", ".join(f"{k} {v:.1f}" for k, v in report["seconds"].items()))
+    for key in ("vertex_lights", "textons_picture", "synthesized_mesh"):
+        say(os.path.join(args.output, report[key]))
+    say(path)

@@ -1,5 +1,5 @@
-"""Measuring BTF models: truncation, storage size, software renderings of
-the tiled quadric patch and their PSNR. Shared by the main job and the
+"""Measuring BTF models: truncation, residuals, software renderings of the
+tiled quadric patch and their PSNR. Shared by the main job and the
 benchmarks."""
 
 import math
@@ -105,15 +105,6 @@ def truncate(model, terms):
     return out
 
 
-def storage_bytes(model):
-    """Bytes of the model's values in its quantization: geometry maps and
-    PAFs of every channel (scales and spectrum are negligible)."""
-    per_value = {0: 4, 1: 2, 2: 1}[model.GetQuantization()]
-    values = (model.GetWidth() * model.GetHeight() + model.GetNumberOfImages()) * \
-        model.GetNumberOfTerms() * model.GetNumberOfChannels()
-    return values * per_value
-
-
 def residual(model, terms):
     """Relative residual e(terms) over all channels: the energy of the
     spectra past `terms` over the sample's total energy (TotalEnergy)."""
@@ -193,31 +184,3 @@ def show_textured(surface, btf, setting, terms=40, exposure=3.0, size=(400, 400)
     pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, 3)
     window.Finalize()
     return pixels.copy()
-
-
-def allocate_terms(model, total):
-    """Split `total` terms among the channels where the energy is: greedily
-    take the largest remaining singular value of any channel."""
-    spectra = [numpy_support.vtk_to_numpy(model.GetSpectrum(c)) for c in
-               range(model.GetNumberOfChannels())]
-    limit = model.GetNumberOfTerms()
-    counts = [0] * len(spectra)
-    for _ in range(total):
-        candidates = [(spectra[c][counts[c]] if counts[c] < min(limit, len(spectra[c])) else -1.0, c)
-                      for c in range(len(spectra))]
-        value, best = max(candidates)
-        if value < 0.0:
-            break
-        counts[best] += 1
-    return counts
-
-
-def keep_terms(model, counts):
-    """A copy of `model` with max(counts) terms, channel c keeping its first
-    counts[c] and zero after (the stored size is that of sum(counts) terms)."""
-    out = truncate(model, max(max(counts), 1))
-    n = out.GetNumberOfTerms()
-    for c, count in enumerate(counts):
-        for array in (out.GetGeometryMaps(c), out.GetPAFs(c)):
-            numpy_support.vtk_to_numpy(array).reshape(-1, n)[:, count:] = 0.0
-    return out

@@ -1,19 +1,30 @@
 """The main job (`vtkbtf main`): generate the built-in samples, their Fig.
 1-style sheets, Table 1 and the factorization figures of one sample, the
-real-time renderings of some, and report.json."""
+real-time renderings of some, the synthesis of some on libcgal-demo's
+bunny, and report.json. Each sample is factorized once, with the most terms
+any figure needs; the figures that need fewer take the leading terms
+(evaluation.truncate)."""
 
 import json
 import os
+import tarfile
+import tempfile
 import time
+import types
 
 import vtkbtf
-from vtkbtf import commands, evaluation, sheets
+from vtkbtf import commands, evaluation, sheets, synthesis
 from vtkbtf.progress import StageError
 
 # Terms of the factorization figures: Table 1 and the software renderings
 # of Fig. 9 (clamped to the terms the sample's rank allows).
 FIGURE_TERMS = 40
 RENDERING_TERMS = (1, 5, 12, 40)
+
+# The synthesis target: libcgal-demo's bunny (CC0), read from the archive
+# at run time.
+CGAL_DATA = "/usr/share/doc/libcgal-dev/data.tar.gz"
+BUNNY = "data/meshes/bunny00.off"
 
 
 def say(text):
@@ -41,16 +52,24 @@ def print_table1(model, channel_names):
     return tables
 
 
-def factorization_figures(pattern, sample, output, monitor):
-    """Factorize the sample (randomized SVD, 40 terms), print Table 1, and
-    write the Fig. 1 sheet of factors and the Fig. 9-style renderings."""
-    report = {"sample": pattern}
+def factorize(pattern, sample, terms, monitor):
+    """The sample's one factorization (randomized SVD, per channel) with
+    `terms` terms: (the model, seconds)."""
     per_channel = vtkbtf.vtkBTFFactorize()
     per_channel.SetInputData(sample)
-    per_channel.SetNumberOfTerms(FIGURE_TERMS)
+    per_channel.SetNumberOfTerms(terms)
     start = time.perf_counter()
-    model = monitor.update(per_channel, f"factorizing {pattern}", f"{pattern}: factorizing")
-    report["seconds_randomized"] = round(time.perf_counter() - start, 3)
+    model = vtkbtf.vtkBTFModel()
+    model.ShallowCopy(monitor.update(per_channel, f"factorizing {pattern}",
+                                     f"{pattern}: factorizing"))
+    return model, round(time.perf_counter() - start, 3)
+
+
+def factorization_figures(pattern, sample, model, output, monitor):
+    """Print Table 1 of the sample's factorization (randomized SVD, 40
+    terms), and write the Fig. 1 sheet of factors and the Fig. 9-style
+    renderings."""
+    report = {"sample": pattern}
     terms = model.GetNumberOfTerms()
     report["terms"] = terms
     report["table1"] = print_table1(model, ("R", "G", "B"))
@@ -90,18 +109,11 @@ def factorization_figures(pattern, sample, output, monitor):
     return report
 
 
-def real_time_model(pattern, sample, terms, monitor):
-    """The model the GPU renderings use (randomized SVD, per channel), with
-    the terms of the renderings and of the progressive strip."""
+def real_time_terms(terms):
+    """The terms of the GPU renderings and of the progressive strip."""
     from vtkbtf.rendering import PROGRESSIVE_TERMS
 
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputData(sample)
-    factorize.SetNumberOfTerms(max(terms, *PROGRESSIVE_TERMS))
-    model = vtkbtf.vtkBTFModel()
-    model.DeepCopy(monitor.update(factorize, f"factorizing {pattern}",
-                                  f"{pattern}: factorizing for the GPU"))
-    return model
+    return max(terms, *PROGRESSIVE_TERMS)
 
 
 def real_time_figures(models, output, terms):
@@ -133,10 +145,59 @@ def real_time_figures(models, output, terms):
     }
 
 
+def synthesis_options(args):
+    """The settings of vtkbtf synthesize that the main job uses."""
+    return types.SimpleNamespace(
+        size=args.size, grid=args.grid, rays=args.rays, seed=args.seed,
+        terms=args.synthesis_terms, textons=args.synthesis_textons, scale=None, levels=None,
+        exposure=3.0,
+        image_size=(400, 400), view=synthesis.VIEW_FROM, view_up=synthesis.VIEW_UP)
+
+
+def read_bunny(monitor):
+    """bunny00.off from libcgal-demo's data archive, through a temporary
+    folder (the mesh is not kept)."""
+    try:
+        with tarfile.open(CGAL_DATA) as archive, tempfile.TemporaryDirectory() as folder:
+            archive.extract(BUNNY, folder)
+            return synthesis.read_surface(os.path.join(folder, BUNNY), monitor)
+    except (OSError, KeyError, tarfile.TarError) as error:
+        raise StageError(f"reading {BUNNY} from {CGAL_DATA} (Debian's libcgal-demo, which "
+                         f"scripts/setup.sh installs): {error}") from None
+
+
+def synthesis_figures(models, factorize_seconds, args, monitor):
+    """Each model synthesized on the bunny, retiled and oriented once for
+    all of them: the per-vertex pictures, texton maps, meshes and times."""
+    timer = synthesis.Timer()
+    start = time.perf_counter()
+    bunny = read_bunny(monitor)
+    timer.add("read", time.perf_counter() - start)
+    mesh, mesh_report = synthesis.prepare_mesh(
+        bunny, "bunny00", args.synthesis_vertices, None, args.synthesis_hausdorff,
+        synthesis.VIEW_UP, monitor, timer)
+    mesh_report["seconds"] = dict(timer.seconds)
+    say(f"bunny00: {mesh_report['input_vertices']} vertices, retiled to "
+        f"{mesh_report['vertices']} and oriented in "
+        + ", ".join(f"{k} {v:.1f} s" for k, v in timer.seconds.items()))
+    options = synthesis_options(args)
+    patterns = []
+    for pattern, model in models.items():
+        pattern_timer = synthesis.Timer()
+        pattern_timer.add("factorize", factorize_seconds[pattern])
+        entry = synthesis.synthesize_pattern(pattern, mesh, mesh_report, options, args.output,
+                                             monitor, pattern_timer, (None, model))
+        say(f"{pattern} on bunny00: {entry['vertex_lights']}, {entry['textons_picture']}, "
+            f"{entry['synthesized_mesh']} in "
+            + ", ".join(f"{k} {v:.1f} s" for k, v in entry["seconds"].items()))
+        patterns.append(entry)
+    return {"mesh": {"file": f"{CGAL_DATA}:{BUNNY}", **mesh_report}, "patterns": patterns}
+
+
 def run(args, monitor):
     os.makedirs(args.output, exist_ok=True)
     report = {"samples": []}
-    models = {}
+    models, synthesis_models, factorize_seconds = {}, {}, {}
     for pattern in args.patterns:
         source = commands.height_field_source(pattern, args.size, args.grid, args.rays, args.seed)
         start = time.perf_counter()
@@ -168,13 +229,28 @@ def run(args, monitor):
         report["samples"].append(entry)
         say(f"{pattern}: {entry['images']} images of {args.size}x{args.size} in "
             f"{seconds:.1f} s, mean {entry['mean']:.4f}, max {entry['max']:.4f} -> {path}")
-        if pattern == args.factorize:
-            report["factorization"] = factorization_figures(pattern, sample, args.output, monitor)
-        if pattern in args.render:
-            models[pattern] = real_time_model(pattern, sample, args.terms, monitor)
+        needed = [FIGURE_TERMS] if pattern == args.factorize else []
+        needed += [real_time_terms(args.terms)] if pattern in args.render else []
+        needed += [args.synthesis_terms] if pattern in args.synthesize else []
+        if needed:
+            model, seconds = factorize(pattern, sample, max(needed), monitor)
+            entry["factorized_terms"] = model.GetNumberOfTerms()
+            entry["seconds_factorize"] = factorize_seconds[pattern] = seconds
+            if pattern == args.factorize:
+                report["factorization"] = factorization_figures(pattern, sample, model,
+                                                                args.output, monitor)
+                report["factorization"]["seconds_randomized"] = seconds
+            if pattern in args.render:
+                models[pattern] = evaluation.truncate(model, real_time_terms(args.terms))
+            if pattern in args.synthesize:
+                synthesis_models[pattern] = evaluation.truncate(model, args.synthesis_terms)
+            del model
         del sample, values, source
     if models:
         report["real_time"] = real_time_figures(models, args.output, args.terms)
+    if synthesis_models:
+        report["synthesis"] = synthesis_figures(synthesis_models, factorize_seconds, args,
+                                                monitor)
     path = os.path.join(args.output, "report.json")
     with open(path, "w") as stream:
         json.dump(report, stream, indent=2)

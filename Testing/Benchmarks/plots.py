@@ -1,8 +1,13 @@
-"""PNG plots with VTK's charts (offscreen, in a window of evaluation.new_window):
-the spectrum of the samples (paper Fig. 8) and error against model size."""
+"""Benchmark helpers (not installed): PNG plots with VTK's charts
+(offscreen, in a window of evaluation.new_window) - the spectrum of the
+samples (paper Fig. 8), error against model size, line charts - and the
+term bookkeeping of the factorization benchmark (storage size, terms
+allocated among the channels). The benchmark scripts beside this file
+import it as `plots`."""
 
 import math
 
+from vtkmodules.util import numpy_support
 from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartXY
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkTable
@@ -92,3 +97,40 @@ def error_size_plot(report, path):
                            [r["rmse"] for r in rows]))
     line_chart(series, path, "Error against size", "model file bytes", "RMSE", log_x=True,
                log_y=True)
+
+
+def storage_bytes(model):
+    """Bytes of the model's values in its quantization: geometry maps and
+    PAFs of every channel (scales and spectrum are negligible)."""
+    per_value = {0: 4, 1: 2, 2: 1}[model.GetQuantization()]
+    values = (model.GetWidth() * model.GetHeight() + model.GetNumberOfImages()) * \
+        model.GetNumberOfTerms() * model.GetNumberOfChannels()
+    return values * per_value
+
+
+def allocate_terms(model, total):
+    """Split `total` terms among the channels where the energy is: greedily
+    take the largest remaining singular value of any channel."""
+    spectra = [numpy_support.vtk_to_numpy(model.GetSpectrum(c)) for c in
+               range(model.GetNumberOfChannels())]
+    limit = model.GetNumberOfTerms()
+    counts = [0] * len(spectra)
+    for _ in range(total):
+        candidates = [(spectra[c][counts[c]] if counts[c] < min(limit, len(spectra[c])) else -1.0, c)
+                      for c in range(len(spectra))]
+        value, best = max(candidates)
+        if value < 0.0:
+            break
+        counts[best] += 1
+    return counts
+
+
+def keep_terms(model, counts):
+    """A copy of `model` with max(counts) terms, channel c keeping its first
+    counts[c] and zero after (the stored size is that of sum(counts) terms)."""
+    out = evaluation.truncate(model, max(max(counts), 1))
+    n = out.GetNumberOfTerms()
+    for c, count in enumerate(counts):
+        for array in (out.GetGeometryMaps(c), out.GetPAFs(c)):
+            numpy_support.vtk_to_numpy(array).reshape(-1, n)[:, count:] = 0.0
+    return out
