@@ -1,5 +1,6 @@
 #include "vtkBTFQuantize.h"
 
+#include "vtkBTFVocabulary.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -96,16 +97,17 @@ void QuantizeTerm(FloatMap& g, FloatMap& p, int i, double& gScale, double& pScal
   const double s = std::sqrt(std::sqrt(pms / gms));
   auto quantize = [](auto column, double factor, double& scale)
   {
+    constexpr double levels = vtkBTFVocabulary::Int8Levels;
     double largest = 0.0;
     for (Eigen::Index r = 0; r < column.rows(); ++r)
     {
       largest = std::max(largest, std::abs(column(r) * factor));
     }
-    scale = largest / 127.0;
+    scale = largest / vtkBTFVocabulary::Int8Levels;
     for (Eigen::Index r = 0; r < column.rows(); ++r)
     {
       const double level =
-        std::max(-127.0, std::min(127.0, std::round(column(r) * factor / scale)));
+        std::max(-levels, std::min(levels, std::round(column(r) * factor / scale)));
       column(r) = static_cast<float>(level * scale);
     }
   };

@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -37,7 +38,7 @@ vtkStandardNewMacro(vtkBTFHeightFieldSource);
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 const char* const PatternNames[] = { "tube", "hole", "bean", "weave", "user" };
 
 double Fract(double x)

@@ -1,5 +1,6 @@
 #include "vtkBTFSurfaceFrames.h"
 
+#include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -136,7 +137,7 @@ int vtkBTFSurfaceFrames::RequestData(
 
   // Normals: the input's, normalized, where they are usable.
   vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
+  normals->SetName(vtkBTFVocabulary::NormalsArray);
   normals->SetNumberOfComponents(3);
   normals->SetNumberOfTuples(np);
   std::vector<bool> badNormal(np, true);
@@ -303,11 +304,11 @@ int vtkBTFSurfaceFrames::RequestData(
   }
 
   vtkNew<vtkFloatArray> tangents;
-  tangents->SetName("Tangents");
+  tangents->SetName(vtkBTFVocabulary::TangentsArray);
   tangents->SetNumberOfComponents(3);
   tangents->SetNumberOfTuples(np);
   vtkNew<vtkFloatArray> bitangents;
-  bitangents->SetName("Bitangents");
+  bitangents->SetName(vtkBTFVocabulary::BitangentsArray);
   bitangents->SetNumberOfComponents(3);
   bitangents->SetNumberOfTuples(np);
   done += nt;
@@ -349,7 +350,7 @@ int vtkBTFSurfaceFrames::RequestData(
   // Tiled texture coordinates, of the input's type and name.
   vtkSmartPointer<vtkDataArray> tiled = vtk::TakeSmartPointer(tcoords->NewInstance());
   tiled->DeepCopy(tcoords);
-  tiled->SetName(tcoords->GetName() ? tcoords->GetName() : "TCoords");
+  tiled->SetName(tcoords->GetName() ? tcoords->GetName() : vtkBTFVocabulary::TCoordsArray);
   done += np;
   for (vtkIdType i = 0; i < np; ++i)
   {
@@ -365,7 +366,8 @@ int vtkBTFSurfaceFrames::RequestData(
 
   output->ShallowCopy(surface);
   vtkPointData* pd = output->GetPointData();
-  for (const char* name : { "Normals", "Tangents", "Bitangents" })
+  for (const char* name : { vtkBTFVocabulary::NormalsArray, vtkBTFVocabulary::TangentsArray,
+         vtkBTFVocabulary::BitangentsArray })
   {
     pd->RemoveArray(name);
   }

@@ -1,6 +1,7 @@
 #include "vtkBTFOrientationField.h"
 
 #include "vtkBTFCleanSurface.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -352,9 +353,9 @@ int vtkBTFOrientationField::RequestData(
 
   // Tangents: of the N roots, the one nearest the user direction.
   vtkNew<vtkFloatArray> normals, tangents, bitangents;
-  normals->SetName("Normals");
-  tangents->SetName("Tangents");
-  bitangents->SetName("Bitangents");
+  normals->SetName(vtkBTFVocabulary::NormalsArray);
+  tangents->SetName(vtkBTFVocabulary::TangentsArray);
+  bitangents->SetName(vtkBTFVocabulary::BitangentsArray);
   for (vtkFloatArray* a : { normals.Get(), tangents.Get(), bitangents.Get() })
   {
     a->SetNumberOfComponents(3);
@@ -430,7 +431,8 @@ int vtkBTFOrientationField::RequestData(
 
   output->ShallowCopy(surface);
   vtkPointData* pd = output->GetPointData();
-  for (const char* name : { "Normals", "Tangents", "Bitangents" })
+  for (const char* name : { vtkBTFVocabulary::NormalsArray, vtkBTFVocabulary::TangentsArray,
+         vtkBTFVocabulary::BitangentsArray })
   {
     pd->RemoveArray(name);
   }

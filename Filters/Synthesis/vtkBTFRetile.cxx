@@ -1,6 +1,7 @@
 #include "vtkBTFRetile.h"
 
 #include "vtkBTFCleanSurface.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDoubleArray.h"
@@ -427,7 +428,7 @@ int vtkBTFRetile::RequestData(
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nv);
   vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
+  normals->SetName(vtkBTFVocabulary::NormalsArray);
   normals->SetNumberOfComponents(3);
   normals->SetNumberOfTuples(nv);
   for (Vertex v : mesh.vertices())

@@ -128,6 +128,7 @@
 #define vtkBTFSurfaceSynthesis_h
 
 #include "vtkBTFSynthesisModule.h" // For export macro
+#include "vtkBTFVocabulary.h"      // For the array names
 #include "vtkPolyDataAlgorithm.h"
 
 class VTKBTFSYNTHESIS_EXPORT vtkBTFSurfaceSynthesis : public vtkPolyDataAlgorithm
@@ -141,9 +142,9 @@ public:
   /**
    * Names of the output's arrays (see the class description).
    */
-  static const char* SAMPLE_COORDINATES() { return "SampleCoordinates"; }
-  static const char* TEXTON_LABELS() { return "TextonLabels"; }
-  static const char* GEOMETRY_MAPS() { return "GeometryMaps"; }
+  static const char* SAMPLE_COORDINATES() { return vtkBTFVocabulary::SampleCoordinatesArray; }
+  static const char* TEXTON_LABELS() { return vtkBTFVocabulary::TextonLabelsArray; }
+  static const char* GEOMETRY_MAPS() { return vtkBTFVocabulary::GeometryMapsArray; }
   static const char* NEIGHBOURHOOD_ERROR() { return "NeighbourhoodError"; }
   static const char* NEIGHBOURHOOD_ERROR_MEAN() { return "SynthesisNeighbourhoodErrorMean"; }
   static const char* NEIGHBOURHOOD_ERROR_P95() { return "SynthesisNeighbourhoodErrorP95"; }

@@ -84,6 +84,7 @@
 #define vtkBTFTextonAnalysis_h
 
 #include "vtkBTFSynthesisModule.h" // For export macro
+#include "vtkBTFVocabulary.h"      // For the array names
 #include "vtkImageAlgorithm.h"
 
 class vtkDoubleArray;
@@ -101,7 +102,7 @@ public:
   /**
    * Names of the output's arrays (see the class description).
    */
-  static const char* TEXTON_LABELS() { return "TextonLabels"; }
+  static const char* TEXTON_LABELS() { return vtkBTFVocabulary::TextonLabelsArray; }
   static const char* TEXTON_CENTERS() { return "TextonCenters"; }
   static const char* TEXTON_DOT_PRODUCTS() { return "TextonDotProducts"; }
   static const char* TEXTON_COUNTS() { return "TextonCounts"; }

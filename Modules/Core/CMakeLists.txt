@@ -6,4 +6,5 @@ set(classes
   vtkBTFSample)
 
 vtk_module_add_module(vtkbtf::Core
-  CLASSES ${classes})
+  CLASSES ${classes}
+  NOWRAP_HEADERS vtkBTFVocabulary.h)

@@ -1,5 +1,6 @@
 #include "vtkBTFConcentricMap.h"
 
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 
 #include <algorithm>
@@ -9,8 +10,8 @@ vtkStandardNewMacro(vtkBTFConcentricMap);
 
 namespace
 {
-constexpr double QuarterPi = 0.78539816339744830962;
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
+constexpr double QuarterPi = Pi / 4.0;
 
 double Clamp01(double x)
 {

@@ -1,6 +1,7 @@
 #include "vtkBTFModel.h"
 
 #include "vtkBTFSample.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -81,8 +82,8 @@ bool vtkBTFModel::Allocate(int width, int height, vtkIdType m, int n, int channe
   {
     for (int c = 0; c < channels; ++c)
     {
-      auto maps =
-        NewArray<vtkFloatArray>("GeometryMaps", static_cast<vtkIdType>(width) * height, n);
+      auto maps = NewArray<vtkFloatArray>(
+        vtkBTFVocabulary::GeometryMapsArray, static_cast<vtkIdType>(width) * height, n);
       auto pafs = NewArray<vtkFloatArray>("PAFs", m, n);
       if (!maps || !pafs)
       {
@@ -225,7 +226,7 @@ void vtkBTFModel::GetInverseColorTransform(double t[9]) const
 void vtkBTFModel::ChannelsToRGB(const double channels[3], double rgb[3]) const
 {
   double linear[3] = { channels[0], channels[1], channels[2] };
-  constexpr double epsilon = 1e-5;
+  constexpr double epsilon = vtkBTFVocabulary::LogEpsilon;
   if (this->ColorModel == LogYUV)
   {
     const double scale = std::exp(channels[0]);

@@ -3,6 +3,7 @@
 #include "vtkBTFIOUtilities.h"
 #include "vtkBTFOpenEXRHelpers.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -10,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -50,14 +52,9 @@ struct Image
   }
 };
 
-double SRGBToLinear(double c)
-{
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
 void Direction(double thetaDegrees, double phiDegrees, double d[3])
 {
-  const double toRadians = 3.14159265358979323846 / 180.0;
+  const double toRadians = vtkMath::Pi() / 180.0;
   const double theta = thetaDegrees * toRadians, phi = phiDegrees * toRadians;
   d[0] = std::sin(theta) * std::cos(phi);
   d[1] = std::sin(theta) * std::sin(phi);
@@ -446,7 +443,7 @@ std::string vtkBTFImageFolderReader::ReadImages(vtkImageData* output)
   std::vector<float> table8(256), table16;
   for (int v = 0; v < 256; ++v)
   {
-    table8[v] = static_cast<float>(SRGBToLinear(v / 255.0) * this->Scale);
+    table8[v] = static_cast<float>(vtkBTFVocabulary::DecodeSRGB(v / 255.0) * this->Scale);
   }
 
   const size_t texels = static_cast<size_t>(width) * height;
@@ -482,7 +479,7 @@ std::string vtkBTFImageFolderReader::ReadImages(vtkImageData* output)
         table16.resize(65536);
         for (int v = 0; v < 65536; ++v)
         {
-          table16[v] = static_cast<float>(SRGBToLinear(v / 65535.0) * this->Scale);
+          table16[v] = static_cast<float>(vtkBTFVocabulary::DecodeSRGB(v / 65535.0) * this->Scale);
         }
       }
       std::vector<uint16_t> raw(channels * texels);
@@ -498,7 +495,7 @@ std::string vtkBTFImageFolderReader::ReadImages(vtkImageData* output)
       ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, linear.data());
       for (size_t i = 0; ok && i < channels * texels; ++i)
       {
-        const double value = isFloat ? linear[i] : SRGBToLinear(linear[i]);
+        const double value = isFloat ? linear[i] : vtkBTFVocabulary::DecodeSRGB(linear[i]);
         linear[i] = static_cast<float>(value * this->Scale);
       }
     }

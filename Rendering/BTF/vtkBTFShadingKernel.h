@@ -75,15 +75,6 @@ inline vtkMTimeType vtkBTFSceneMTime(vtkCamera* camera, vtkLightCollection* ligh
   return time;
 }
 
-// 8-bit sRGB of a linear value (clamped to [0, 1]).
-inline unsigned char vtkBTFEncodeSRGB(double linear)
-{
-  linear = std::min(1.0, std::max(0.0, linear));
-  const float srgb = static_cast<float>(
-    linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055);
-  return static_cast<unsigned char>(std::lround(255.0 * srgb));
-}
-
 class vtkBTFShadingKernel
 {
 public:

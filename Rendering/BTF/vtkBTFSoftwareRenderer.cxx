@@ -7,6 +7,7 @@
 #include "vtkBTFSample.h"
 #include "vtkBTFSceneLights.h"
 #include "vtkBTFShadingKernel.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -454,7 +455,7 @@ int vtkBTFSoftwareRenderer::RequestData(
     {
       for (int c = 0; c < 3; ++c)
       {
-        bytes[4 * t + c] = vtkBTFEncodeSRGB(this->Exposure * out[3 * t + c]);
+        bytes[4 * t + c] = vtkBTFVocabulary::EncodeSRGB8(this->Exposure * out[3 * t + c]);
       }
       bytes[4 * t + 3] = samples.Covered[t] ? 255 : 0;
     }

@@ -5,6 +5,7 @@
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSceneLights.h"
 #include "vtkBTFShadingKernel.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -30,7 +31,7 @@ vtkStandardNewMacro(vtkBTFVertexShading);
 vtkBTFVertexShading::vtkBTFVertexShading()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetGeometryMapsArrayName("GeometryMaps");
+  this->SetGeometryMapsArrayName(vtkBTFVocabulary::GeometryMapsArray);
 }
 
 //------------------------------------------------------------------------------
@@ -128,7 +129,7 @@ int vtkBTFVertexShading::RequestData(
   vtkDataArray* normals = pd->GetNormals();
   vtkDataArray* tangents = pd->GetTangents();
   // Optional: its handedness decides whether B is N x T or T x N.
-  vtkDataArray* bitangents = pd->GetArray("Bitangents");
+  vtkDataArray* bitangents = pd->GetArray(vtkBTFVocabulary::BitangentsArray);
   if (!normals || !tangents)
   {
     vtkErrorMacro(<< "the surface needs point Normals and Tangents "
@@ -244,7 +245,7 @@ int vtkBTFVertexShading::RequestData(
   unsigned char* bytes = colors->GetPointer(0);
   for (vtkIdType v = 0; v < 3 * count; ++v)
   {
-    bytes[v] = vtkBTFEncodeSRGB(this->Exposure * out[v]);
+    bytes[v] = vtkBTFVocabulary::EncodeSRGB8(this->Exposure * out[v]);
   }
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(radiance);

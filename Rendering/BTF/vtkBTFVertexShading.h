@@ -37,6 +37,7 @@
 #define vtkBTFVertexShading_h
 
 #include "vtkBTFRenderingModule.h" // For export macro
+#include "vtkBTFVocabulary.h"      // For the array names
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // For members
 
@@ -54,7 +55,7 @@ public:
   /**
    * Names of the output's point arrays.
    */
-  static const char* RADIANCE() { return "Radiance"; }
+  static const char* RADIANCE() { return vtkBTFVocabulary::RadianceArray; }
   static const char* COLORS() { return "Colors"; }
   ///@}
 

@@ -6,6 +6,7 @@
 #include "vtkBTFSample.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 
 bool CheckFlat(double ks, double e, const double albedo[3], int mode, int normals)
 {

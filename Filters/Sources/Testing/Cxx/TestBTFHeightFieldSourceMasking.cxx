@@ -6,6 +6,7 @@
 // the rest of the floor is green. Seen from the pole, all the floor is green.
 #include "BTFSourcesTestUtilities.h"
 #include "vtkBTFHeightFieldSource.h"
+#include "vtkMath.h"
 
 #include <cmath>
 #include <iostream>
@@ -13,7 +14,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 constexpr int X = 32, Y = 4;
 constexpr double H = 4.0;
 

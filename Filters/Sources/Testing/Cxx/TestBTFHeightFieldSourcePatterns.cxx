@@ -4,6 +4,7 @@
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 }
 
 int TestBTFHeightFieldSourcePatterns(int, char*[])

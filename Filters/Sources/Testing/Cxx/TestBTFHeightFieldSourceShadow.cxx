@@ -6,6 +6,7 @@
 #include "BTFSourcesTestUtilities.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
+#include "vtkMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 constexpr int X = 32, Y = 4;
 constexpr double H = 4.0, Albedo = 0.5;
 

@@ -1,5 +1,6 @@
 // Omega and its inverse: round trip, equal area, and clamping at the borders.
 #include "vtkBTFConcentricMap.h"
+#include "vtkMath.h"
 
 #include <cmath>
 #include <iostream>
@@ -8,7 +9,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double Pi = vtkMath::Pi();
 
 bool CheckRoundTrip()
 {
