@@ -71,6 +71,130 @@ bool ZeroArea(vtkPolyData* surface, const vtkIdType ids[3], double floor)
   return !(vtkMath::Norm(c) > 1e-12 * (vtkMath::Dot(a, a) + vtkMath::Dot(b, b)) + floor);
 }
 
+// The surface and the point arrays that rasterization interpolates.
+struct SurfaceArrays
+{
+  vtkPolyData* Surface;
+  vtkDataArray* TCoords;
+  vtkDataArray* Normals;
+  vtkDataArray* Tangents;
+  vtkDataArray* Bitangents; // optional: its handedness decides whether B is N x T or T x N
+};
+
+// The texture being rasterized: texels per tile, its size, and per texel
+// whether a frame covers it and that frame (12 doubles).
+struct Raster
+{
+  const int* Texels;
+  const int* Size;
+  std::vector<char>& Covered;
+  std::vector<double>& Frames;
+};
+
+// Texels inside the triangle in tcoord space get its interpolated frame;
+// with fillOnly, only those no triangle covered yet.
+void RasterizeTriangle(
+  const SurfaceArrays& arrays, const vtkIdType ids[3], bool fillOnly, const Raster& raster)
+{
+  const int* texels = raster.Texels;
+  const int* size = raster.Size;
+  double uv[3][2], p[3][3], nn[3][3], tt[3][3], bb[3][3] = {};
+  for (int v = 0; v < 3; ++v)
+  {
+    double tc[3];
+    arrays.TCoords->GetTuple(ids[v], tc);
+    uv[v][0] = tc[0] * texels[0] - 0.5;
+    uv[v][1] = tc[1] * texels[1] - 0.5;
+    arrays.Surface->GetPoint(ids[v], p[v]);
+    arrays.Normals->GetTuple(ids[v], nn[v]);
+    arrays.Tangents->GetTuple(ids[v], tt[v]);
+    if (arrays.Bitangents)
+    {
+      arrays.Bitangents->GetTuple(ids[v], bb[v]);
+    }
+  }
+  const double det =
+    (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1]);
+  if (!(std::abs(det) > 1e-12))
+  {
+    return; // degenerate in texture space: covers no texel
+  }
+  const int i0 =
+    std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][0], uv[1][0], uv[2][0] }))));
+  const int i1 =
+    std::min(size[0] - 1, static_cast<int>(std::floor(std::max({ uv[0][0], uv[1][0], uv[2][0] }))));
+  const int j0 =
+    std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][1], uv[1][1], uv[2][1] }))));
+  const int j1 =
+    std::min(size[1] - 1, static_cast<int>(std::floor(std::max({ uv[0][1], uv[1][1], uv[2][1] }))));
+  for (int j = j0; j <= j1; ++j)
+  {
+    for (int i = i0; i <= i1; ++i)
+    {
+      double w[3];
+      w[1] =
+        ((i - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[2][0] - uv[0][0]) * (j - uv[0][1])) / det;
+      w[2] =
+        ((uv[1][0] - uv[0][0]) * (j - uv[0][1]) - (i - uv[0][0]) * (uv[1][1] - uv[0][1])) / det;
+      w[0] = 1.0 - w[1] - w[2];
+      if (w[0] < -1e-9 || w[1] < -1e-9 || w[2] < -1e-9)
+      {
+        continue;
+      }
+      const size_t texel = static_cast<size_t>(j) * size[0] + i;
+      if (fillOnly && raster.Covered[texel])
+      {
+        continue;
+      }
+      double position[3], normal[3], tangent[3], handedness[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        position[c] = Interpolate3(p[0], p[1], p[2], w, c);
+        normal[c] = Interpolate3(nn[0], nn[1], nn[2], w, c);
+        tangent[c] = Interpolate3(tt[0], tt[1], tt[2], w, c);
+        handedness[c] = Interpolate3(bb[0], bb[1], bb[2], w, c);
+      }
+      if (vtkBTFMakeShadingFrame(position, normal, tangent,
+            arrays.Bitangents ? handedness : nullptr, &raster.Frames[12 * texel]))
+      {
+        raster.Covered[texel] = 1;
+      }
+    }
+  }
+}
+
+// Every triangle of the surface's polygons, fanned (quads from
+// vtkPlaneSource, say). A triangle of zero area holds no surface of its
+// own, yet it may span texels that triangles of the surface cover: the seam
+// strips that vtkParametricFunctionSource adds for JoinU / JoinV join the
+// points at u = 1 to those at u = 0 (the same places), and so run across
+// the whole texture in tcoord space. Such triangles come second, and give
+// their frame only to texels no triangle of positive area covers (those of
+// a collapsed triangle at a pole, say).
+void RasterizeSurface(const SurfaceArrays& arrays, const Raster& raster)
+{
+  vtkPolyData* surface = arrays.Surface;
+  vtkCellArray* polys = surface->GetPolys();
+  const double diagonal = surface->GetLength();
+  const double floor = 1e-24 * diagonal * diagonal;
+  for (const bool zeroArea : { false, true })
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
+        if (ZeroArea(surface, triangle, floor) == zeroArea)
+        {
+          RasterizeTriangle(arrays, triangle, zeroArea, raster);
+        }
+      }
+    }
+  }
+}
+
 }
 
 //------------------------------------------------------------------------------
@@ -168,19 +292,45 @@ int vtkBTFSoftwareRenderer::RequestData(
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[0]);
   vtkDataObject* btf = vtkDataObject::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  auto* sample = vtkImageData::SafeDownCast(btf);
-  auto* model = vtkBTFModel::SafeDownCast(btf);
 
-  // The BTF: its texels and its angular grid.
   int texels[2];
   vtkNew<vtkBTFAngularGrid> grid;
+  std::vector<vtkBTFSceneLight> lights;
+  if (!this->ReadBTF(btf, texels, grid) || !this->GetScene(lights) ||
+    !this->UpdateSurfaceSamples(surface, texels))
+  {
+    return 0;
+  }
+
+  const int width = this->Samples->Size[0], height = this->Samples->Size[1];
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  vtkNew<vtkFloatArray> radiance;
+  radiance->SetName(vtkBTFVocabulary::RadianceArray);
+  radiance->SetNumberOfComponents(3);
+  radiance->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  if (!this->ShadeTexels(btf, grid, lights, radiance->GetPointer(0)))
+  {
+    output->Initialize();
+    return 1;
+  }
+  this->StoreScalars(output, radiance);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFSoftwareRenderer::ReadBTF(vtkDataObject* btf, int texels[2], vtkBTFAngularGrid* grid)
+{
+  auto* sample = vtkImageData::SafeDownCast(btf);
+  auto* model = vtkBTFModel::SafeDownCast(btf);
   if (sample)
   {
     const std::string problem = vtkBTFSample::Validate(sample);
     if (!problem.empty())
     {
       vtkErrorMacro(<< "invalid BTF sample: " << problem);
-      return 0;
+      return false;
     }
     texels[0] = sample->GetDimensions()[0];
     texels[1] = sample->GetDimensions()[1];
@@ -193,172 +343,86 @@ int vtkBTFSoftwareRenderer::RequestData(
   else
   {
     vtkErrorMacro(<< "input 1 must be a BTF sample (vtkImageData) or a non-empty vtkBTFModel");
-    return 0;
+    return false;
   }
   if (!grid->ReadFrom(btf))
   {
     vtkErrorMacro(<< "the BTF is not on a regular angular grid (no AngularGrid array); "
                      "resample it with vtkBTFReparameterize");
-    return 0;
+    return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFSoftwareRenderer::GetScene(std::vector<vtkBTFSceneLight>& lights)
+{
   if (!this->Camera)
   {
     vtkErrorMacro(<< "no camera set");
-    return 0;
+    return false;
   }
+  lights = vtkBTFGetSceneLights(this->Lights, this->Camera);
+  return true;
+}
 
-  // The surface samples, when the surface or the texel counts changed.
+//------------------------------------------------------------------------------
+bool vtkBTFSoftwareRenderer::UpdateSurfaceSamples(vtkPolyData* surface, const int texels[2])
+{
   SurfaceSamples& samples = *this->Samples;
-  if (samples.SurfaceTime != surface->GetMTime() || samples.Texels[0] != texels[0] ||
-    samples.Texels[1] != texels[1])
+  if (samples.SurfaceTime == surface->GetMTime() && samples.Texels[0] == texels[0] &&
+    samples.Texels[1] == texels[1])
   {
-    vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
-    vtkDataArray* normals = surface->GetPointData()->GetNormals();
-    vtkDataArray* tangents = surface->GetPointData()->GetTangents();
-    // Optional: its handedness decides whether B is N x T or T x N.
-    vtkDataArray* bitangents = surface->GetPointData()->GetArray("Bitangents");
-    if (!tcoords || !normals || !tangents)
-    {
-      vtkErrorMacro(<< "the surface needs point TCoords, Normals and Tangents "
-                       "(vtkBTFSurfaceFrames computes them)");
-      return 0;
-    }
-    double range[2][2];
-    tcoords->GetRange(range[0], 0);
-    tcoords->GetRange(range[1], 1);
-    if (range[0][0] < -1e-9 || range[1][0] < -1e-9)
-    {
-      vtkErrorMacro(<< "texture coordinates must be non-negative (tiles of the BTF from 0)");
-      return 0;
-    }
-    int size[2];
-    for (int d = 0; d < 2; ++d)
-    {
-      const int tiles = std::max(1, static_cast<int>(std::ceil(range[d][1] - 1e-9)));
-      size[d] = tiles * texels[d];
-    }
-    if (static_cast<double>(size[0]) * size[1] > 1 << 26)
-    {
-      vtkErrorMacro(<< "the texture would have " << size[0] << " x " << size[1] << " texels");
-      return 0;
-    }
-    samples.Covered.assign(static_cast<size_t>(size[0]) * size[1], 0);
-    samples.Frames.assign(12 * samples.Covered.size(), 0.0);
-    // Texels inside the triangle in tcoord space get its interpolated frame;
-    // with fillOnly, only those no triangle covered yet.
-    auto rasterize = [&](const vtkIdType ids[3], bool fillOnly)
-    {
-      double uv[3][2], p[3][3], nn[3][3], tt[3][3], bb[3][3] = {};
-      for (int v = 0; v < 3; ++v)
-      {
-        double tc[3];
-        tcoords->GetTuple(ids[v], tc);
-        uv[v][0] = tc[0] * texels[0] - 0.5;
-        uv[v][1] = tc[1] * texels[1] - 0.5;
-        surface->GetPoint(ids[v], p[v]);
-        normals->GetTuple(ids[v], nn[v]);
-        tangents->GetTuple(ids[v], tt[v]);
-        if (bitangents)
-        {
-          bitangents->GetTuple(ids[v], bb[v]);
-        }
-      }
-      const double det = (uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) -
-        (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1]);
-      if (!(std::abs(det) > 1e-12))
-      {
-        return; // degenerate in texture space: covers no texel
-      }
-      const int i0 =
-        std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][0], uv[1][0], uv[2][0] }))));
-      const int i1 = std::min(
-        size[0] - 1, static_cast<int>(std::floor(std::max({ uv[0][0], uv[1][0], uv[2][0] }))));
-      const int j0 =
-        std::max(0, static_cast<int>(std::ceil(std::min({ uv[0][1], uv[1][1], uv[2][1] }))));
-      const int j1 = std::min(
-        size[1] - 1, static_cast<int>(std::floor(std::max({ uv[0][1], uv[1][1], uv[2][1] }))));
-      for (int j = j0; j <= j1; ++j)
-      {
-        for (int i = i0; i <= i1; ++i)
-        {
-          double w[3];
-          w[1] =
-            ((i - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[2][0] - uv[0][0]) * (j - uv[0][1])) / det;
-          w[2] =
-            ((uv[1][0] - uv[0][0]) * (j - uv[0][1]) - (i - uv[0][0]) * (uv[1][1] - uv[0][1])) / det;
-          w[0] = 1.0 - w[1] - w[2];
-          if (w[0] < -1e-9 || w[1] < -1e-9 || w[2] < -1e-9)
-          {
-            continue;
-          }
-          const size_t texel = static_cast<size_t>(j) * size[0] + i;
-          if (fillOnly && samples.Covered[texel])
-          {
-            continue;
-          }
-          double position[3], normal[3], tangent[3], handedness[3];
-          for (int c = 0; c < 3; ++c)
-          {
-            position[c] = Interpolate3(p[0], p[1], p[2], w, c);
-            normal[c] = Interpolate3(nn[0], nn[1], nn[2], w, c);
-            tangent[c] = Interpolate3(tt[0], tt[1], tt[2], w, c);
-            handedness[c] = Interpolate3(bb[0], bb[1], bb[2], w, c);
-          }
-          if (vtkBTFMakeShadingFrame(position, normal, tangent, bitangents ? handedness : nullptr,
-                &samples.Frames[12 * texel]))
-          {
-            samples.Covered[texel] = 1;
-          }
-        }
-      }
-    };
-    // Polygons are fanned into triangles (quads from vtkPlaneSource, say).
-    // A triangle of zero area holds no surface of its own, yet it may span
-    // texels that triangles of the surface cover: the seam strips that
-    // vtkParametricFunctionSource adds for JoinU / JoinV join the points at
-    // u = 1 to those at u = 0 (the same places), and so run across the whole
-    // texture in tcoord space. Such triangles come second, and give their
-    // frame only to texels no triangle of positive area covers (those of a
-    // collapsed triangle at a pole, say).
-    vtkCellArray* polys = surface->GetPolys();
-    const double diagonal = surface->GetLength();
-    const double floor = 1e-24 * diagonal * diagonal;
-    for (const bool zeroArea : { false, true })
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-      {
-        for (vtkIdType k = 1; k + 1 < n; ++k)
-        {
-          const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
-          if (ZeroArea(surface, triangle, floor) == zeroArea)
-          {
-            rasterize(triangle, zeroArea);
-          }
-        }
-      }
-    }
-    samples.SurfaceTime = surface->GetMTime();
-    samples.Texels[0] = texels[0];
-    samples.Texels[1] = texels[1];
-    samples.Size[0] = size[0];
-    samples.Size[1] = size[1];
+    return true;
   }
+  const SurfaceArrays arrays = { surface, surface->GetPointData()->GetTCoords(),
+    surface->GetPointData()->GetNormals(), surface->GetPointData()->GetTangents(),
+    surface->GetPointData()->GetArray(vtkBTFVocabulary::BitangentsArray) };
+  if (!arrays.TCoords || !arrays.Normals || !arrays.Tangents)
+  {
+    vtkErrorMacro(<< "the surface needs point TCoords, Normals and Tangents "
+                     "(vtkBTFSurfaceFrames computes them)");
+    return false;
+  }
+  double range[2][2];
+  arrays.TCoords->GetRange(range[0], 0);
+  arrays.TCoords->GetRange(range[1], 1);
+  if (range[0][0] < -1e-9 || range[1][0] < -1e-9)
+  {
+    vtkErrorMacro(<< "texture coordinates must be non-negative (tiles of the BTF from 0)");
+    return false;
+  }
+  int size[2];
+  for (int d = 0; d < 2; ++d)
+  {
+    const int tiles = std::max(1, static_cast<int>(std::ceil(range[d][1] - 1e-9)));
+    size[d] = tiles * texels[d];
+  }
+  if (static_cast<double>(size[0]) * size[1] > 1 << 26)
+  {
+    vtkErrorMacro(<< "the texture would have " << size[0] << " x " << size[1] << " texels");
+    return false;
+  }
+  samples.Covered.assign(static_cast<size_t>(size[0]) * size[1], 0);
+  samples.Frames.assign(12 * samples.Covered.size(), 0.0);
+  RasterizeSurface(arrays, { texels, size, samples.Covered, samples.Frames });
+  samples.SurfaceTime = surface->GetMTime();
+  samples.Texels[0] = texels[0];
+  samples.Texels[1] = texels[1];
+  samples.Size[0] = size[0];
+  samples.Size[1] = size[1];
+  return true;
+}
 
-  // The lights, in world coordinates.
-  const std::vector<vtkBTFSceneLight> lights = vtkBTFGetSceneLights(this->Lights, this->Camera);
-
+//------------------------------------------------------------------------------
+bool vtkBTFSoftwareRenderer::ShadeTexels(vtkDataObject* btf, vtkBTFAngularGrid* grid,
+  const std::vector<vtkBTFSceneLight>& lights, float* out)
+{
+  auto* sample = vtkImageData::SafeDownCast(btf);
+  auto* model = vtkBTFModel::SafeDownCast(btf);
+  const SurfaceSamples& samples = *this->Samples;
+  const int* texels = samples.Texels;
   const int width = samples.Size[0], height = samples.Size[1];
-  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
-  output->SetSpacing(1.0, 1.0, 1.0);
-  output->SetOrigin(0.0, 0.0, 0.0);
-  vtkNew<vtkFloatArray> radiance;
-  radiance->SetName("Radiance");
-  radiance->SetNumberOfComponents(3);
-  radiance->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  float* out = radiance->GetPointer(0);
-
   const int terms = model ? std::min(this->NumberOfTerms, model->GetNumberOfTerms()) : 0;
   const int modelTerms = model ? model->GetNumberOfTerms() : 0;
   const int channels = model ? model->GetNumberOfChannels() : 3;
@@ -437,36 +501,35 @@ int vtkBTFSoftwareRenderer::RequestData(
         }
       }
     });
-  if (this->GetAbortExecute())
-  {
-    output->Initialize();
-    return 1;
-  }
+  return !this->GetAbortExecute();
+}
 
+//------------------------------------------------------------------------------
+void vtkBTFSoftwareRenderer::StoreScalars(vtkImageData* output, vtkFloatArray* radiance)
+{
   output->GetPointData()->Initialize();
-  if (this->OutputScalarType == VTK_UNSIGNED_CHAR)
-  {
-    vtkNew<vtkUnsignedCharArray> rgba;
-    rgba->SetName("sRGBA");
-    rgba->SetNumberOfComponents(4);
-    rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-    unsigned char* bytes = rgba->GetPointer(0);
-    for (vtkIdType t = 0; t < static_cast<vtkIdType>(width) * height; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        bytes[4 * t + c] = vtkBTFVocabulary::EncodeSRGB8(this->Exposure * out[3 * t + c]);
-      }
-      bytes[4 * t + 3] = samples.Covered[t] ? 255 : 0;
-    }
-    output->GetPointData()->SetScalars(rgba);
-    output->GetPointData()->AddArray(radiance);
-  }
-  else
+  if (this->OutputScalarType != VTK_UNSIGNED_CHAR)
   {
     output->GetPointData()->SetScalars(radiance);
+    return;
   }
-  return 1;
+  const float* out = radiance->GetPointer(0);
+  const vtkIdType count = radiance->GetNumberOfTuples();
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName("sRGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(count);
+  unsigned char* bytes = rgba->GetPointer(0);
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      bytes[4 * t + c] = vtkBTFVocabulary::EncodeSRGB8(this->Exposure * out[3 * t + c]);
+    }
+    bytes[4 * t + 3] = this->Samples->Covered[t] ? 255 : 0;
+  }
+  output->GetPointData()->SetScalars(rgba);
+  output->GetPointData()->AddArray(radiance);
 }
 
 //------------------------------------------------------------------------------

@@ -56,9 +56,15 @@
 #include "vtkSmartPointer.h" // For members
 
 #include <memory> // For the surface samples
+#include <vector> // For the scene lights
 
+class vtkBTFAngularGrid;
 class vtkCamera;
+class vtkFloatArray;
+class vtkImageData;
 class vtkLightCollection;
+class vtkPolyData;
+struct vtkBTFSceneLight;
 
 class VTKBTFRENDERING_EXPORT vtkBTFSoftwareRenderer : public vtkImageAlgorithm
 {
@@ -141,6 +147,22 @@ private:
 
   struct SurfaceSamples;
   std::unique_ptr<SurfaceSamples> Samples;
+
+  ///@{
+  /**
+   * The steps of RequestData, each false (with its error) when it refuses:
+   * the BTF's texels per tile and angular grid; the camera and the lights
+   * in world coordinates; the surface samples (redone when the surface or
+   * the texels changed); the radiance of every texel (false when aborted);
+   * the output's scalars from it.
+   */
+  bool ReadBTF(vtkDataObject* btf, int texels[2], vtkBTFAngularGrid* grid);
+  bool GetScene(std::vector<vtkBTFSceneLight>& lights);
+  bool UpdateSurfaceSamples(vtkPolyData* surface, const int texels[2]);
+  bool ShadeTexels(vtkDataObject* btf, vtkBTFAngularGrid* grid,
+    const std::vector<vtkBTFSceneLight>& lights, float* radiance);
+  void StoreScalars(vtkImageData* output, vtkFloatArray* radiance);
+  ///@}
 };
 
 #endif
