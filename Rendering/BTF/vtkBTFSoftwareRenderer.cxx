@@ -21,6 +21,7 @@
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -28,7 +29,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cfloat>
 #include <cmath>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -69,6 +72,106 @@ bool ZeroArea(vtkPolyData* surface, const vtkIdType ids[3], double floor)
   }
   vtkMath::Cross(a, b, c);
   return !(vtkMath::Norm(c) > 1e-12 * (vtkMath::Dot(a, a) + vtkMath::Dot(b, b)) + floor);
+}
+
+// The index of the first value of array that is not finite, or -1.
+vtkIdType FirstNonFinite(vtkDataArray* array)
+{
+  const vtkIdType count = array->GetNumberOfValues();
+  if (auto* floats = vtkFloatArray::SafeDownCast(array))
+  {
+    const float* values = floats->GetPointer(0);
+    const float* bad =
+      std::find_if(values, values + count, [](float v) { return !std::isfinite(v); });
+    return bad == values + count ? -1 : bad - values;
+  }
+  const int components = array->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (!std::isfinite(array->GetComponent(i / components, i % components)))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+// Whether the three values are finite.
+bool Finite3(const double v[3])
+{
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// An empty string when every value of the model's geometry maps and PAFs is
+// finite, otherwise a message naming the first that is not.
+std::string CheckModelFinite(vtkBTFModel* model)
+{
+  const int terms = model->GetNumberOfTerms();
+  for (int c = 0; c < model->GetNumberOfChannels(); ++c)
+  {
+    for (const bool maps : { true, false })
+    {
+      vtkFloatArray* array = maps ? model->GetGeometryMaps(c) : model->GetPAFs(c);
+      const vtkIdType bad = FirstNonFinite(array);
+      if (bad < 0)
+      {
+        continue;
+      }
+      const vtkIdType tuple = bad / terms;
+      std::ostringstream msg;
+      msg << "the model's " << (maps ? "geometry maps" : "PAFs") << " of channel " << c
+          << " have a non-finite value (" << array->GetValue(bad) << ") at ";
+      if (maps)
+      {
+        msg << "texel (" << tuple % model->GetWidth() << ", " << tuple / model->GetWidth() << ")";
+      }
+      else
+      {
+        msg << "image " << tuple;
+      }
+      msg << ", term " << bad % terms;
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+
+// An empty string when every light that is on (lights may be nullptr) has
+// a finite intensity, colour, position and focal point, otherwise a message
+// naming the first that has not by its index in the collection
+// (vtkBTFGetSceneLights would drop a NaN direction, or let a NaN intensity
+// through).
+std::string CheckLightsFinite(vtkLightCollection* lights)
+{
+  if (!lights)
+  {
+    return std::string();
+  }
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  for (int index = 0; vtkLight* light = lights->GetNextLight(it); ++index)
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    std::ostringstream msg;
+    msg << "light " << index << " of the collection has a non-finite ";
+    if (!std::isfinite(light->GetIntensity()) || !Finite3(light->GetDiffuseColor()))
+    {
+      msg << "intensity (" << light->GetIntensity() << ") or diffuse colour";
+      return msg.str();
+    }
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    if (!light->LightTypeIsHeadlight() && (!Finite3(position) || !Finite3(focal)))
+    {
+      msg << "position or focal point";
+      return msg.str();
+    }
+  }
+  return std::string();
 }
 
 // The surface and the point arrays that rasterization interpolates.
@@ -312,6 +415,10 @@ int vtkBTFSoftwareRenderer::RequestData(
   radiance->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   if (!this->ShadeTexels(btf, grid, lights, radiance->GetPointer(0)))
   {
+    return 0;
+  }
+  if (this->GetAbortExecute())
+  {
     output->Initialize();
     return 1;
   }
@@ -337,6 +444,12 @@ bool vtkBTFSoftwareRenderer::ReadBTF(vtkDataObject* btf, int texels[2], vtkBTFAn
   }
   else if (model && model->GetNumberOfChannels() > 0)
   {
+    const std::string problem = CheckModelFinite(model);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< "invalid BTF model: " << problem);
+      return false;
+    }
     texels[0] = model->GetWidth();
     texels[1] = model->GetHeight();
   }
@@ -362,6 +475,22 @@ bool vtkBTFSoftwareRenderer::GetScene(std::vector<vtkBTFSceneLight>& lights)
     vtkErrorMacro(<< "no camera set");
     return false;
   }
+  if (!Finite3(this->Camera->GetPosition()) || !Finite3(this->Camera->GetDirectionOfProjection()))
+  {
+    vtkErrorMacro(<< "the camera's position or direction of projection is not finite");
+    return false;
+  }
+  if (!std::isfinite(this->Exposure))
+  {
+    vtkErrorMacro(<< "Exposure (" << this->Exposure << ") is not finite");
+    return false;
+  }
+  const std::string problem = CheckLightsFinite(this->Lights);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
   lights = vtkBTFGetSceneLights(this->Lights, this->Camera);
   return true;
 }
@@ -383,6 +512,23 @@ bool vtkBTFSoftwareRenderer::UpdateSurfaceSamples(vtkPolyData* surface, const in
     vtkErrorMacro(<< "the surface needs point TCoords, Normals and Tangents "
                      "(vtkBTFSurfaceFrames computes them)");
     return false;
+  }
+  const std::pair<const char*, vtkDataArray*> named[] = {
+    { "points", surface->GetPoints() ? surface->GetPoints()->GetData() : nullptr },
+    { "TCoords", arrays.TCoords }, { "Normals", arrays.Normals }, { "Tangents", arrays.Tangents },
+    { "Bitangents", arrays.Bitangents }
+  };
+  for (const auto& array : named)
+  {
+    const vtkIdType bad = array.second ? FirstNonFinite(array.second) : -1;
+    if (bad >= 0)
+    {
+      const int components = array.second->GetNumberOfComponents();
+      vtkErrorMacro(<< "the surface's " << array.first << " have a non-finite value ("
+                    << array.second->GetComponent(bad / components, bad % components)
+                    << ") at point " << bad / components);
+      return false;
+    }
   }
   double range[2][2];
   arrays.TCoords->GetRange(range[0], 0);
@@ -445,9 +591,11 @@ bool vtkBTFSoftwareRenderer::ShadeTexels(vtkDataObject* btf, vtkBTFAngularGrid* 
   // are skipped and the output is empty. (A vtkSMPTools backend whose
   // calling thread only waits, STDThread, reports just the executive's 0
   // and 1.)
+  // The first texel whose radiance is beyond float (for the error).
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> rowsDone(0);
   std::atomic<bool> aborted(false);
+  std::atomic<vtkIdType> firstOverflow(VTK_ID_MAX);
   vtkSMPTools::For(0, height,
     [&](vtkIdType rowBegin, vtkIdType rowEnd)
     {
@@ -488,6 +636,16 @@ bool vtkBTFSoftwareRenderer::ShadeTexels(vtkDataObject* btf, vtkBTFAngularGrid* 
               },
               rgb);
           }
+          if (!(std::abs(rgb[0]) <= FLT_MAX && std::abs(rgb[1]) <= FLT_MAX &&
+                std::abs(rgb[2]) <= FLT_MAX))
+          {
+            vtkIdType first = firstOverflow;
+            const vtkIdType id = static_cast<vtkIdType>(texel);
+            while (id < first && !firstOverflow.compare_exchange_weak(first, id))
+            {
+            }
+            std::fill(rgb, rgb + 3, 0.0);
+          }
           for (int c = 0; c < 3; ++c)
           {
             out[3 * texel + c] = static_cast<float>(rgb[c]);
@@ -501,7 +659,15 @@ bool vtkBTFSoftwareRenderer::ShadeTexels(vtkDataObject* btf, vtkBTFAngularGrid* 
         }
       }
     });
-  return !this->GetAbortExecute();
+  const vtkIdType overflow = firstOverflow;
+  if (!this->GetAbortExecute() && overflow != VTK_ID_MAX)
+  {
+    vtkErrorMacro(<< "the radiance of texel (" << overflow % width << ", " << overflow / width
+                  << ") is beyond float although every input is finite: a BTF value times a "
+                     "light's intensity, or the model's colour model, overflows");
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

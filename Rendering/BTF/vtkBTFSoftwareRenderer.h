@@ -39,6 +39,17 @@
  * does not light it. Texels not covered by the surface are black with
  * alpha 0.
  *
+ * Non-finite input is refused (RequestData fails with an error naming
+ * where) instead of reaching the radiance or silently blackening it: a
+ * value of the sample (vtkBTFSample::Validate: texel, image, channel) or of
+ * the model's geometry maps or PAFs (channel, texel or image, term); the
+ * surface's points, TCoords, Normals, Tangents or Bitangents (point); the
+ * camera's position or direction of projection; a light that is on
+ * (intensity, diffuse colour, position, focal point; its index in the
+ * collection); Exposure. Finite inputs whose radiance at a texel is beyond
+ * float (a value times a light's intensity, or a logarithmic colour model's
+ * exponential) are refused too, naming the first such texel.
+ *
  * The output's point data `Radiance` holds linear RGB (float); with
  * OutputScalarType VTK_UNSIGNED_CHAR the scalars are instead
  * sRGB(Exposure * radiance) as 8-bit RGBA, ready for vtkTexture.

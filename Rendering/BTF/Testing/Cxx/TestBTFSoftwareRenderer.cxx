@@ -2,7 +2,9 @@
 // evaluated at the exact local view and light directions. On tori: joined
 // seams render as unjoined ones; an ellipsoid's collapsed pole triangles
 // still cover the texture. Progress row by row, and AbortExecute.
+// Non-finite input refused, naming where.
 #include "BTFMapperTestUtilities.h"
+#include "BTFSourcesTestUtilities.h"
 
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFConcentricMap.h"
@@ -30,6 +32,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -164,6 +167,94 @@ struct ProgressLog
     }
   }
 };
+
+// Updating the renderer on (surface, btf) fails with an error containing
+// expected (the renderer's other inputs as they are).
+bool Refuses(
+  vtkBTFSoftwareRenderer* renderer, vtkPolyData* surface, vtkDataObject* btf, const char* expected)
+{
+  renderer->SetInputData(surface);
+  renderer->SetBTFData(btf);
+  return btftest::FailsWith(renderer, expected);
+}
+
+// 9. Non-finite input is refused with an error that names where it is: a
+//    sample value, a model's geometry map or PAF value, the camera, a light,
+//    the Exposure or a surface array; finite inputs whose radiance is beyond
+//    float are refused too. (Before, a NaN reached the radiance, or a NaN
+//    light or camera left the texture black, with success.)
+bool RefusesNonFinite(vtkImageData* sample, vtkDataObject* model, vtkPolyData* quad,
+  vtkCamera* camera, vtkLightCollection* lights)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  vtkNew<vtkBTFSoftwareRenderer> renderer;
+  renderer->SetCamera(camera);
+  renderer->SetLights(lights);
+  bool ok = true;
+
+  vtkNew<vtkImageData> badSample;
+  badSample->DeepCopy(sample);
+  vtkBTFSample::GetBTFArray(badSample)->SetComponent(5 * Texels * Texels + 1 + 2 * Texels, 1, nan);
+  ok &= Refuses(
+    renderer, quad, badSample, "non-finite value (nan) at texel (1, 2), image 5, channel 1");
+
+  vtkNew<vtkBTFModel> badMaps, badPAFs;
+  badMaps->DeepCopy(model);
+  const int terms = badMaps->GetNumberOfTerms();
+  badMaps->GetGeometryMaps(1)->SetComponent(2 + 3 * Texels, 1, nan);
+  ok &= Refuses(renderer, quad, badMaps,
+    "the model's geometry maps of channel 1 have a non-finite value (nan) at texel (2, 3), term 1");
+  badPAFs->DeepCopy(model);
+  badPAFs->GetPAFs(2)->SetComponent(7, terms - 1, -inf);
+  ok &= Refuses(renderer, quad, badPAFs,
+    "the model's PAFs of channel 2 have a non-finite value (-inf) at image 7, term ");
+
+  vtkNew<vtkPolyData> badNormals;
+  badNormals->DeepCopy(quad);
+  badNormals->GetPointData()->GetNormals()->SetComponent(3, 2, nan);
+  ok &= Refuses(
+    renderer, badNormals, sample, "the surface's Normals have a non-finite value (nan) at point 3");
+
+  renderer->SetExposure(inf);
+  ok &= Refuses(renderer, quad, sample, "Exposure (inf) is not finite");
+  renderer->SetExposure(1.0);
+
+  vtkLight* light = vtkLight::SafeDownCast(lights->GetItemAsObject(0));
+  const double intensity = light->GetIntensity();
+  light->SetIntensity(nan);
+  ok &= Refuses(renderer, quad, sample, "light 0 of the collection has a non-finite intensity");
+  light->SetIntensity(intensity);
+  double position[3];
+  light->GetPosition(position);
+  light->SetPosition(position[0], nan, position[2]);
+  ok &= Refuses(renderer, quad, sample, "light 0 of the collection has a non-finite position");
+  light->SetPosition(position);
+
+  double eye[3];
+  camera->GetPosition(eye);
+  camera->SetPosition(eye[0], eye[1], inf);
+  ok &= Refuses(renderer, quad, sample, "the camera's position");
+  camera->SetPosition(eye);
+
+  // Finite values whose radiance is not: 3e38 (a float) times intensity 10.
+  vtkNew<vtkImageData> bright;
+  bright->DeepCopy(sample);
+  vtkBTFSample::GetBTFArray(bright)->FillValue(3e38f);
+  light->SetIntensity(10.0);
+  ok &= Refuses(renderer, quad, bright, "the radiance of texel (");
+  light->SetIntensity(intensity);
+
+  // And the renderer still works on the good inputs.
+  renderer->SetInputData(quad);
+  renderer->SetBTFData(sample);
+  ok &= btftest::Run(renderer);
+  if (!ok)
+  {
+    std::cerr << "non-finite input was not refused as it should be\n";
+  }
+  return ok;
+}
 
 bool InsideCentres(const double sq[4])
 {
@@ -503,5 +594,7 @@ int TestBTFSoftwareRenderer(int, char*[])
               << "texture differs\n";
     ok = false;
   }
+
+  ok &= RefusesNonFinite(sample, factorize->GetOutput(), quad, camera, lights);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
