@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cfloat>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -73,6 +74,9 @@ bool ZeroArea(vtkPolyData* surface, const vtkIdType ids[3], double floor)
   vtkMath::Cross(a, b, c);
   return !(vtkMath::Norm(c) > 1e-12 * (vtkMath::Dot(a, a) + vtkMath::Dot(b, b)) + floor);
 }
+
+// The most texels of the texture (its surface samples take 100 bytes each).
+constexpr vtkTypeInt64 MaximumTexels = vtkTypeInt64(1) << 26;
 
 // The index of the first value of array that is not finite, or -1.
 vtkIdType FirstNonFinite(vtkDataArray* array)
@@ -538,17 +542,26 @@ bool vtkBTFSoftwareRenderer::UpdateSurfaceSamples(vtkPolyData* surface, const in
     vtkErrorMacro(<< "texture coordinates must be non-negative (tiles of the BTF from 0)");
     return false;
   }
-  int size[2];
+  // The tiles the tcoords span, rounded up, and the texture's size, in
+  // double (finite tcoords of any size, no int overflow) until it is known
+  // to be within the limit.
+  double tiles[2], sides[2];
   for (int d = 0; d < 2; ++d)
   {
-    const int tiles = std::max(1, static_cast<int>(std::ceil(range[d][1] - 1e-9)));
-    size[d] = tiles * texels[d];
+    tiles[d] = std::max(1.0, std::ceil(range[d][1] - 1e-9));
+    sides[d] = tiles[d] * texels[d];
   }
-  if (static_cast<double>(size[0]) * size[1] > 1 << 26)
+  if (!(sides[0] * sides[1] <= MaximumTexels))
   {
-    vtkErrorMacro(<< "the texture would have " << size[0] << " x " << size[1] << " texels");
+    std::ostringstream msg;
+    msg << std::setprecision(15) << "the texture would be " << sides[0] << " x " << sides[1]
+        << " texels (" << tiles[0] << " x " << tiles[1] << " tiles of " << texels[0] << " x "
+        << texels[1] << " texels: the extent of the texture coordinates), over the limit of "
+        << MaximumTexels << " (2^26) texels";
+    vtkErrorMacro(<< msg.str());
     return false;
   }
+  const int size[2] = { static_cast<int>(sides[0]), static_cast<int>(sides[1]) };
   samples.Covered.assign(static_cast<size_t>(size[0]) * size[1], 0);
   samples.Frames.assign(12 * samples.Covered.size(), 0.0);
   RasterizeSurface(arrays, { texels, size, samples.Covered, samples.Frames });

@@ -11,7 +11,10 @@
  * `AngularGrid`) or a vtkBTFModel on such a grid.
  *
  * The output is a texture of (X * tilesU) x (Y * tilesV) texels, X x Y the
- * BTF's texels and tiles the extent of the tcoords (rounded up). Texel
+ * BTF's texels and tiles the extent of the tcoords (rounded up), at most
+ * 2^26 texels (the surface samples take 100 bytes a texel): larger tcoords
+ * are refused with the sizes and the limit, computed in floating point, so
+ * that no tcoord overflows an int. Texel
  * (i, j) covers tcoord ((i + 1/2) / X, (j + 1/2) / Y); the surface point q
  * there, and its frame {T, B, N}, are found by rasterizing the
  * surface's triangles in tcoord space (computed once per surface); T is

@@ -2,7 +2,8 @@
 // evaluated at the exact local view and light directions. On tori: joined
 // seams render as unjoined ones; an ellipsoid's collapsed pole triangles
 // still cover the texture. Progress row by row, and AbortExecute.
-// Non-finite input refused, naming where.
+// Non-finite input refused, naming where; textures beyond 2^26 texels
+// refused, without int overflow.
 #include "BTFMapperTestUtilities.h"
 #include "BTFSourcesTestUtilities.h"
 
@@ -34,6 +35,7 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -252,6 +254,42 @@ bool RefusesNonFinite(vtkImageData* sample, vtkDataObject* model, vtkPolyData* q
   if (!ok)
   {
     std::cerr << "non-finite input was not refused as it should be\n";
+  }
+  return ok;
+}
+
+// 10. A texture beyond 2^26 texels is refused with its size and the limit,
+//     computed without int overflow: 5000^2 tiles of 4^2 texels are 20000^2
+//     texels; 2^30 tiles made 2^32 texels a side, which wrapped to a 0 x 0
+//     texture and success; 2^70 tiles overflow any integer.
+bool RefusesLargeTextures(
+  vtkImageData* sample, vtkPolyData* quad, vtkCamera* camera, vtkLightCollection* lights)
+{
+  vtkNew<vtkBTFSoftwareRenderer> renderer;
+  renderer->SetCamera(camera);
+  renderer->SetLights(lights);
+  bool ok = true;
+  const std::pair<double, const char*> cases[] = { { 5000.0, "5000" },
+    { 1073741824.0, "1073741824" }, { std::ldexp(1.0, 70), "1.18059162071741e+21" } };
+  for (const auto& tiles : cases)
+  {
+    vtkNew<vtkPolyData> large;
+    large->DeepCopy(quad);
+    vtkDataArray* tcoords = large->GetPointData()->GetTCoords();
+    const double scale = tiles.first / Tiles;
+    for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+    {
+      tcoords->SetTuple2(
+        i, scale * tcoords->GetComponent(i, 0), scale * tcoords->GetComponent(i, 1));
+    }
+    const std::string expected = std::string("(") + tiles.second + " x " + tiles.second +
+      " tiles of 4 x 4 texels: the extent of the texture coordinates), over the limit of "
+      "67108864 (2^26) texels";
+    ok &= Refuses(renderer, large, sample, expected.c_str());
+  }
+  if (!ok)
+  {
+    std::cerr << "a texture beyond 2^26 texels was not refused as it should be\n";
   }
   return ok;
 }
@@ -596,5 +634,6 @@ int TestBTFSoftwareRenderer(int, char*[])
   }
 
   ok &= RefusesNonFinite(sample, factorize->GetOutput(), quad, camera, lights);
+  ok &= RefusesLargeTextures(sample, quad, camera, lights);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
