@@ -3,7 +3,7 @@
 #   heightfield    the ray-traced height-field source (C++)
 #   factorization  the factorization trade-off (Python)
 #   mapper         the GPU mapper's frame rates (C++; rendering without X)
-#   synthesis      textons on geometry maps against the full sample (Python)
+#   synthesis      textons, retiling, synthesis search and per-stage costs (Python)
 # Each writes its JSON (and plots) into build/benchmarks/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,10 +22,16 @@ case "$NAME" in
   mapper)
     "$BUILD/bin/vtkBTFBenchmarkMapper" "$BUILD/benchmarks" "$@" ;;
   synthesis)
-    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_textons.py" \
-      --output "$BUILD/benchmarks" "$@"
-    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_retile.py" \
-      --output "$BUILD/benchmarks" "$@" ;;
+    # synthesis [PART] [ARGS...]: PART one of textons, retile, search, stages
+    # (default all of them, which take only --quick).
+    parts="textons retile search stages"
+    case "${1:-}" in
+      textons|retile|search|stages) parts="$1"; shift ;;
+    esac
+    for part in $parts; do
+      /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_$part.py" \
+        --output "$BUILD/benchmarks" "$@"
+    done ;;
   *)
     echo "unknown benchmark: $NAME" >&2
     exit 2 ;;

@@ -1034,6 +1034,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
       std::sort(levels[l].Vertices.begin(), levels[l].Vertices.end());
     }
   }
+  double sampleSeconds = 0.0;
   for (int l = 0; l < nl; ++l)
   {
     Level& level = levels[l];
@@ -1042,9 +1043,11 @@ int vtkBTFSurfaceSynthesis::RequestData(
       level, points, frames, this->NeighbourhoodRadius * level.Spread / this->Scale, this->Scale);
     Colour(level, rng);
     const bool exhaustive = this->CandidateMode == Exhaustive;
+    const auto sampleStarted = std::chrono::steady_clock::now();
     SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius,
       exhaustive ? 0 : this->KCoherence, this->Checks, this->Seed + static_cast<unsigned int>(l),
       !exhaustive, this->CompareSearch);
+    sampleSeconds += Since(sampleStarted);
     if (this->GetAbortExecute())
     {
       output->Initialize();
@@ -1287,6 +1290,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     output->GetFieldData()->AddArray(array);
   }
   addValue(MEASURE_SECONDS(), measureSeconds);
+  addValue(SAMPLE_SECONDS(), sampleSeconds);
   addValue(SECONDS(), Since(started));
   this->UpdateProgress(1.0);
   return 1;

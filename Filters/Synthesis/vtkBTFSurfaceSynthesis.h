@@ -116,6 +116,10 @@
  *   searches);
  * - `SynthesisMeasureSeconds`: the time of the quality figures above (part
  *   of SynthesisSeconds);
+ * - `SynthesisSampleSeconds`: the time of what depends on the sample and
+ *   the parameters only (the levels' grid neighbourhoods of the sample,
+ *   their FLANN indices and k-coherence sets; part of SynthesisSeconds),
+ *   which a synthesis of several meshes from one sample could share;
  * - `SynthesisCoherence`: the share of the finest level's neighbour pairs
  *   (v, n) whose sample coordinates differ by the offset o_n within half a
  *   texel (periodic);
@@ -168,6 +172,7 @@ public:
   static const char* SEARCH_IDENTICAL_SHARE() { return "SynthesisSearchIdenticalShare"; }
   static const char* SEARCH_EQUAL_DISTANCE_SHARE() { return "SynthesisSearchEqualDistanceShare"; }
   static const char* MEASURE_SECONDS() { return "SynthesisMeasureSeconds"; }
+  static const char* SAMPLE_SECONDS() { return "SynthesisSampleSeconds"; }
   ///@}
 
   ///@{
