@@ -14,7 +14,9 @@ endif ()
 # The mapper's GLSL, encoded as C strings (as VTK's Rendering/OpenGL2 does).
 set(shader_files
   glsl/vtkBTFMapperDeclarations.glsl
-  glsl/vtkBTFMapperPerPixelFS.glsl)
+  glsl/vtkBTFMapperPerPixelFS.glsl
+  glsl/vtkBTFMapperPerVertexFS.glsl
+  glsl/vtkBTFMapperPerVertexVS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -6,6 +6,8 @@
 #include "vtkBTFConcentricMap.h"
 #include "vtkBTFMapperDeclarations.h"
 #include "vtkBTFMapperPerPixelFS.h"
+#include "vtkBTFMapperPerVertexFS.h"
+#include "vtkBTFMapperPerVertexVS.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSceneLights.h"
@@ -170,6 +172,25 @@ struct vtkBTFPolyDataMapper::Internals
   int ShaderLights = 1;
   bool Handedness = false;
 
+  // The depth pre-pass: its programs and their VAOs, swapped with the
+  // primitives' own while it draws.
+  bool DepthPass = false;
+  vtkOpenGLHelper DepthPrimitives[vtkOpenGLPolyDataMapper::PrimitiveEnd];
+
+  void SwapDepthPrograms(vtkOpenGLHelper* primitives)
+  {
+    for (int i = 0; i < vtkOpenGLPolyDataMapper::PrimitiveEnd; ++i)
+    {
+      vtkOpenGLHelper& a = primitives[i];
+      vtkOpenGLHelper& b = this->DepthPrimitives[i];
+      std::swap(a.Program, b.Program);
+      std::swap(a.VAO, b.VAO);
+      std::swap(a.ShaderSourceTime, b.ShaderSourceTime);
+      std::swap(a.AttributeUpdateTime, b.AttributeUpdateTime);
+      std::swap(a.ShaderChangeValue, b.ShaderChangeValue);
+    }
+  }
+
   void ReleaseTextures(vtkWindow* window)
   {
     if (this->GeometryHandle && this->Context)
@@ -310,6 +331,16 @@ void vtkBTFPolyDataMapper::SetInverseOmega(int mode)
 void vtkBTFPolyDataMapper::SetInterpolate(bool interpolate)
 {
   this->Interpolate = interpolate;
+}
+
+void vtkBTFPolyDataMapper::SetPAFEvaluation(int mode)
+{
+  this->PAFEvaluation = mode == PerVertex ? PerVertex : PerPixel;
+}
+
+void vtkBTFPolyDataMapper::SetDepthPrePass(bool prepass)
+{
+  this->DepthPrePass = prepass;
 }
 
 //------------------------------------------------------------------------------
@@ -563,7 +594,7 @@ void vtkBTFPolyDataMapper::UpdateLayerList()
     }
   }
   in.LayerCount = static_cast<int>(in.LayerList.size());
-  in.LayerList.resize((in.LayerList.size() + 3) / 4 * 4, 0);
+  in.LayerList.resize(std::max<size_t>(4, (in.LayerList.size() + 3) / 4 * 4), 0);
 }
 
 //------------------------------------------------------------------------------
@@ -840,15 +871,25 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
   }
   this->UpdateLights(ren);
   this->UpdateLayerList();
-
-  // What the shader compiles in; a change rebuilds it.
   in.ShaderLights = std::max(1, in.NumberOfLights);
+  if (this->PAFEvaluation == PerVertex && !this->CheckVaryings(ren))
+  {
+    this->Superclass::RenderPieceStart(ren, actor);
+    return;
+  }
+
+  // What the shader compiles in; a change rebuilds it. PAFs per vertex
+  // compile in the number of layers (their varyings).
   std::ostringstream key;
   vtkDataArray* bitangents = this->CurrentInput->GetPointData()->GetArray("Bitangents");
   in.Handedness = bitangents && bitangents->GetNumberOfComponents() == 3;
   key << in.Channels << " " << in.LayersPerChannel << " " << in.ShaderLights << " "
       << this->InverseOmega << " " << this->Interpolate << " " << in.Handedness << " "
-      << in.ColorModel;
+      << in.ColorModel << " " << this->PAFEvaluation;
+  if (this->PAFEvaluation == PerVertex)
+  {
+    key << " " << in.LayerCount;
+  }
   if (key.str() != in.ShaderKey)
   {
     in.ShaderKey = key.str();
@@ -878,13 +919,60 @@ void vtkBTFPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
 }
 
 //------------------------------------------------------------------------------
+bool vtkBTFPolyDataMapper::CheckVaryings(vtkRenderer* ren)
+{
+  const Internals& in = *this->Internal;
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  GLint vertexOut = 0, fragmentIn = 0;
+  renWin->GetState()->vtkglGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &vertexOut);
+  renWin->GetState()->vtkglGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &fragmentIn);
+  const int available = std::min(vertexOut, fragmentIn);
+  // A vec4 per layer and light, the cosines of the view and the lights (four
+  // per vec4) and the texture coordinates.
+  const int needed = 4 * in.LayerCount * in.ShaderLights + 4 * (in.ShaderLights / 4 + 1) + 2;
+  if (needed > available)
+  {
+    std::ostringstream problem;
+    problem << "PAFs per vertex for " << in.LayerCount << " layers x " << in.ShaderLights
+            << " lights need " << needed << " varying components; the GL passes " << available
+            << " (lower NumberOfTerms or use PAFs per pixel)";
+    this->ReportError(problem.str());
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkBTFPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
 {
   // Nothing without the textures (the error was reported).
-  if (this->Internal->Active)
+  Internals& in = *this->Internal;
+  if (!in.Active)
+  {
+    return;
+  }
+  if (!this->DepthPrePass)
   {
     this->Superclass::RenderPieceDraw(ren, actor);
+    return;
   }
+  // Depth first with the depth-only programs (swapped in for the
+  // primitives' own), colour writes off; then the BTF where the depth is the
+  // nearest (the same vertex stage gives the same depth: gl_Position is
+  // invariant).
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  in.SwapDepthPrograms(this->Primitives);
+  in.DepthPass = true;
+  {
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    this->Superclass::RenderPieceDraw(ren, actor);
+  }
+  in.DepthPass = false;
+  in.SwapDepthPrograms(this->Primitives);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  state->vtkglDepthFunc(GL_LEQUAL);
+  this->Superclass::RenderPieceDraw(ren, actor);
 }
 
 //------------------------------------------------------------------------------
@@ -913,56 +1001,93 @@ bool vtkBTFPolyDataMapper::GetNeedToRebuildShaders(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkBTFPolyDataMapper::GetShaderDefines() const
+{
+  const Internals& in = *this->Internal;
+  std::ostringstream defines;
+  defines << "#define BTF_CHANNELS " << std::max(1, in.Channels) << "\n"
+          << "#define BTF_LAYERS_PER_CHANNEL " << std::max(1, in.LayersPerChannel) << "\n"
+          << "#define BTF_LAYERS " << std::max(1, in.Channels * in.LayersPerChannel) << "\n"
+          << "#define BTF_VERTEX_LAYERS " << in.LayerCount << "\n"
+          << "#define BTF_VERTEX_ARRAY " << std::max(1, in.LayerCount) * in.ShaderLights << "\n"
+          << "#define BTF_LIGHTS " << in.ShaderLights << "\n"
+          << "#define BTF_OMEGA " << this->InverseOmega << "\n"
+          << "#define BTF_NEAREST " << (this->Interpolate ? 0 : 1) << "\n"
+          << "#define BTF_HANDEDNESS " << (in.Handedness ? 1 : 0) << "\n"
+          << "#define BTF_COLOR_RGB " << vtkBTFModel::RGB << "\n"
+          << "#define BTF_COLOR_LINEAR_TRANSFORM " << vtkBTFModel::LinearTransform << "\n"
+          << "#define BTF_COLOR_LOG_YUV " << vtkBTFModel::LogYUV << "\n"
+          << "#define BTF_COLOR_LOG_RGB " << vtkBTFModel::LogRGB << "\n"
+          << "#define BTF_COLOR_MODEL " << in.ColorModel << "\n";
+  return defines.str();
+}
+
+//------------------------------------------------------------------------------
 void vtkBTFPolyDataMapper::ReplaceShaderNormal(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  if (this->Internal->Handedness)
+  const bool perVertex = this->PAFEvaluation == PerVertex;
+  if (this->Internal->DepthPass)
   {
-    // As vtkBTFSoftwareRenderer: B = N x T, or T x N where the interpolated
-    // `Bitangents` point the other way.
-    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
-      "in vec3 bitangentMC;\n"
-      "out vec3 btfBitangentVC;\n"
-      "//VTK::Normal::Dec");
-    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
-      "btfBitangentVC = normalMatrix * bitangentMC;\n"
-      "  //VTK::Normal::Impl");
-    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
-      "in vec3 btfBitangentVC;\n"
-      "//VTK::Normal::Dec");
-    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
-      "//VTK::Normal::Impl\n"
-      "  if (dot(btfBitangentVC, btfB) < 0.0)\n"
-      "  {\n"
-      "    btfB = -btfB;\n"
-      "  }\n");
+    for (std::string* source : { &vs, &fs })
+    {
+      vtkShaderProgram::Substitute(*source, "//VTK::Normal::Dec", "");
+      vtkShaderProgram::Substitute(*source, "//VTK::Normal::Impl", "");
+    }
   }
-  vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
-    "in vec3 normalMC;\n"
-    "in vec3 tangentMC;\n"
-    "uniform mat3 normalMatrix;\n"
-    "out vec3 btfNormalVC;\n"
-    "out vec3 btfTangentVC;\n");
-  vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
-    "btfNormalVC = normalMatrix * normalMC;\n"
-    "  btfTangentVC = normalMatrix * tangentMC;\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
-    "in vec3 btfNormalVC;\n"
-    "in vec3 btfTangentVC;\n");
-  // The frame as vtkBTFSoftwareRenderer builds it: no flip for back faces
-  // (seen from behind, the view is below the horizon).
-  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
-    "vec3 btfN = normalize(btfNormalVC);\n"
-    "  vec3 btfT = btfTangentVC - dot(btfTangentVC, btfN) * btfN;\n"
-    "  if (!(length(btfT) > 0.0))\n"
-    "  {\n"
-    "    btfT = abs(btfN.x) < 0.9 ? cross(btfN, vec3(1.0, 0.0, 0.0)) : cross(btfN, vec3(0.0, 1.0, "
-    "0.0));\n"
-    "  }\n"
-    "  btfT = normalize(btfT);\n"
-    "  vec3 btfB = cross(btfN, btfT);\n");
+  else if (perVertex)
+  {
+    // The frame is built in the vertex stage (vtkBTFMapperPerVertexVS).
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
+      std::string("in vec3 normalMC;\n"
+                  "in vec3 tangentMC;\n") +
+        (this->Internal->Handedness ? "in vec3 bitangentMC;\n" : "") +
+        "uniform mat3 normalMatrix;\n");
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl", "");
+  }
+  else
+  {
+    if (this->Internal->Handedness)
+    {
+      // As vtkBTFSoftwareRenderer: B = N x T, or T x N where the interpolated
+      // `Bitangents` point the other way.
+      vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
+        "in vec3 bitangentMC;\n"
+        "out vec3 btfBitangentVC;\n"
+        "//VTK::Normal::Dec");
+      vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
+        "btfBitangentVC = normalMatrix * bitangentMC;\n"
+        "  //VTK::Normal::Impl");
+      vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
+        "in vec3 btfBitangentVC;\n"
+        "//VTK::Normal::Dec");
+      vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
+        "//VTK::Normal::Impl\n"
+        "  if (dot(btfBitangentVC, btfB) < 0.0)\n"
+        "  {\n"
+        "    btfB = -btfB;\n"
+        "  }\n");
+    }
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec",
+      "in vec3 normalMC;\n"
+      "in vec3 tangentMC;\n"
+      "uniform mat3 normalMatrix;\n"
+      "out vec3 btfNormalVC;\n"
+      "out vec3 btfTangentVC;\n");
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl",
+      "btfNormalVC = normalMatrix * normalMC;\n"
+      "  btfTangentVC = normalMatrix * tangentMC;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec",
+      "in vec3 btfNormalVC;\n"
+      "in vec3 btfTangentVC;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl",
+      "vec3 btfT, btfB, btfN;\n"
+      "  btfFrame(btfNormalVC, btfTangentVC, btfT, btfB, btfN);\n");
+  }
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
@@ -973,11 +1098,13 @@ void vtkBTFPolyDataMapper::ReplaceShaderTCoord(
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  const bool depth = this->Internal->DepthPass;
   vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
-    "in vec2 tcoord;\n"
-    "out vec2 btfTCoordVS;\n");
-  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", "btfTCoordVS = tcoord;\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", "in vec2 btfTCoordVS;\n");
+    depth ? ""
+          : "in vec2 tcoord;\n"
+            "out vec2 btfTCoordVS;\n");
+  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", depth ? "" : "btfTCoordVS = tcoord;\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", depth ? "" : "in vec2 btfTCoordVS;\n");
   vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
@@ -989,16 +1116,52 @@ void vtkBTFPolyDataMapper::ReplaceShaderPositionVC(
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  vtkShaderProgram::Substitute(fs, "//VTK::Camera::Dec", "uniform int cameraParallel;\n", false);
-  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec", "out vec4 vertexVCVSOutput;");
-  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl",
-    "vertexVCVSOutput = MCVCMatrix * vertexMC;\n"
-    "  gl_Position = MCDCMatrix * vertexMC;\n");
-  vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec",
-    "uniform mat4 MCDCMatrix;\n"
-    "uniform mat4 MCVCMatrix;");
-  vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", "in vec4 vertexVCVSOutput;");
-  vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", "vec4 vertexVC = vertexVCVSOutput;");
+  // Every program of the mapper, the depth-only one included, computes
+  // gl_Position by the same invariant expression.
+  if (this->Internal->DepthPass)
+  {
+    vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec", "invariant gl_Position;\n");
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::PositionVC::Impl", "gl_Position = MCDCMatrix * vertexMC;\n");
+    vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec", "uniform mat4 MCDCMatrix;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", "");
+  }
+  else
+  {
+    vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec",
+      "uniform mat4 MCDCMatrix;\n"
+      "uniform mat4 MCVCMatrix;");
+    if (this->PAFEvaluation == PerVertex)
+    {
+      // The fragments need no position: no varying for it.
+      vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec",
+        "invariant gl_Position;\n" + this->GetShaderDefines() + vtkBTFMapperDeclarations +
+          "out vec4 btfVertexPAF[BTF_VERTEX_ARRAY];\n"
+          "out vec4 btfVertexCosines[BTF_LIGHTS / 4 + 1];\n"
+          "uniform int cameraParallel;\n");
+      vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl",
+        std::string("vec4 vertexVC = MCVCMatrix * vertexMC;\n"
+                    "  gl_Position = MCDCMatrix * vertexMC;\n") +
+          vtkBTFMapperPerVertexVS);
+      vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", "");
+      vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", "");
+    }
+    else
+    {
+      vtkShaderProgram::Substitute(
+        fs, "//VTK::Camera::Dec", "uniform int cameraParallel;\n", false);
+      vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec",
+        "invariant gl_Position;\n"
+        "out vec4 vertexVCVSOutput;");
+      vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl",
+        "vertexVCVSOutput = MCVCMatrix * vertexMC;\n"
+        "  gl_Position = MCDCMatrix * vertexMC;\n");
+      vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", "in vec4 vertexVCVSOutput;");
+      vtkShaderProgram::Substitute(
+        fs, "//VTK::PositionVC::Impl", "vec4 vertexVC = vertexVCVSOutput;");
+    }
+  }
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
@@ -1007,23 +1170,28 @@ void vtkBTFPolyDataMapper::ReplaceShaderPositionVC(
 void vtkBTFPolyDataMapper::ReplaceShaderLight(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer*, vtkActor*)
 {
-  const Internals& in = *this->Internal;
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  std::ostringstream defines;
-  defines << "#define BTF_CHANNELS " << std::max(1, in.Channels) << "\n"
-          << "#define BTF_LAYERS_PER_CHANNEL " << std::max(1, in.LayersPerChannel) << "\n"
-          << "#define BTF_LAYERS " << std::max(1, in.Channels * in.LayersPerChannel) << "\n"
-          << "#define BTF_LIGHTS " << in.ShaderLights << "\n"
-          << "#define BTF_OMEGA " << this->InverseOmega << "\n"
-          << "#define BTF_NEAREST " << (this->Interpolate ? 0 : 1) << "\n"
-          << "#define BTF_COLOR_RGB " << vtkBTFModel::RGB << "\n"
-          << "#define BTF_COLOR_LINEAR_TRANSFORM " << vtkBTFModel::LinearTransform << "\n"
-          << "#define BTF_COLOR_LOG_YUV " << vtkBTFModel::LogYUV << "\n"
-          << "#define BTF_COLOR_LOG_RGB " << vtkBTFModel::LogRGB << "\n"
-          << "#define BTF_COLOR_MODEL " << in.ColorModel << "\n";
-  vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Dec", defines.str() + vtkBTFMapperDeclarations + "//VTK::Light::Dec");
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", vtkBTFMapperPerPixelFS);
+  if (this->Internal->DepthPass)
+  {
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", "");
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Light::Impl", "gl_FragData[0] = vec4(0.0, 0.0, 0.0, opacity);\n");
+  }
+  else if (this->PAFEvaluation == PerVertex)
+  {
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+      this->GetShaderDefines() + vtkBTFMapperDeclarations +
+        "in vec4 btfVertexPAF[BTF_VERTEX_ARRAY];\n"
+        "in vec4 btfVertexCosines[BTF_LIGHTS / 4 + 1];\n"
+        "//VTK::Light::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", vtkBTFMapperPerVertexFS);
+  }
+  else
+  {
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+      this->GetShaderDefines() + vtkBTFMapperDeclarations + "//VTK::Light::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", vtkBTFMapperPerPixelFS);
+  }
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
@@ -1092,6 +1260,10 @@ void vtkBTFPolyDataMapper::SetLightingShaderParameters(
 void vtkBTFPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internal->ReleaseTextures(window);
+  for (vtkOpenGLHelper& helper : this->Internal->DepthPrimitives)
+  {
+    helper.ReleaseGraphicsResources(window);
+  }
   this->Internal->Context = nullptr;
   this->Internal->ShaderKey.clear();
   this->Superclass::ReleaseGraphicsResources(window);
@@ -1111,5 +1283,8 @@ void vtkBTFPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeometryMapFilter: " << this->GeometryMapFilter << "\n";
   os << indent << "Exposure: " << this->Exposure << "\n";
   os << indent << "EncodeSRGB: " << this->EncodeSRGB << "\n";
+  os << indent << "PAFEvaluation: " << (this->PAFEvaluation == PerVertex ? "PerVertex" : "PerPixel")
+     << "\n";
+  os << indent << "DepthPrePass: " << this->DepthPrePass << "\n";
   os << indent << "UploadedTerms: " << this->GetNumberOfUploadedTerms() << "\n";
 }

@@ -50,9 +50,16 @@
  * in the shader (Int8).
  *
  * **Progressive rendering.** NumberOfTerms, Exposure, EncodeSRGB,
- * TilingFactor and GeometryMapFilter are render-time parameters: changing
- * them re-uploads nothing and recompiles nothing (they do not change the
- * mapper's MTime, which would make the superclass rebuild its buffers).
+ * TilingFactor, GeometryMapFilter and DepthPrePass are render-time
+ * parameters: changing them re-uploads nothing and recompiles nothing (they
+ * do not change the mapper's MTime, which would make the superclass rebuild
+ * its buffers); with PAFs per vertex, N across a multiple of 4 recompiles.
+ *
+ * **Speed.** PAFEvaluation = PerVertex moves the PAF fetches to the vertex
+ * stage (the fragments keep the geometry-map fetches and dot products), and
+ * DepthPrePass shades only the visible fragments; the mapper benchmark
+ * (scripts/benchmark.sh mapper) measures each mode's frame time against a
+ * plain textured mapper and its image against per pixel.
  *
  * **Limits.** One pass evaluates every term: the shader loops over the
  * layers that hold a term below N of non-zero scale (at most C * ceil(N /
@@ -149,6 +156,52 @@ public:
   vtkGetMacro(Interpolate, bool);
   void InterpolateOn() { this->SetInterpolate(true); }
   void InterpolateOff() { this->SetInterpolate(false); }
+  ///@}
+
+  enum PAFEvaluations
+  {
+    PerPixel = 0,
+    PerVertex = 1
+  };
+
+  ///@{
+  /**
+   * Where the PAFs are evaluated:
+   * - PerPixel (default): the fragment stage evaluates everything, as
+   *   described above.
+   * - PerVertex: the vertex stage evaluates P(v_q, l_q) of every evaluated
+   *   layer (four terms of one channel) for every light, and each light's
+   *   factor (horizon, cos theta_l), at the vertex; the rasterizer
+   *   interpolates them and the fragment stage only reads the geometry maps
+   *   and takes the dot products. Exact where the local directions vary
+   *   linearly across a triangle; it loses more on coarse meshes, at grazing
+   *   angles and near the horizon (a triangle across it is shaded by its
+   *   interpolated factor). Each layer and light is a vec4 varying, so
+   *   layers x lights is limited by GL_MAX_VERTEX_OUTPUT_COMPONENTS (an
+   *   error names the limit), and the shader compiles the number of layers
+   *   in: changing NumberOfTerms across a multiple of 4 recompiles it.
+   * Changing it recompiles the shader.
+   */
+  void SetPAFEvaluation(int mode);
+  vtkGetMacro(PAFEvaluation, int);
+  void SetPAFEvaluationToPerPixel() { this->SetPAFEvaluation(PerPixel); }
+  void SetPAFEvaluationToPerVertex() { this->SetPAFEvaluation(PerVertex); }
+  ///@}
+
+  ///@{
+  /**
+   * Depth pre-pass (render time; default off): draw the surface's depth
+   * first with a depth-only program (colour writes off), then the BTF with
+   * the depth test GL_LEQUAL, so that only the visible fragments evaluate
+   * it. Both passes compute gl_Position by the same invariant expression,
+   * so the image is the one without the pre-pass. Pays where the surface
+   * hides itself (overdraw, e.g. a torus), costs one more vertex pass and
+   * rasterization where it does not.
+   */
+  void SetDepthPrePass(bool prepass);
+  vtkGetMacro(DepthPrePass, bool);
+  void DepthPrePassOn() { this->SetDepthPrePass(true); }
+  void DepthPrePassOff() { this->SetDepthPrePass(false); }
   ///@}
 
   ///@{
@@ -283,6 +336,8 @@ protected:
   int GeometryMapFilter = Mipmap;
   double Exposure = 1.0;
   bool EncodeSRGB = true;
+  int PAFEvaluation = PerPixel;
+  bool DepthPrePass = false;
   std::string LastError;
 
 private:
@@ -307,6 +362,10 @@ private:
   // The layers to evaluate at the current NumberOfTerms, and their scales.
   void UpdateLayerList();
   void ReportError(const std::string& message);
+  // PAFs per vertex: whether their varyings fit (sets LastError).
+  bool CheckVaryings(vtkRenderer* ren);
+  // The #defines of the BTF shaders.
+  std::string GetShaderDefines() const;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

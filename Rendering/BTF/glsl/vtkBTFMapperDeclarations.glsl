@@ -119,6 +119,21 @@ vec3 btfLinearToSRGB(vec3 c)
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 
+// The frame as vtkBTFSoftwareRenderer builds it from the interpolated normal
+// and tangent (Gram-Schmidt), B = N x T; no flip for back faces (seen from
+// behind, the view is below the horizon).
+void btfFrame(vec3 normal, vec3 tangent, out vec3 t, out vec3 b, out vec3 n)
+{
+  n = normalize(normal);
+  t = tangent - dot(tangent, n) * n;
+  if (!(length(t) > 0.0))
+  {
+    t = abs(n.x) < 0.9 ? cross(n, vec3(1.0, 0.0, 0.0)) : cross(n, vec3(0.0, 1.0, 0.0));
+  }
+  t = normalize(t);
+  b = cross(n, t);
+}
+
 // The layer of the k-th evaluated layer.
 int btfLayer(int k)
 {
@@ -180,18 +195,23 @@ vec4 btfPAF(vec2 xy, vec3 slabs)
   return paf;
 }
 
-// Light i at a point (view coordinates) of frame {T, B, N} seen from a view
-// of local z viewZ: its slabs, and the factor of its decoded radiance, 0
-// where the view or the light is below the horizon or the light is unused,
-// cos theta_l for a model with LightCosineFactor, else 1.
-float btfLightFactor(int i, vec3 position, vec3 t, vec3 b, vec3 n, float viewZ, out vec3 slabs)
+// Light i at a point (view coordinates) of frame {T, B, N}: its slabs, and
+// its cos theta_l (signed; -1 for an unused light).
+float btfLightCos(int i, vec3 position, vec3 t, vec3 b, vec3 n, out vec3 slabs)
 {
   vec3 toLight = btfLightPositional[i] != 0 ? btfLightVector[i] - position : btfLightVector[i];
   vec3 l = btfToLocal(toLight, t, b, n);
   slabs = btfLightSlabs(btfDirectionToSquare(l));
-  bool on = i < btfNumberOfLights && viewZ > 0.0 && l.z > 0.0;
-  float cosine = l.z / max(length(l), 1e-30);
-  return on ? (btfLightCosine != 0 ? cosine : 1.0) : 0.0;
+  return i < btfNumberOfLights ? l.z / max(length(l), 1e-30) : -1.0;
+}
+
+// The factor of a light's decoded radiance: 0 where the view (of local z
+// viewZ) or the light is below the horizon, cos theta_l for a model with
+// LightCosineFactor, else 1.
+float btfLightFactor(float viewZ, float lightCos)
+{
+  bool on = viewZ > 0.0 && lightCos > 0.0;
+  return on ? (btfLightCosine != 0 ? lightCos : 1.0) : 0.0;
 }
 
 // The colour written for the lights' channel sums and factors.

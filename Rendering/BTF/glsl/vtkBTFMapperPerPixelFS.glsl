@@ -15,7 +15,8 @@
   vec3 btfSum[BTF_LIGHTS];
   for (int i = 0; i < BTF_LIGHTS; ++i)
   {
-    btfFactor[i] = btfLightFactor(i, vertexVC.xyz, btfT, btfB, btfN, btfV.z, btfSlabs[i]);
+    btfFactor[i] =
+      btfLightFactor(btfV.z, btfLightCos(i, vertexVC.xyz, btfT, btfB, btfN, btfSlabs[i]));
     btfSum[i] = vec3(0.0);
   }
 

@@ -3,6 +3,7 @@ vtk_add_test_cxx(vtkBTFRenderingCxxTests tests
   TestBTFOffscreenWindow.cxx
   TestBTFPolyDataMapperColorModels.cxx
   TestBTFPolyDataMapperLayers.cxx
+  TestBTFPolyDataMapperModes.cxx
   TestBTFPolyDataMapperRequestedTerms.cxx
   TestBTFSoftwareRenderer.cxx
   TestBTFVertexShading.cxx)
