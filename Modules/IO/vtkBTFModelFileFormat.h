@@ -2,13 +2,14 @@
  * The vtkbtf model file, shared by vtkBTFModelWriter and vtkBTFModelReader
  * (private header, not installed, not wrapped).
  *
- * Version 1 is a two-part scanline OpenEXR file, both parts ZIP compressed
+ * Version 2 is a two-part scanline OpenEXR file, both parts ZIP compressed
  * (lossless). Of a model of W x H texels, M images, N terms and C channels
  * (1 or 3), with q its quantization:
  *
  * - Part "geometry": a W x H image whose channel `c<c>.t<ii>` (colour
  *   channel c, term i written with at least two digits: c0.t00, c2.t11) is
- *   geometry map term i of channel c. File scanline r holds texel row
+ *   geometry map term i of channel c (for Int8, each channel holds four
+ *   terms, see below). File scanline r holds texel row
  *   y = H - 1 - r, so that the maps are upright in an EXR viewer (VTK's y
  *   runs up, scanlines run down).
  * - Part "pafs": the PAFs in their volume layout, channels named the same
@@ -22,13 +23,23 @@
  *   M scanlines high, scanline k holding image k.
  *
  * Pixel types: FLOAT for q = Float32; HALF for q = Float16 (the model's
- * values are exactly halves); HALF for q = Int8 too, holding the integer
- * levels in [-127, 127] (halves hold every integer up to 2048 and the sign
- * of zero), the value being static_cast<float>(level * scale) with the
- * term's double scale, exactly as vtkBTFQuantize computes it.
+ * values are exactly halves); UINT for q = Int8, one byte a level: channel
+ * `c<c>.t<ii>-<jj>` holds terms ii to jj (at most four, jj = min(ii + 3,
+ * N - 1); c0.t00-03, c0.t04-04 for N = 5), byte b of its 32-bit value (the
+ * bits 8 b to 8 b + 7) being term ii + b stored as level + 128, in 1 to 255
+ * for the levels -127 to 127, and 0 for the level -0 (vtkBTFQuantize's
+ * level of a small negative value, whose value is -0.0: the sign of zero is
+ * kept); bytes past jj are 0. The value is static_cast<float>(level *
+ * scale) with the term's double scale, exactly as vtkBTFQuantize computes
+ * it. A ceil(N / 4)-channel UINT pixel takes a
+ * byte a level before compression (HALF levels took two).
+ *
+ * Version 1 differs only for Int8, whose levels it stored as HALF values in
+ * one channel a term; the reader reads Float32 and Float16 files of version
+ * 1 and refuses Int8 ones of version 1, naming the version.
  *
  * The header of part "geometry" (all required unless said otherwise):
- * - `vtkbtfFormat` (string) "vtkbtf.model", `vtkbtfVersion` (int) 1
+ * - `vtkbtfFormat` (string) "vtkbtf.model", `vtkbtfVersion` (int) 2
  * - `vtkbtfWidth`, `vtkbtfHeight`, `vtkbtfImages`, `vtkbtfTerms`,
  *   `vtkbtfChannels` (int): W, H, M, N, C
  * - `vtkbtfColorModel` (int, vtkBTFModel::ColorModels),
@@ -54,6 +65,8 @@
 #include "vtkBTFSampleFileFormat.h" // For the array attribute types
 #include "vtkType.h"                // For vtkIdType
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -62,7 +75,9 @@ namespace vtkBTFModelFileFormat
 constexpr const char* FormatAttribute = vtkBTFSampleFileFormat::FormatAttribute;
 constexpr const char* FormatTag = "vtkbtf.model";
 constexpr const char* VersionAttribute = vtkBTFSampleFileFormat::VersionAttribute;
-constexpr int Version = 1;
+constexpr int Version = 2;
+// The oldest version read, for Float32 and Float16 models only.
+constexpr int OldestVersion = 1;
 constexpr const char* GeometryPart = "geometry";
 constexpr const char* PAFPart = "pafs";
 
@@ -95,6 +110,55 @@ inline std::string ChannelName(int channel, int term)
   char name[32];
   std::snprintf(name, sizeof(name), "c%d.t%02d", channel, term);
   return name;
+}
+
+// Int8: the UINT channels a colour channel's N terms take, four levels to
+// a channel, and the name of channel word of colour channel channel.
+constexpr int LevelsPerWord = 4;
+constexpr int LevelOffset = 128;
+
+inline int Int8Words(int terms)
+{
+  return (terms + LevelsPerWord - 1) / LevelsPerWord;
+}
+
+inline std::string PackedChannelName(int channel, int word, int terms)
+{
+  const int first = LevelsPerWord * word;
+  const int last = first + LevelsPerWord - 1 < terms - 1 ? first + LevelsPerWord - 1 : terms - 1;
+  char name[48];
+  std::snprintf(name, sizeof(name), "c%d.t%02d-%02d", channel, first, last);
+  return name;
+}
+
+// The file channels of colour channel `channel`: one a term, or for Int8
+// (packed) one a word of four terms; slot is the term or the word.
+inline int FileChannels(bool packed, int terms)
+{
+  return packed ? Int8Words(terms) : terms;
+}
+
+inline std::string FileChannelName(bool packed, int channel, int slot, int terms)
+{
+  return packed ? PackedChannelName(channel, slot, terms) : ChannelName(channel, slot);
+}
+
+// Byte b of a packed word.
+inline unsigned int ByteOf(uint32_t word, int b)
+{
+  return (word >> (8 * b)) & 0xffu;
+}
+
+// The byte of an integer level in [-127, 127] (a double, to tell -0 from
+// 0), and the level of a byte.
+inline uint32_t LevelByte(double level)
+{
+  return level == 0.0 && std::signbit(level) ? 0u : static_cast<uint32_t>(level + LevelOffset);
+}
+
+inline double ByteLevel(unsigned int byte)
+{
+  return byte == 0 ? -0.0 : static_cast<double>(static_cast<int>(byte) - LevelOffset);
 }
 
 inline std::string PerChannel(const char* attribute, int channel)

@@ -16,6 +16,7 @@
 #include <ImfFrameBuffer.h>
 #include <ImfInputPart.h>
 #include <ImfMultiPartInputFile.h>
+#include <ImfPixelType.h>
 #include <ImfThreading.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkBTFModelReader);
@@ -49,6 +51,7 @@ const char* QuantizationName(int q)
 // file.
 struct ModelHeader
 {
+  int Version = 0;
   int Width = 0, Height = 0, Images = 0, Terms = 0, Channels = 0;
   int ColorModel = 0, LightCosineFactor = 0, Quantization = 0;
   double Transform[9];
@@ -147,12 +150,13 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
   {
     return problem;
   }
-  if (attribute->Bytes.size() != 4 || Int32At(attribute->Bytes, 0) != Format::Version)
+  header.Version = attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1;
+  if (header.Version < Format::OldestVersion || header.Version > Format::Version)
   {
     msg.str("");
-    msg << "vtkbtf model file version "
-        << (attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1)
-        << " is not supported (this reader reads version " << Format::Version << ")";
+    msg << "vtkbtf model file version " << header.Version
+        << " is not supported (this reader reads versions " << Format::OldestVersion << " to "
+        << Format::Version << ")";
     return msg.str();
   }
 
@@ -201,6 +205,14 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
       return msg.str();
     }
   }
+  if (header.Version < 2 && header.Quantization == vtkBTFModel::Int8)
+  {
+    msg.str("");
+    msg << "an Int8 model in vtkbtf model file version " << header.Version
+        << " (levels stored as halves) is not read any more: this reader reads Int8 models from "
+           "version 2 on (one byte a level)";
+    return msg.str();
+  }
   const int w = header.Width, h = header.Height, m = header.Images, n = header.Terms;
   const int channels = header.Channels;
   if (static_cast<int64_t>(n) * channels > 1000000)
@@ -246,7 +258,13 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
 
   // Both parts: type, data window, compression, chunks, channels.
   const int sizes[2][2] = { { w, h }, { header.PAFWidth, header.PAFHeight } };
-  const int wantedType = header.Quantization == vtkBTFModel::Float32 ? 2 : 1;
+  const bool packed = header.Quantization == vtkBTFModel::Int8;
+  const int wantedType = header.Quantization == vtkBTFModel::Float32
+    ? Imf::FLOAT
+    : (header.Quantization == vtkBTFModel::Float16 ? Imf::HALF : Imf::UINT);
+  const char* wantedTypeName =
+    wantedType == Imf::FLOAT ? "float" : (wantedType == Imf::HALF ? "half" : "uint");
+  const int slots = Format::FileChannels(packed, n);
   uint64_t chunks = 0;
   double minimumPayload = 0.0;
   for (int q = 0; q < 2; ++q)
@@ -319,9 +337,9 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
     std::set<std::string> expected;
     for (int c = 0; c < channels; ++c)
     {
-      for (int i = 0; i < n; ++i)
+      for (int j = 0; j < slots; ++j)
       {
-        const std::string channel = Format::ChannelName(c, i);
+        const std::string channel = Format::FileChannelName(packed, c, j, n);
         expected.insert(channel);
         auto it = types.find(channel);
         if (it == types.end())
@@ -331,8 +349,8 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
         if (it->second != wantedType)
         {
           return "channel " + channel + " of part '" + partNames[q] +
-            "' is not of the pixel type of a " + QuantizationName(header.Quantization) +
-            " model (" + (wantedType == 2 ? "float" : "half") + ")";
+            "' is not of the pixel type of " + (packed ? "an " : "a ") +
+            QuantizationName(header.Quantization) + " model (" + wantedTypeName + ")";
         }
       }
     }
@@ -345,8 +363,8 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
           " terms has not";
       }
     }
-    minimumPayload +=
-      static_cast<double>(pw) * ph * channels * n * (wantedType == 2 ? 4 : 2) / maxRatio;
+    minimumPayload += static_cast<double>(pw) * ph * channels * slots *
+      (wantedType == Imf::HALF ? 2 : 4) / maxRatio;
   }
 
   // The offset tables (8 bytes per chunk) follow the headers; the chunks
@@ -514,27 +532,99 @@ struct PartTarget
   const char* Part = "";
 };
 
-std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, int quantization,
+// "part 'pafs', channel c0.t01 (term 1 of channel 0) at image 5 has the
+// <what>", naming a value of one pixel in messages.
+std::string ValueAt(const PartTarget& target, const std::string& channel, int c, int i,
+  vtkIdType tuple, const std::string& what)
+{
+  return "part '" + std::string(target.Part) + "', channel " + channel + " (term " +
+    std::to_string(i) + " of channel " + std::to_string(c) + ") at " + target.Describe(tuple) +
+    " has the " + what;
+}
+
+// The values of colour channel c of one pixel into dst: from float file
+// values (FLOAT, or HALF that OpenEXR converts exactly), which must be
+// finite.
+std::string DecodeFloats(
+  const float* src, float* dst, int terms, const PartTarget& target, int c, vtkIdType tuple)
+{
+  for (int i = 0; i < terms; ++i)
+  {
+    if (!std::isfinite(src[i]))
+    {
+      std::ostringstream value;
+      value << "value " << src[i] << ", which is not finite";
+      return ValueAt(target, Format::ChannelName(c, i), c, i, tuple, value.str());
+    }
+    dst[i] = src[i];
+  }
+  return std::string();
+}
+
+// The same from Int8 words of four levels (vtkBTFModelFileFormat.h), the
+// bytes after the last term 0; each value is the level times its term's
+// scale, which must be a finite float.
+std::string DecodeLevels(
+  const uint32_t* src, float* dst, int terms, const PartTarget& target, int c, vtkIdType tuple)
+{
+  const std::vector<double>& scales = (*target.Scales)[c];
+  for (int i = 0; i < terms; ++i)
+  {
+    const int j = i / Format::LevelsPerWord;
+    const double level = Format::ByteLevel(Format::ByteOf(src[j], i % Format::LevelsPerWord));
+    // The same product as vtkBTFQuantize's, so the same float.
+    const float value = static_cast<float>(level * scales[i]);
+    if (!std::isfinite(value))
+    {
+      std::ostringstream what;
+      what << "level " << level << ", whose value with the term's scale " << scales[i]
+           << " overflows a float";
+      return ValueAt(target, Format::PackedChannelName(c, j, terms), c, i, tuple, what.str());
+    }
+    dst[i] = value;
+  }
+  const int word = Format::Int8Words(terms) - 1;
+  for (int b = terms - Format::LevelsPerWord * word; b < Format::LevelsPerWord; ++b)
+  {
+    if (Format::ByteOf(src[word], b) != 0)
+    {
+      std::ostringstream msg;
+      msg << "part '" << target.Part << "', channel " << Format::PackedChannelName(c, word, terms)
+          << " at " << target.Describe(tuple) << " has the byte " << Format::ByteOf(src[word], b)
+          << " after its last term (" << terms - 1 << "), where 0 belongs";
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+
+// One part in blocks of at most 16 scanlines; T is float (Float32, Float16)
+// or uint32_t (Int8).
+template <typename T>
+std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms,
   vtkBTFModelReader* self, double progress0, double progress1)
 {
+  constexpr bool packed = std::is_same<T, uint32_t>::value;
   const int channels = static_cast<int>(target.Arrays.size());
-  const size_t perPixel = static_cast<size_t>(channels) * terms;
+  const int slots = Format::FileChannels(packed, terms);
+  const size_t perPixel = static_cast<size_t>(channels) * slots;
   // 16 scanlines at a time (a ZIP block), no more than the part has.
   const int rowsPerBlock = std::min(16, target.Height);
-  std::vector<float> buffer(perPixel * target.Width * rowsPerBlock);
-  const size_t xStride = perPixel * sizeof(float);
+  std::vector<T> buffer(perPixel * target.Width * rowsPerBlock);
+  const size_t xStride = perPixel * sizeof(T);
   for (int r0 = 0; r0 < target.Height; r0 += rowsPerBlock)
   {
     const int rows = std::min(rowsPerBlock, target.Height - r0);
     Imf::FrameBuffer frameBuffer;
     for (int c = 0; c < channels; ++c)
     {
-      for (int i = 0; i < terms; ++i)
+      for (int j = 0; j < slots; ++j)
       {
-        // OpenEXR converts half to float exactly.
-        frameBuffer.insert(Format::ChannelName(c, i),
-          Imf::Slice::Make(Imf::FLOAT, buffer.data() + c * terms + i, Imath::V2i(0, r0),
-            target.Width, rows, xStride, xStride * target.Width));
+        // OpenEXR converts half to float exactly; UINT is read as it is.
+        frameBuffer.insert(Format::FileChannelName(packed, c, j, terms),
+          Imf::Slice::Make(packed ? Imf::UINT : Imf::FLOAT,
+            buffer.data() + static_cast<size_t>(c) * slots + j, Imath::V2i(0, r0), target.Width,
+            rows, xStride, xStride * target.Width));
       }
     }
     part.setFrameBuffer(frameBuffer);
@@ -544,40 +634,23 @@ std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, 
       for (int u = 0; u < target.Width; ++u)
       {
         const vtkIdType tuple = target.Tuple(u, r0 + r);
-        const float* src = buffer.data() + (static_cast<size_t>(r) * target.Width + u) * perPixel;
+        const T* src = buffer.data() + (static_cast<size_t>(r) * target.Width + u) * perPixel;
         for (int c = 0; c < channels; ++c)
         {
           float* dst = target.Arrays[c]->GetPointer(tuple * terms);
-          for (int i = 0; i < terms; ++i)
+          const T* pixel = src + static_cast<size_t>(c) * slots;
+          std::string problem;
+          if constexpr (packed)
           {
-            const float v = src[c * terms + i];
-            const bool level = quantization == vtkBTFModel::Int8;
-            const double scale = level ? (*target.Scales)[c][i] : 1.0;
-            // The same product as vtkBTFQuantize's, so the same float.
-            const float value = level ? static_cast<float>(static_cast<double>(v) * scale) : v;
-            if (!std::isfinite(v) ||
-              (level && (v != std::round(v) || std::abs(v) > Format::Int8Levels)) ||
-              !std::isfinite(value))
-            {
-              std::ostringstream msg;
-              msg << "part '" << target.Part << "', channel " << Format::ChannelName(c, i)
-                  << " (term " << i << " of channel " << c << ") at " << target.Describe(tuple)
-                  << " has the value " << v;
-              if (!std::isfinite(v))
-              {
-                msg << ", which is not finite";
-              }
-              else if (std::isfinite(value))
-              {
-                msg << ", which is not an Int8 level (an integer in [-127, 127])";
-              }
-              else
-              {
-                msg << ", whose value with the term's scale " << scale << " overflows a float";
-              }
-              return msg.str();
-            }
-            dst[i] = value;
+            problem = DecodeLevels(pixel, dst, terms, target, c, tuple);
+          }
+          else
+          {
+            problem = DecodeFloats(pixel, dst, terms, target, c, tuple);
+          }
+          if (!problem.empty())
+          {
+            return problem;
           }
         }
       }
@@ -586,6 +659,20 @@ std::string ReadPart(Imf::InputPart& part, const PartTarget& target, int terms, 
       progress0 + (progress1 - progress0) * static_cast<double>(r0 + rows) / target.Height);
   }
   return std::string();
+}
+
+template <typename T>
+std::string ReadParts(Imf::MultiPartInputFile& file, const int partIndex[2],
+  const PartTarget& geometry, const PartTarget& pafs, int terms, vtkBTFModelReader* self)
+{
+  Imf::InputPart geometryPart(file, partIndex[0]);
+  const std::string problem = ReadPart<T>(geometryPart, geometry, terms, self, 0.0, 0.5);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  Imf::InputPart pafPart(file, partIndex[1]);
+  return ReadPart<T>(pafPart, pafs, terms, self, 0.5, 1.0);
 }
 }
 
@@ -718,13 +805,9 @@ int vtkBTFModelReader::RequestData(
           std::string(q == 0 ? Format::GeometryPart : Format::PAFPart) + "' are missing");
       }
     }
-    Imf::InputPart geometryPart(file, header.PartIndex[0]);
-    problem = ReadPart(geometryPart, geometry, n, header.Quantization, this, 0.0, 0.5);
-    if (problem.empty())
-    {
-      Imf::InputPart pafPart(file, header.PartIndex[1]);
-      problem = ReadPart(pafPart, pafs, n, header.Quantization, this, 0.5, 1.0);
-    }
+    problem = header.Quantization == vtkBTFModel::Int8
+      ? ReadParts<uint32_t>(file, header.PartIndex, geometry, pafs, n, this)
+      : ReadParts<float>(file, header.PartIndex, geometry, pafs, n, this);
   }
   catch (const std::bad_alloc&)
   {

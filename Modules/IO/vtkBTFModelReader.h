@@ -12,12 +12,15 @@
  *
  * Every inconsistency is an error that names the file and the problem, and
  * the output is left empty: a file that is not OpenEXR, not multi-part, or
- * without the vtkbtf model tag or of another version; a missing part,
+ * without the vtkbtf model tag or of another version (version 1, whose
+ * Int8 models held half levels, is read for Float32 and Float16 models
+ * only; an Int8 model of version 1 is refused, naming the version); a
+ * missing part,
  * channel or attribute; attributes of the wrong type or size (for the
  * model's sizes); a data window, pixel type or chunk count that does not
  * match; counts that claim more data than the file holds; a truncated
  * file; NaN or infinite values (named by part, channel, term and texel or
- * image); Int8 levels that are not integers in [-127, 127]; and directions
+ * image); nonzero bytes after an Int8 model's last term; and directions
  * that are not those of a BTF sample (vtkBTFSample::Validate).
  *
  * Before OpenEXR sees the file, the reader walks all its headers itself and

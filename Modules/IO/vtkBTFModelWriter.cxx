@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -34,6 +35,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkBTFModelWriter);
@@ -179,56 +181,69 @@ struct PartSource
   const char* What = "";
 };
 
-// The file value of v (as T) under the quantization; throws naming the
+// Throws naming value v of term i of channel c at tuple and why it cannot
+// be written.
+[[noreturn]] void Refuse(
+  float v, const std::string& why, const PartSource& source, int c, int i, vtkIdType tuple)
+{
+  std::ostringstream msg;
+  msg << source.What << " term " << i << " of channel " << c << " at " << source.Describe(tuple)
+      << " has the value " << v << ", " << why;
+  throw std::runtime_error(msg.str());
+}
+
+// The file value of v (as T) under a float quantization; throws naming the
 // value when the model does not hold what its quantization says.
 template <typename T>
-T Encode(
-  float v, int quantization, double scale, const PartSource& source, int c, int i, vtkIdType tuple)
+T Encode(float v, int quantization, const PartSource& source, int c, int i, vtkIdType tuple)
 {
-  auto fail = [&](const std::string& why)
-  {
-    std::ostringstream msg;
-    msg << source.What << " term " << i << " of channel " << c << " at " << source.Describe(tuple)
-        << " has the value " << v << ", " << why;
-    throw std::runtime_error(msg.str());
-  };
   if (!std::isfinite(v))
   {
-    fail("which is not finite");
+    Refuse(v, "which is not finite", source, c, i, tuple);
   }
-  if (quantization == vtkBTFModel::Float32)
+  const T stored = static_cast<T>(v);
+  if (quantization == vtkBTFModel::Float16 && !SameBits(static_cast<float>(stored), v))
   {
-    return static_cast<T>(v);
+    Refuse(
+      v, "which is not a half although the model is quantized to Float16", source, c, i, tuple);
   }
-  if (quantization == vtkBTFModel::Float16)
+  return stored;
+}
+
+// The Int8 level of v (-0 for -0.0); throws unless v is an integer in
+// [-127, 127] times the term's scale.
+double Level(float v, double scale, const PartSource& source, int c, int i, vtkIdType tuple)
+{
+  if (!std::isfinite(v))
   {
-    const T stored = static_cast<T>(v);
-    if (!SameBits(static_cast<float>(stored), v))
-    {
-      fail("which is not a half although the model is quantized to Float16");
-    }
-    return stored;
+    Refuse(v, "which is not finite", source, c, i, tuple);
   }
-  // Int8: recover the level; the division is exact enough (|level| <= 127,
-  // float rounding 2^-24) for round() to find it whenever v is on the
-  // lattice, and the product check says whether it is.
+  // The division is exact enough (|level| <= 127, float rounding 2^-24) for
+  // round() to find the level whenever v is on the lattice, and the product
+  // check says whether it is.
   const double level = std::round(static_cast<double>(v) / scale);
   if (!(std::abs(level) <= Format::Int8Levels) || !SameBits(static_cast<float>(level * scale), v))
   {
     std::ostringstream why;
     why << "which is not an integer in [-127, 127] times the term's scale " << scale
         << " although the model is quantized to Int8";
-    fail(why.str());
+    Refuse(v, why.str(), source, c, i, tuple);
   }
-  return static_cast<T>(static_cast<float>(level));
+  return level;
 }
 
+// One part in 16-scanline blocks; T is float (Float32), half (Float16) or
+// uint32_t (Int8, four levels a word).
 template <typename T>
-void WritePart(Imf::OutputPart& part, Imf::PixelType type, int quantization,
-  const PartSource& source, int terms, vtkBTFModelWriter* self, double progress0, double progress1)
+void WritePart(Imf::OutputPart& part, int quantization, const PartSource& source, int terms,
+  vtkBTFModelWriter* self, double progress0, double progress1)
 {
+  constexpr bool packed = std::is_same<T, uint32_t>::value;
+  const Imf::PixelType type =
+    packed ? Imf::UINT : (std::is_same<T, half>::value ? Imf::HALF : Imf::FLOAT);
   const int channels = static_cast<int>(source.Arrays.size());
-  const size_t perPixel = static_cast<size_t>(channels) * terms;
+  const int slots = Format::FileChannels(packed, terms);
+  const size_t perPixel = static_cast<size_t>(channels) * slots;
   const int rowsPerBlock = 16;
   std::vector<T> buffer(perPixel * source.Width * rowsPerBlock);
   const size_t xStride = perPixel * sizeof(T);
@@ -244,10 +259,21 @@ void WritePart(Imf::OutputPart& part, Imf::PixelType type, int quantization,
         for (int c = 0; c < channels; ++c)
         {
           const float* src = source.Arrays[c]->GetPointer(tuple * terms);
+          T* slot = dst + static_cast<size_t>(c) * slots;
           for (int i = 0; i < terms; ++i)
           {
-            dst[c * terms + i] =
-              Encode<T>(src[i], quantization, source.Scales[c]->GetValue(i), source, c, i, tuple);
+            if constexpr (packed)
+            {
+              const int b = i % Format::LevelsPerWord;
+              const uint32_t word = b == 0 ? 0u : slot[i / Format::LevelsPerWord];
+              const double level =
+                Level(src[i], source.Scales[c]->GetValue(i), source, c, i, tuple);
+              slot[i / Format::LevelsPerWord] = word | Format::LevelByte(level) << (8 * b);
+            }
+            else
+            {
+              slot[i] = Encode<T>(src[i], quantization, source, c, i, tuple);
+            }
           }
         }
       }
@@ -255,11 +281,11 @@ void WritePart(Imf::OutputPart& part, Imf::PixelType type, int quantization,
     Imf::FrameBuffer frameBuffer;
     for (int c = 0; c < channels; ++c)
     {
-      for (int i = 0; i < terms; ++i)
+      for (int j = 0; j < slots; ++j)
       {
-        frameBuffer.insert(Format::ChannelName(c, i),
-          Imf::Slice::Make(type, buffer.data() + c * terms + i, Imath::V2i(0, r0), source.Width,
-            rows, xStride, xStride * source.Width));
+        frameBuffer.insert(Format::FileChannelName(packed, c, j, terms),
+          Imf::Slice::Make(type, buffer.data() + static_cast<size_t>(c) * slots + j,
+            Imath::V2i(0, r0), source.Width, rows, xStride, xStride * source.Width));
       }
     }
     part.setFrameBuffer(frameBuffer);
@@ -267,6 +293,16 @@ void WritePart(Imf::OutputPart& part, Imf::PixelType type, int quantization,
     self->UpdateProgress(
       progress0 + (progress1 - progress0) * static_cast<double>(r0 + rows) / source.Height);
   }
+}
+
+template <typename T>
+void WriteParts(Imf::MultiPartOutputFile& file, int quantization, const PartSource& geometry,
+  const PartSource& pafs, int terms, vtkBTFModelWriter* self)
+{
+  Imf::OutputPart geometryPart(file, 0);
+  Imf::OutputPart pafPart(file, 1);
+  WritePart<T>(geometryPart, quantization, geometry, terms, self, 0.0, 0.5);
+  WritePart<T>(pafPart, quantization, pafs, terms, self, 0.5, 1.0);
 }
 
 void InsertDoubles(Imf::Header& header, const std::string& name, const std::vector<double>& values)
@@ -345,7 +381,10 @@ int vtkBTFModelWriter::RequestData(
   int pafWidth, pafHeight;
   Format::PAFImageSize(hasGrid, g, static_cast<int>(m), pafWidth, pafHeight);
 
-  const Imf::PixelType type = quantization == vtkBTFModel::Float32 ? Imf::FLOAT : Imf::HALF;
+  const bool packed = quantization == vtkBTFModel::Int8;
+  const Imf::PixelType type = quantization == vtkBTFModel::Float32
+    ? Imf::FLOAT
+    : (quantization == vtkBTFModel::Float16 ? Imf::HALF : Imf::UINT);
   Imf::Header headers[2] = { Imf::Header(w, h), Imf::Header(pafWidth, pafHeight) };
   for (int p = 0; p < 2; ++p)
   {
@@ -357,9 +396,9 @@ int vtkBTFModelWriter::RequestData(
     header.displayWindow() = headers[0].displayWindow();
     for (int c = 0; c < channels; ++c)
     {
-      for (int i = 0; i < n; ++i)
+      for (int j = 0; j < Format::FileChannels(packed, n); ++j)
       {
-        header.channels().insert(Format::ChannelName(c, i), Imf::Channel(type));
+        header.channels().insert(Format::FileChannelName(packed, c, j, n), Imf::Channel(type));
       }
     }
   }
@@ -430,17 +469,17 @@ int vtkBTFModelWriter::RequestData(
     {
       // Single-threaded: the bytes then depend only on the model.
       Imf::MultiPartOutputFile file(stream, headers, 2, false, 0);
-      Imf::OutputPart geometryPart(file, 0);
-      Imf::OutputPart pafPart(file, 1);
       if (type == Imf::FLOAT)
       {
-        WritePart<float>(geometryPart, type, quantization, geometry, n, this, 0.0, 0.5);
-        WritePart<float>(pafPart, type, quantization, pafs, n, this, 0.5, 1.0);
+        WriteParts<float>(file, quantization, geometry, pafs, n, this);
+      }
+      else if (type == Imf::HALF)
+      {
+        WriteParts<half>(file, quantization, geometry, pafs, n, this);
       }
       else
       {
-        WritePart<half>(geometryPart, type, quantization, geometry, n, this, 0.0, 0.5);
-        WritePart<half>(pafPart, type, quantization, pafs, n, this, 0.5, 1.0);
+        WriteParts<uint32_t>(file, quantization, geometry, pafs, n, this);
       }
     });
   if (!error.empty())

@@ -17,8 +17,9 @@
  * back.
  *
  * The pixel type follows the model's quantization, and the round trip is
- * bit-exact in each: FLOAT for Float32; HALF for Float16; for Int8, HALF
- * holding the integer levels, with the double scales in the header. A
+ * bit-exact in each: FLOAT for Float32; HALF for Float16; for Int8, one
+ * byte a level, four levels packed into each 32-bit UINT channel (the sign
+ * of a zero kept), with the double scales in the header. A
  * Float16 model must hold only half values, and an Int8 model only values
  * that are an integer in [-127, 127] times their term's scale (what
  * vtkBTFQuantize produces); anything else is an error, as are NaN or

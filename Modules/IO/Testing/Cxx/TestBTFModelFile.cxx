@@ -39,6 +39,7 @@
 #include <ImfStringAttribute.h>
 #include <half.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -49,6 +50,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -179,7 +181,8 @@ bool ExpectFailure(const std::string& file, const std::string& fragment, const c
   }
   vtkNew<vtkBTFModelReader> reader;
   if (reader->CanReadFile(file.c_str()) && fragment.find("truncated") == std::string::npos &&
-    fragment.find("value") == std::string::npos)
+    fragment.find("value") == std::string::npos &&
+    fragment.find("has the byte") == std::string::npos)
   {
     // Only pixel problems are invisible in the header.
     std::cerr << what << ": CanReadFile accepts the file\n";
@@ -450,25 +453,98 @@ bool TestRoundTrips()
   return ok;
 }
 
+// The stored value of term i at pixel (u, r) of a part as the model's
+// float: read with OpenEXR alone, from a FLOAT or HALF channel c<c>.t<ii>,
+// or for Int8 from byte i % 4 of UINT channel c<c>.t<4j>-<4j+3> as level +
+// 128 (0 for -0) times the term's scale. Empty when every value is the
+// model's.
+std::string CheckStoredValues(Imf::InputPart& in, vtkBTFModel* m, int part, int c, int pw, int ph)
+{
+  const int w = m->GetWidth(), h = m->GetHeight(), n = m->GetNumberOfTerms();
+  const bool int8 = m->GetQuantization() == vtkBTFModel::Int8;
+  const Imath::Box2i dw(Imath::V2i(0, 0), Imath::V2i(pw - 1, ph - 1));
+  std::vector<float> pixels(static_cast<size_t>(pw) * ph);
+  std::vector<uint32_t> words(static_cast<size_t>(pw) * ph);
+  for (int i = 0; i < n; ++i)
+  {
+    char channel[32];
+    if (int8)
+    {
+      std::snprintf(
+        channel, sizeof(channel), "c%d.t%02d-%02d", c, i / 4 * 4, std::min(i / 4 * 4 + 3, n - 1));
+    }
+    else
+    {
+      std::snprintf(channel, sizeof(channel), "c%d.t%02d", c, i);
+    }
+    Imf::FrameBuffer frameBuffer;
+    frameBuffer.insert(channel,
+      int8 ? Imf::Slice::Make(Imf::UINT, words.data(), dw, sizeof(uint32_t), sizeof(uint32_t) * pw)
+           : Imf::Slice::Make(Imf::FLOAT, pixels.data(), dw, sizeof(float), sizeof(float) * pw));
+    in.setFrameBuffer(frameBuffer);
+    in.readPixels(0, ph - 1);
+    vtkFloatArray* values = part == 0 ? m->GetGeometryMaps(c) : m->GetPAFs(c);
+    const double scale =
+      part == 0 ? m->GetGeometryScales(c)->GetValue(i) : m->GetPAFScales(c)->GetValue(i);
+    for (int r = 0; r < ph; ++r)
+    {
+      for (int u = 0; u < pw; ++u)
+      {
+        // Geometry: scanline r is texel row h - 1 - r. PAFs: pixel (u, r) is
+        // image r * width + u.
+        const vtkIdType tuple = part == 0 ? u + static_cast<vtkIdType>(w) * (h - 1 - r)
+                                          : u + static_cast<vtkIdType>(pw) * r;
+        const size_t at = static_cast<size_t>(r) * pw + u;
+        const int byte = static_cast<int>((words[at] >> (8 * (i % 4))) & 0xff);
+        // Past the last term of a word, its bytes are 0.
+        const bool padding =
+          int8 && i == n - 1 && (i % 4 != 3) && (words[at] >> (8 * (i % 4 + 1))) != 0;
+        const double level = byte == 0 ? -0.0 : byte - 128.0;
+        const float decoded = int8 ? static_cast<float>(level * scale) : pixels[at];
+        const float expected = values->GetTypedComponent(tuple, i);
+        if (!SameBits(&decoded, &expected, 1) || padding)
+        {
+          std::ostringstream msg;
+          msg << "part " << part << " channel " << channel << " term " << i << " pixel (" << u
+              << ", " << r << ") holds " << (int8 ? byte : pixels[at]) << ", expected " << expected;
+          return msg.str();
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
 // The layout, read with OpenEXR alone.
 bool TestLayout()
 {
   bool ok = true;
   auto model = MakeModel(5, 4, 2, 3, 3, false, true, 1);
+  auto half16 = Quantize(MakeModel(6, 5, 2, 4, 3, false, false, 4), vtkBTFModel::Float16);
   auto int8 = Quantize(MakeModel(6, 5, 2, 4, 3, false, false, 4), vtkBTFModel::Int8);
+  auto int8Gray = Quantize(MakeModel(4, 4, 2, 3, 1, true, false, 5), vtkBTFModel::Int8);
+  auto int8Many = Quantize(MakeModel(3, 2, 2, 10, 3, false, false, 9), vtkBTFModel::Int8);
   auto irregular = MakeModel(4, 3, 2, 4, 3, true, true, 3);
+  ok &= RoundTrip(int8Many, "int8-many.exr", "int8, 10 terms");
   struct Case
   {
     vtkBTFModel* Model;
     const char* File;
     int PAFWidth, PAFHeight;
+    Imf::PixelType Type;
+    std::vector<std::string> Channels; // of colour channel 0
   };
-  const Case cases[] = { { model, "float.exr", 4, 4 }, { int8, "int8.exr", 4, 4 },
-    { irregular, "irregular.exr", 1, 16 } };
+  const Case cases[] = { { model, "float.exr", 4, 4, Imf::FLOAT, { "c0.t00", "c0.t01", "c0.t02" } },
+    { half16, "half.exr", 4, 4, Imf::HALF, { "c0.t00", "c0.t01", "c0.t02", "c0.t03" } },
+    { int8, "int8.exr", 4, 4, Imf::UINT, { "c0.t00-03" } },
+    { int8Gray, "int8-gray.exr", 1, 16, Imf::UINT, { "c0.t00-02" } },
+    { int8Many, "int8-many.exr", 4, 4, Imf::UINT, { "c0.t00-03", "c0.t04-07", "c0.t08-09" } },
+    { irregular, "irregular.exr", 1, 16, Imf::FLOAT, { "c0.t00", "c0.t01", "c0.t02", "c0.t03" } } };
   for (const Case& test : cases)
   {
     vtkBTFModel* m = test.Model;
     const int w = m->GetWidth(), h = m->GetHeight(), n = m->GetNumberOfTerms();
+    const int channels = m->GetNumberOfChannels();
     try
     {
       Imf::MultiPartInputFile file(PathOf(test.File).c_str());
@@ -485,76 +561,49 @@ bool TestLayout()
         const Imath::Box2i dw = header.dataWindow();
         const int pw = dw.max.x + 1, ph = dw.max.y + 1;
         const int wantW = part == 0 ? w : test.PAFWidth, wantH = part == 0 ? h : test.PAFHeight;
+        std::vector<std::string> names;
         int count = 0;
         for (auto it = header.channels().begin(); it != header.channels().end(); ++it)
         {
           ++count;
-          const bool wantFloat = m->GetQuantization() == vtkBTFModel::Float32;
-          if (it.channel().type != (wantFloat ? Imf::FLOAT : Imf::HALF))
+          if (it.channel().type != test.Type)
           {
             std::cerr << test.File << ": channel " << it.name() << " has the wrong type\n";
             ok = false;
           }
+          if (it.name()[1] == '0')
+          {
+            names.push_back(it.name());
+          }
         }
         if (pw != wantW || ph != wantH || header.compression() != Imf::ZIP_COMPRESSION ||
-          count != 3 * n)
+          names != test.Channels || count != channels * static_cast<int>(names.size()))
         {
           std::cerr << test.File << ": part " << part << " is " << pw << " x " << ph << " with "
                     << count << " channels, expected " << wantW << " x " << wantH << " with "
-                    << 3 * n << ", ZIP\n";
+                    << channels * test.Channels.size() << " (" << test.Channels.size()
+                    << " a colour channel), ZIP\n";
           ok = false;
           continue;
         }
         Imf::InputPart in(file, part);
-        std::vector<float> pixels(static_cast<size_t>(pw) * ph);
-        for (int c = 0; c < 3; ++c)
+        for (int c = 0; c < channels; ++c)
         {
-          for (int i = 0; i < n; ++i)
+          const std::string problem = CheckStoredValues(in, m, part, c, pw, ph);
+          if (!problem.empty())
           {
-            char channel[16];
-            std::snprintf(channel, sizeof(channel), "c%d.t%02d", c, i);
-            Imf::FrameBuffer frameBuffer;
-            frameBuffer.insert(channel,
-              Imf::Slice::Make(Imf::FLOAT, pixels.data(), dw, sizeof(float), sizeof(float) * pw));
-            in.setFrameBuffer(frameBuffer);
-            in.readPixels(0, ph - 1);
-            vtkFloatArray* values = part == 0 ? m->GetGeometryMaps(c) : m->GetPAFs(c);
-            const double scale =
-              part == 0 ? m->GetGeometryScales(c)->GetValue(i) : m->GetPAFScales(c)->GetValue(i);
-            for (int r = 0; r < ph; ++r)
-            {
-              for (int u = 0; u < pw; ++u)
-              {
-                // Geometry: scanline r is texel row h - 1 - r. PAFs: pixel
-                // (u, r) is image r * width + u.
-                const vtkIdType tuple = part == 0 ? u + static_cast<vtkIdType>(w) * (h - 1 - r)
-                                                  : u + static_cast<vtkIdType>(pw) * r;
-                const float stored = pixels[static_cast<size_t>(r) * pw + u];
-                const float expected = values->GetTypedComponent(tuple, i);
-                const float decoded = m->GetQuantization() == vtkBTFModel::Int8
-                  ? static_cast<float>(stored * scale)
-                  : stored;
-                if (!SameBits(&decoded, &expected, 1) ||
-                  (m->GetQuantization() == vtkBTFModel::Int8 && stored != std::round(stored)))
-                {
-                  std::cerr << test.File << ": part " << part << " channel " << channel
-                            << " pixel (" << u << ", " << r << ") holds " << stored << ", expected "
-                            << expected << "\n";
-                  ok = false;
-                  r = ph;
-                  break;
-                }
-              }
-            }
+            std::cerr << test.File << ": " << problem << "\n";
+            ok = false;
           }
         }
       }
       const Imf::Header& header = file.header(0);
       const auto* tag = header.findTypedAttribute<Imf::StringAttribute>("vtkbtfFormat");
+      const auto* version = header.findTypedAttribute<Imf::IntAttribute>("vtkbtfVersion");
       const auto* terms = header.findTypedAttribute<Imf::IntAttribute>("vtkbtfTerms");
       const auto* views = header.findTypedAttribute<Imf::OpaqueAttribute>("vtkbtfViewDirections");
-      if (!tag || tag->value() != "vtkbtf.model" || !terms || terms->value() != n || !views ||
-        views->dataSize() != 24 * m->GetNumberOfImages())
+      if (!tag || tag->value() != "vtkbtf.model" || !version || version->value() != 2 || !terms ||
+        terms->value() != n || !views || views->dataSize() != 24 * m->GetNumberOfImages())
       {
         std::cerr << test.File << ": the header attributes are not as documented\n";
         ok = false;
@@ -637,13 +686,15 @@ bool TestFactorizedModel()
   return ok;
 }
 
-// Read every part of src with OpenEXR into float pixels per channel, let
-// edit change headers and pixels, and write dst with OpenEXR (each channel
-// in its header's type, zeros for channels without pixels).
+// Read every part of src with OpenEXR into float pixels per channel (the
+// 32-bit words of UINT channels), let edit change headers and pixels, and
+// write dst with OpenEXR (each channel in its header's type, zeros for
+// channels without pixels).
 struct Part
 {
   Imf::Header Header;
   std::map<std::string, std::vector<float>> Pixels;
+  std::map<std::string, std::vector<uint32_t>> Words;
 };
 
 bool Rewrite(const std::string& src, const std::string& dst,
@@ -664,6 +715,15 @@ bool Rewrite(const std::string& src, const std::string& dst,
         Imf::FrameBuffer frameBuffer;
         for (auto it = part.Header.channels().begin(); it != part.Header.channels().end(); ++it)
         {
+          if (it.channel().type == Imf::UINT)
+          {
+            std::vector<uint32_t>& words = part.Words[it.name()];
+            words.assign(static_cast<size_t>(w) * h, 0u);
+            frameBuffer.insert(it.name(),
+              Imf::Slice::Make(
+                Imf::UINT, words.data(), dw, sizeof(uint32_t), sizeof(uint32_t) * w));
+            continue;
+          }
           std::vector<float>& pixels = part.Pixels[it.name()];
           pixels.assign(static_cast<size_t>(w) * h, 0.0f);
           frameBuffer.insert(it.name(),
@@ -688,9 +748,23 @@ bool Rewrite(const std::string& src, const std::string& dst,
       const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
       std::map<std::string, std::vector<float>> floats;
       std::map<std::string, std::vector<half>> halves;
+      std::map<std::string, std::vector<uint32_t>> words;
       Imf::FrameBuffer frameBuffer;
       for (auto it = header.channels().begin(); it != header.channels().end(); ++it)
       {
+        if (it.channel().type == Imf::UINT)
+        {
+          auto& buffer = words[it.name()];
+          buffer.assign(static_cast<size_t>(w) * h, 0u);
+          auto found = parts[p].Words.find(it.name());
+          if (found != parts[p].Words.end() && found->second.size() == buffer.size())
+          {
+            buffer = found->second;
+          }
+          frameBuffer.insert(it.name(),
+            Imf::Slice::Make(Imf::UINT, buffer.data(), dw, sizeof(uint32_t), sizeof(uint32_t) * w));
+          continue;
+        }
         std::vector<float> pixels(static_cast<size_t>(w) * h, 0.0f);
         auto found = parts[p].Pixels.find(it.name());
         if (found != parts[p].Pixels.end() && found->second.size() == pixels.size())
@@ -785,8 +859,10 @@ bool TestBadFiles()
   }
   patch([&](std::string& b) { b[tagAt + 11] = 'x'; });
   ok &= ExpectFailure(patched, "the vtkbtfFormat tag is 'vtkbtf.modex'", "wrong tag");
-  patch([&](std::string& b) { PutInt(b, versionAt, 2); });
-  ok &= ExpectFailure(patched, "model file version 2 is not supported", "version 2");
+  patch([&](std::string& b) { PutInt(b, versionAt, 3); });
+  ok &= ExpectFailure(patched, "model file version 3 is not supported", "version 3");
+  patch([&](std::string& b) { PutInt(b, versionAt, 0); });
+  ok &= ExpectFailure(patched, "model file version 0 is not supported", "version 0");
   patch([&](std::string& b) { b.replace(pafNameAt, 4, "pafx"); });
   ok &= ExpectFailure(patched, "the file has no part 'pafs'", "part renamed");
   patch([&](std::string& b) { PutInt(b, termsAt, 4); });
@@ -957,16 +1033,66 @@ bool TestBadFiles()
     "part 'pafs', channel c2.t00 (term 0 of channel 2) at image 13 has "
     "the value -inf, which is not finite",
     "-Inf in the PAFs");
-  // Int8 levels that are not integers in [-127, 127].
-  ok &= rewrite(goodInt8, [](std::vector<Part>& p) { p[1].Pixels["c0.t03"][5] = 3.5f; });
-  ok &= ExpectFailure(edited, "image 5 has the value 3.5, which is not an Int8 level", "3.5");
-  ok &= rewrite(goodInt8, [](std::vector<Part>& p) { p[0].Pixels["c2.t01"][0] = -128.0f; });
-  ok &=
-    ExpectFailure(edited, "texel (0, 4) has the value -128, which is not an Int8 level", "-128");
+  // Every byte is a level: 1 to 255 are -127 to 127, 0 is -0 (image 5 of
+  // the PAFs, terms 0 to 3 of channel 0).
+  ok &= rewrite(goodInt8, [](std::vector<Part>& p) { p[1].Words["c0.t00-03"][5] = 0xff800100u; });
+  {
+    const Result levels = Read(edited);
+    vtkFloatArray* pafs = levels.Output->GetPAFs(0);
+    vtkDoubleArray* scales = levels.Output->GetPAFScales(0);
+    const float expected[4] = { -0.0f, static_cast<float>(-127.0 * scales->GetValue(1)), 0.0f,
+      static_cast<float>(127.0 * scales->GetValue(3)) };
+    if (levels.Failed || !SameBits(pafs->GetPointer(5 * 4), expected, 4))
+    {
+      std::cerr << "the bytes 0, 1, 128, 255 do not read as the levels -0, -127, 0, 127: "
+                << levels.Message << "\n";
+      ok = false;
+    }
+  }
+  // The bytes after the last term are 0 (3 terms: byte 3 is free).
+  const std::string goodInt8Gray = PathOf("int8-gray.exr");
+  ok &= rewrite(goodInt8Gray, [](std::vector<Part>& p) { p[0].Words["c0.t00-02"][7] |= 1u << 24; });
+  ok &= ExpectFailure(edited,
+    "part 'geometry', channel c0.t00-02 at texel (3, 2) has the byte 1 after its last term (2)",
+    "a byte after the last term");
   ok &= rewrite(goodInt8,
     [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfQuantization", Imf::IntAttribute(0)); });
-  ok &= ExpectFailure(edited, "is not of the pixel type of a Float32 model (float)",
-    "an Int8 file said to be Float32");
+  ok &= ExpectFailure(
+    edited, "part 'geometry' has no channel c0.t00", "an Int8 file said to be Float32");
+  ok &= rewrite(goodInt8,
+    [](std::vector<Part>& p)
+    {
+      for (Part& part : p)
+      {
+        part.Header.channels().insert("c1.t00-03", Imf::Channel(Imf::HALF));
+      }
+    });
+  ok &= ExpectFailure(edited,
+    "channel c1.t00-03 of part 'geometry' is not of the pixel type of an Int8 model (uint)",
+    "half words");
+  ok &= rewrite(good,
+    [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfQuantization", Imf::IntAttribute(2)); });
+  ok &= ExpectFailure(
+    edited, "part 'geometry' has no channel c0.t00-02", "a Float32 file said to be Int8");
+  // Version 1 stored Int8 levels as halves: such a file is refused by its
+  // version, while a Float32 or Float16 file of version 1 (the same layout)
+  // reads.
+  ok &= rewrite(goodInt8,
+    [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfVersion", Imf::IntAttribute(1)); });
+  ok &=
+    ExpectFailure(edited, "an Int8 model in vtkbtf model file version 1 (levels stored as halves)",
+      "an Int8 file of version 1");
+  for (const char* name : { "float.exr", "half.exr" })
+  {
+    ok &= rewrite(PathOf(name),
+      [](std::vector<Part>& p) { p[0].Header.insert("vtkbtfVersion", Imf::IntAttribute(1)); });
+    const Result old = Read(edited);
+    if (old.Failed || !Difference(Read(PathOf(name)).Output, old.Output).empty())
+    {
+      std::cerr << name << " as version 1 does not read back: " << old.Message << "\n";
+      ok = false;
+    }
+  }
   // A finite scale whose levels overflow a float (127 x 1.4e306 is a
   // double, but not a float).
   std::string int8Bytes = Bytes(goodInt8);
