@@ -404,6 +404,9 @@ def bad_cases(folder, sample, model):
         (["main", "--terms", "0"], "argument --terms: must be at least 1"),
         (["main", "--patterns", "hole", "--factorize", "weave"], "--factorize: weave is not among --patterns"),
         (["main", "--patterns", "hole", "--render", "tube"], "--render: tube not among --patterns"),
+        (["main", "--patterns", "hole", "--synthesize", "weave"],
+         "--synthesize: weave not among --patterns"),
+        (["main", "--synthesis-vertices", "0"], "argument --synthesis-vertices: must be at least 1"),
         (["nonsense"], "invalid choice: 'nonsense'"),
     ]
 
@@ -433,7 +436,8 @@ def test_bad_arguments_from_the_shell(files):
 
 def test_help_shows_defaults(capsys):
     for command, default in (("generate", "(default: 128)"), ("factorize", "(default: randomized)"),
-                             ("render", "(default: torus)"), ("main", "(default: build/main)")):
+                             ("render", "(default: torus)"), ("main", "(default: build/main)"),
+                             ("synthesize", "(default: 250000)")):
         with pytest.raises(SystemExit) as exit_status:
             cli.main([command, "--help"], prog="vtkbtf")
         assert exit_status.value.code == 0

@@ -67,7 +67,8 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     assert [p["pattern"] for p in synthesis["patterns"]] == ["hole"]
     entry = synthesis["patterns"][0]
     assert entry["terms"] == 4
-    assert set(entry["seconds"]) == {"factorize", "textons", "synthesis", "vertex_shading", "write"}
+    assert set(entry["seconds"]) == {"factorize", "textons", "synthesis", "vertex_shading",
+                                     "texton_picture", "write"}
     assert set(mesh["seconds"]) == {"read", "clean", "retile", "orientation_field"}
     width, height = png_size(tmp_path / entry["vertex_lights"])
     assert (width, height) == (3 * 400 + 4 * 4, 400 + 8)

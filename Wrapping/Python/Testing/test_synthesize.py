@@ -29,7 +29,7 @@ SMALL = ["--vertices", "3000", "--max-hausdorff", "0.01", "--size", "32", "--gri
          "--rays", "1", "--terms", "4", "--textons", "16", "--image-size", "160", "120",
          "--pattern", "weave", "--seed", "3"]
 STAGES = ("read", "clean", "retile", "orientation_field", "sample", "factorize", "textons",
-          "synthesis", "vertex_shading", "write")
+          "synthesis", "vertex_shading", "texton_picture", "write")
 
 
 def command(*args):
@@ -118,7 +118,8 @@ def test_progress_for_each_stage(synthesized):
     lines = result.stderr.splitlines()
     for stage in ("reading torus.ply", "torus.ply: cleaning", "torus.ply: retiling to 3000 vertices",
                   "torus.ply: orientation field", "weave: ray tracing", "weave: factorizing",
-                  "weave: textons", "weave: synthesis", "weave: vertex shading",
+                  "weave: textons", "weave: synthesis", "weave: vertex shading, light 1",
+                  "weave: vertex shading, light 2", "weave: vertex shading, light 3",
                   "writing weave_synthesized.vtp"):
         assert any(re.fullmatch(re.escape(stage) + r": 100% \(\d+\.\d s\)", l) for l in lines), \
             (stage, lines)

@@ -256,9 +256,9 @@ def draw(surface, camera, size, lighting=False, background=(0.12, 0.12, 0.15)):
     return image
 
 
-def shade(surface, model, camera, light, terms, exposure, monitor, name):
+def shade(surface, model, camera, light, terms, exposure, monitor, label):
     """vtkBTFVertexShading of the synthesized surface for the camera and one
-    light: the surface with Radiance and Colors."""
+    light: the surface with Radiance and Colors (label: of the stage)."""
     lights = vtkLightCollection()
     lights.AddItem(light)
     shading = vtkbtf.vtkBTFVertexShading()
@@ -268,7 +268,7 @@ def shade(surface, model, camera, light, terms, exposure, monitor, name):
     shading.SetLights(lights)
     shading.SetNumberOfTerms(terms)
     shading.SetExposure(exposure)
-    return monitor.update(shading, f"{name}: vertex shading", f"{name}: vertex shading")
+    return monitor.update(shading, label, label)
 
 
 def label_colours(count):
@@ -345,10 +345,10 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     size = tuple(options.image_size)
     pictures, light_directions = [], []
     start = time.perf_counter()
-    for direction in CAMERA_LIGHTS:
+    for number, direction in enumerate(CAMERA_LIGHTS, 1):
         light, world = camera_light(camera, direction)
         shaded = shade(result, model, camera, light, options.terms, options.exposure, monitor,
-                       pattern)
+                       f"{pattern}: vertex shading, light {number}")
         pictures.append(draw(shaded, camera, size))
         light_directions.append([round(float(v), 6) for v in world])
     timer.add("vertex_shading", time.perf_counter() - start)
@@ -357,6 +357,8 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     start = time.perf_counter()
     textons_path = os.path.join(output, f"{pattern}_textons.png")
     sheets.write_png(texton_picture(textons, result, camera, size), textons_path)
+    timer.add("texton_picture", time.perf_counter() - start)
+    start = time.perf_counter()
     vtp_path = os.path.join(output, f"{pattern}_synthesized.vtp")
     write_vtp(result, vtp_path, monitor)
     timer.add("write", time.perf_counter() - start)
