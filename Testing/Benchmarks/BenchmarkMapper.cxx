@@ -1,13 +1,17 @@
-// Benchmark of vtkBTFPolyDataMapper (paper 4.3, Table 3 and Fig. 13):
-// frames per second at 800 x 600 offscreen, many frames after a warm-up,
-// the camera orbiting one degree per frame, against baselines measured on
-// the same mesh and window in the same run:
-// - a plain textured vtkPolyDataMapper (one RGBA texture, VTK's lighting);
-// - vtkBTFSoftwareRenderer (paper 4.1): the intermediate texture recomputed
-//   for every frame, then drawn as the plain textured mapper does.
-// Sweeps: the paper's Table 3 mesh sizes (about 1,100 to 48,000 vertices,
-// plus about 250,000) at N = 5; N = 1 ... 40 at about 20,000 triangles; the
-// three Omega^-1 modes and the three texture formats at N = 12.
+// Benchmark of vtkBTFPolyDataMapper (paper 4.3, Table 3 and Fig. 13; issue
+// 11): frames per second at 800 x 600 offscreen, many frames after a
+// warm-up, the camera orbiting one degree per frame, against a plain
+// textured vtkPolyDataMapper (one RGBA texture, VTK's lighting) on the same
+// mesh and window in the same run:
+// - the paper's Table 3 mesh sizes (about 1,100 to 48,000 vertices, plus
+//   about 250,000) at N = 5, PAFs per pixel;
+// - every mode (PAFs per pixel or per vertex, each with and without the
+//   depth pre-pass) at N = 1, 5, 12 and 40 on a torus of about 20,000
+//   triangles (it hides part of itself: overdraw) and on the quadric patch
+//   (no overdraw from the benchmark's views), each frame time as a ratio to
+//   the plain mapper's with the PSNR of the mode's image against the
+//   per-pixel image (same N, same view) beside it;
+// - the three Omega^-1 modes and the three texture formats at N = 12.
 //
 // With Mesa's llvmpipe (no GPU) every figure is a CPU figure: the shaders
 // run on the CPU cores, so ratios matter, not absolute frame rates.
@@ -16,6 +20,8 @@
 // Writes <output folder>/mapper.json and mapper.png (default:
 // build/benchmarks). Renders in windows of vtkBTFOffscreenWindow: without
 // an X server where EGL works, else through X (xvfb-run).
+#include "BTFMapperTestUtilities.h"
+
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkBTFFactorize.h"
@@ -96,18 +102,7 @@ vtkSmartPointer<vtkPolyData> Torus(int resolution)
   torus->SetCrossSectionRadius(0.45);
   torus->JoinUOff();
   torus->JoinVOff();
-  vtkNew<vtkParametricFunctionSource> source;
-  source->SetParametricFunction(torus);
-  source->SetUResolution(resolution);
-  source->SetVResolution(resolution);
-  source->GenerateTextureCoordinatesOn();
-  vtkNew<vtkBTFSurfaceFrames> frames;
-  frames->SetInputConnection(source->GetOutputPort());
-  frames->SetTilingFactor(Tiling);
-  frames->Update();
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->DeepCopy(frames->GetOutput());
-  return surface;
+  return btfmapper::Surface(torus, resolution, Tiling);
 }
 
 // The same surface with tcoords over [0, 1] for one texture of all tiles.
@@ -208,7 +203,8 @@ std::string RendererString(vtkRenderWindow* window)
 
 // A line chart of columns x -> ys into matrix cell (i, 0).
 void Chart(vtkChartMatrix* matrix, int i, const char* title, const char* xTitle, bool logX,
-  const std::vector<double>& x, const std::vector<std::pair<std::string, std::vector<double>>>& ys)
+  const char* yTitle, bool logY, const std::vector<double>& x,
+  const std::vector<std::pair<std::string, std::vector<double>>>& ys)
 {
   vtkChart* chart = matrix->GetChart(vtkVector2i(i, 0));
   vtkNew<vtkTable> table;
@@ -242,9 +238,46 @@ void Chart(vtkChartMatrix* matrix, int i, const char* title, const char* xTitle,
   chart->SetShowLegend(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(logX);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle("ms per frame (log)");
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(logY);
 }
+
+// The mapper's modes, in the order of the figures.
+struct Mode
+{
+  const char* Name;
+  int Evaluation;
+  bool PrePass;
+};
+const Mode Modes[4] = { { "per pixel", vtkBTFPolyDataMapper::PerPixel, false },
+  { "per pixel + depth pre-pass", vtkBTFPolyDataMapper::PerPixel, true },
+  { "per vertex", vtkBTFPolyDataMapper::PerVertex, false },
+  { "per vertex + depth pre-pass", vtkBTFPolyDataMapper::PerVertex, true } };
+
+// A PSNR as JSON: null where the images are identical.
+std::string Decibels(double psnr)
+{
+  std::ostringstream o;
+  if (std::isfinite(psnr))
+  {
+    o << std::setprecision(4) << psnr;
+  }
+  else
+  {
+    o << "null";
+  }
+  return o.str();
+}
+
+// One measured mode.
+struct ModeFigure
+{
+  int Terms = 0;
+  int Mode = 0;
+  Timing Time;
+  double PSNR = 0.0; // against the per-pixel image (infinite: identical)
+  std::string Error;
+};
 }
 
 int main(int argc, char* argv[])
@@ -262,7 +295,7 @@ int main(int argc, char* argv[])
       folder = argv[i];
     }
   }
-  const int warmup = quick ? 1 : 3, frames = quick ? 3 : 12, softwareFrames = quick ? 2 : 4;
+  const int warmup = quick ? 1 : 3, frames = quick ? 3 : 12;
 
   // The model: the paper's "hole", 64^2 texels on a 6^4 grid, 40 terms.
   vtkNew<vtkBTFHeightFieldSource> source;
@@ -297,10 +330,20 @@ int main(int argc, char* argv[])
   renderer->AddLight(light);
   window->AddRenderer(renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
+  // The views: the torus seen from above at 40 degrees (its inner side
+  // hides behind its outer side), the patch as in the mapper's tests.
+  struct View
+  {
+    double Position[3];
+    double Focal[3];
+  };
+  const View torusView = { { 0.3, -2.9, 2.4 }, { 0.0, 0.0, 0.0 } };
+  const View patchView = { { 0.8, -3.9, 4.7 }, { 0.0, 0.0, 0.25 } };
+  const View* view = &torusView;
   auto resetCamera = [&]()
   {
-    camera->SetPosition(0.3, -2.9, 2.4);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(view->Position[0], view->Position[1], view->Position[2]);
+    camera->SetFocalPoint(view->Focal[0], view->Focal[1], view->Focal[2]);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(40.0);
     renderer->ResetCameraClippingRange();
@@ -313,7 +356,7 @@ int main(int argc, char* argv[])
   renderer->AddActor(btfActor);
 
   // The plain textured baseline: a texture of the same tiles (the software
-  // renderer's first frame), VTK's lighting.
+  // renderer's image at N = 5), VTK's lighting.
   vtkNew<vtkPolyDataMapper> plain;
   vtkNew<vtkTexture> plainTexture;
   plainTexture->InterpolateOn();
@@ -321,37 +364,17 @@ int main(int argc, char* argv[])
   plainActor->SetMapper(plain);
   plainActor->SetTexture(plainTexture);
   renderer->AddActor(plainActor);
-
-  // The software renderer's per-frame texture.
   vtkNew<vtkBTFSoftwareRenderer> software;
   software->SetBTFData(model);
   software->SetCamera(camera);
   software->SetLights(renderer->GetLights());
   software->SetOutputScalarType(VTK_UNSIGNED_CHAR);
-  // Its output is copied into the texture's image every frame (a texture
-  // connected to the renderer's port would not know the extent, which is
-  // only set when the renderer executes).
-  vtkNew<vtkImageData> softwareImage;
-  auto updateSoftware = [&]()
-  {
-    software->Update();
-    softwareImage->ShallowCopy(software->GetOutput());
-  };
-  vtkNew<vtkTexture> softwareTexture;
-  softwareTexture->SetInputData(softwareImage);
-  softwareTexture->InterpolateOn();
-  vtkNew<vtkPolyDataMapper> softwareMapper;
-  vtkNew<vtkActor> softwareActor;
-  softwareActor->SetMapper(softwareMapper);
-  softwareActor->SetTexture(softwareTexture);
-  softwareActor->GetProperty()->LightingOff();
-  renderer->AddActor(softwareActor);
+  software->SetNumberOfTerms(5);
 
   auto show = [&](vtkActor* actor)
   {
     btfActor->SetVisibility(actor == btfActor.Get());
     plainActor->SetVisibility(actor == plainActor.Get());
-    softwareActor->SetVisibility(actor == softwareActor.Get());
   };
   std::cout << "renderer: " << std::flush;
   show(nullptr);
@@ -362,125 +385,131 @@ int main(int argc, char* argv[])
   auto setSurface = [&](vtkPolyData* surface)
   {
     mapper->SetInputData(surface);
+    resetCamera();
     software->SetInputData(surface);
-    software->SetNumberOfTerms(5);
     software->Update();
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->DeepCopy(software->GetOutput());
     plainTexture->SetInputData(image);
-    auto rescaled = Rescaled(surface);
-    plain->SetInputData(rescaled);
-    softwareMapper->SetInputData(rescaled);
+    plain->SetInputData(Rescaled(surface));
+  };
+  auto setMode = [&](const Mode& mode)
+  {
+    mapper->SetPAFEvaluation(mode.Evaluation);
+    mapper->SetDepthPrePass(mode.PrePass);
   };
 
-  std::vector<std::string> figures;
-  std::ostringstream meshJson, termsJson, omegaJson, formatJson;
+  std::ostringstream meshJson, omegaJson, formatJson;
 
-  // 1. Mesh sizes at N = 5.
+  // 1. Mesh sizes at N = 5, PAFs per pixel.
   const std::vector<int> resolutions =
     quick ? std::vector<int>{ 33, 100 } : std::vector<int>{ 33, 69, 81, 130, 219, 500 };
-  std::vector<double> meshVertices, meshBTF, meshPlain, meshSoftware;
+  std::vector<double> meshVertices, meshBTF, meshPlain;
+  setMode(Modes[0]);
+  mapper->SetNumberOfTerms(5);
   for (size_t r = 0; r < resolutions.size(); ++r)
   {
     auto surface = Torus(resolutions[r]);
     setSurface(surface);
     resetCamera();
     show(btfActor);
-    mapper->SetNumberOfTerms(5);
     const size_t covered = CoveredPixels(window);
     const Timing btf = Measure(window, camera, warmup, frames);
     resetCamera();
     show(plainActor);
     const Timing flat = Measure(window, camera, warmup, frames);
-    resetCamera();
-    show(softwareActor);
-    software->SetNumberOfTerms(5);
-    const Timing cpu = Measure(window, camera, 1, softwareFrames, updateSoftware);
     const vtkIdType vertices = surface->GetNumberOfPoints();
     const vtkIdType triangles = surface->GetNumberOfPolys();
     std::cout << std::fixed << std::setprecision(2) << vertices << " vertices, " << triangles
               << " triangles, " << covered << " pixels: BTF mapper " << btf.Milliseconds << " ms ("
-              << btf.FramesPerSecond() << " fps), plain " << flat.Milliseconds << " ms, software "
-              << cpu.Milliseconds << " ms" << std::endl;
+              << btf.FramesPerSecond() << " fps), plain " << flat.Milliseconds << " ms ("
+              << btf.Milliseconds / flat.Milliseconds << " x)" << std::endl;
     meshVertices.push_back(static_cast<double>(vertices));
     meshBTF.push_back(btf.Milliseconds);
     meshPlain.push_back(flat.Milliseconds);
-    meshSoftware.push_back(cpu.Milliseconds);
     meshJson << (r ? ",\n" : "") << "    {\"vertices\": " << vertices
              << ", \"triangles\": " << triangles << ", \"covered_pixels\": " << covered
              << ", \"terms\": 5, \"against_plain\": "
-             << Figure("BTF mapper", btf, "plain textured vtkPolyDataMapper", flat)
-             << ", \"against_software\": "
-             << Figure("BTF mapper", btf, "vtkBTFSoftwareRenderer + textured mapper", cpu,
-                  "ratio < 1: the mapper is 1 / ratio times faster")
+             << Figure("BTF mapper, per pixel", btf, "plain textured vtkPolyDataMapper", flat)
              << "}";
   }
 
-  // 2. N = 1 ... 40 at about 20,000 triangles, the software renderer at a
-  //    few N, and the targets at N = 12.
-  auto surface = Torus(100);
-  setSurface(surface);
-  resetCamera();
-  show(plainActor);
-  const Timing flat = Measure(window, camera, warmup, frames);
-  std::vector<double> termsN, termsBTF, termsPlain, termsSoftwareN, termsSoftware;
-  Timing at12, software12;
-  show(btfActor);
-  // The quick sweep keeps N = 12, where the targets are measured.
-  const std::vector<int> sweep = quick ? std::vector<int>{ 1, 12, 26, 40 }
-                                       : []
+  // 2. Every mode at N = 1, 5, 12, 40 on the torus (about 20,000 triangles)
+  //    and the quadric patch, against the plain mapper and, for the image,
+  //    against the per-pixel mode.
+  const std::vector<int> terms = { 1, 5, 12, 40 };
+  struct Scene
   {
-    std::vector<int> all;
-    for (int n = 1; n <= 40; ++n)
-    {
-      all.push_back(n);
-    }
-    return all;
-  }();
-  for (int n : sweep)
+    std::string Name;
+    vtkSmartPointer<vtkPolyData> Surface;
+    const View* Camera;
+    Timing Plain;
+    std::vector<ModeFigure> Figures;
+  };
+  std::vector<Scene> scenes = { { "torus", Torus(100), &torusView, {}, {} },
+    { "quadric patch", btfmapper::QuadricPatch(100, Tiling), &patchView, {}, {} } };
+  for (Scene& scene : scenes)
   {
+    view = scene.Camera;
+    setSurface(scene.Surface);
     resetCamera();
-    mapper->SetNumberOfTerms(n);
-    const Timing btf = Measure(window, camera, warmup, frames);
-    std::cout << "N = " << n << ": " << btf.Milliseconds << " ms (" << btf.FramesPerSecond()
-              << " fps), " << btf.Milliseconds / flat.Milliseconds << " x plain" << std::endl;
-    termsN.push_back(n);
-    termsBTF.push_back(btf.Milliseconds);
-    termsPlain.push_back(flat.Milliseconds);
-    termsJson << (n > 1 ? ",\n" : "") << "    {\"terms\": " << n << ", \"against_plain\": "
-              << Figure("BTF mapper", btf, "plain textured vtkPolyDataMapper", flat) << "}";
-    if (n == 12)
+    show(plainActor);
+    scene.Plain = Measure(window, camera, warmup, frames);
+    std::cout << scene.Name << ", " << scene.Surface->GetNumberOfPolys()
+              << " triangles: plain textured " << scene.Plain.Milliseconds << " ms" << std::endl;
+    show(btfActor);
+    for (int n : terms)
     {
-      at12 = btf;
+      mapper->SetNumberOfTerms(n);
+      btfmapper::Capture reference;
+      for (int m = 0; m < 4; ++m)
+      {
+        setMode(Modes[m]);
+        resetCamera();
+        const btfmapper::Capture image = btfmapper::Grab(window);
+        if (m == 0)
+        {
+          reference = image;
+        }
+        ModeFigure figure;
+        figure.Terms = n;
+        figure.Mode = m;
+        figure.Error = mapper->GetLastError();
+        figure.PSNR = btfmapper::PSNR(image, reference);
+        figure.Time = Measure(window, camera, warmup, frames);
+        std::cout << scene.Name << ", N = " << n << ", " << Modes[m].Name << ": "
+                  << figure.Time.Milliseconds << " ms, "
+                  << figure.Time.Milliseconds / scene.Plain.Milliseconds << " x plain, "
+                  << figure.PSNR << " dB against per pixel"
+                  << (figure.Error.empty() ? "" : " (" + figure.Error + ")") << std::endl;
+        scene.Figures.push_back(figure);
+      }
     }
   }
-  show(softwareActor);
-  for (int n : { 1, 5, 12, 40 })
-  {
-    resetCamera();
-    software->SetNumberOfTerms(n);
-    const Timing cpu = Measure(window, camera, 1, softwareFrames, updateSoftware);
-    std::cout << "software renderer, N = " << n << ": " << cpu.Milliseconds << " ms ("
-              << cpu.FramesPerSecond() << " fps)" << std::endl;
-    termsSoftwareN.push_back(n);
-    termsSoftware.push_back(cpu.Milliseconds);
-    if (n == 12)
-    {
-      software12 = cpu;
-    }
-  }
-  figures.push_back(Figure(
-    "BTF mapper at N = 12", at12, "plain textured vtkPolyDataMapper", flat, "target: ratio <= 4"));
-  figures.push_back(Figure("BTF mapper at N = 12", at12, "vtkBTFSoftwareRenderer at N = 12",
-    software12, "target: ratio <= 1/20 (20 x faster)"));
-  const bool withinFour = at12.Milliseconds <= 4.0 * flat.Milliseconds;
-  const bool twentyTimes = 20.0 * at12.Milliseconds <= software12.Milliseconds;
+  setMode(Modes[0]);
 
-  // 3. Omega^-1 modes and texture formats at N = 12.
+  // The target: some mode at <= 4 x the plain mapper at N = 12 on the torus
+  // with >= 40 dB against per pixel.
+  const Scene& torus = scenes[0];
+  const ModeFigure* best = nullptr;
+  for (const ModeFigure& figure : torus.Figures)
+  {
+    if (figure.Terms == 12 && figure.Error.empty() && figure.PSNR >= 40.0 &&
+      (!best || figure.Time.Milliseconds < best->Time.Milliseconds))
+    {
+      best = &figure;
+    }
+  }
+  const double bestRatio = best ? best->Time.Milliseconds / torus.Plain.Milliseconds : 0.0;
+  const bool withinFour = best && bestRatio <= 4.0;
+
+  // 3. Omega^-1 modes and texture formats at N = 12 on the torus, per pixel.
+  view = &torusView;
+  setSurface(torus.Surface);
   show(btfActor);
   mapper->SetNumberOfTerms(12);
   Timing analytic;
-  const char* modes[3] = { "analytic", "lookup (x, y)", "lookup disk" };
+  const char* omegaModes[3] = { "analytic", "lookup (x, y)", "lookup disk" };
   for (int mode = 0; mode < 3; ++mode)
   {
     resetCamera();
@@ -490,9 +519,9 @@ int main(int argc, char* argv[])
     {
       analytic = t;
     }
-    std::cout << "Omega^-1 " << modes[mode] << ": " << t.Milliseconds << " ms" << std::endl;
+    std::cout << "Omega^-1 " << omegaModes[mode] << ": " << t.Milliseconds << " ms" << std::endl;
     omegaJson << (mode ? ",\n" : "") << "    "
-              << Figure(std::string("BTF mapper, Omega^-1 ") + modes[mode], t,
+              << Figure(std::string("BTF mapper, Omega^-1 ") + omegaModes[mode], t,
                    "BTF mapper, Omega^-1 analytic", analytic,
                    "error: TestBTFPolyDataMapperInverseOmega (disk table < 1e-3 everywhere, "
                    "(x, y) table 0.012 near the equator, 256^2 texels)");
@@ -523,39 +552,44 @@ int main(int argc, char* argv[])
   }
   mapper->SetModelData(model);
 
-  // The plot.
-  vtkNew<vtkContextView> view;
-  view->SetRenderWindow(
+  // The plot: frame time against mesh size, and for every mode on the torus
+  // the frame-time ratio to the plain mapper and the PSNR against per pixel
+  // against N (identical images drawn at 100 dB).
+  vtkNew<vtkContextView> plot;
+  plot->SetRenderWindow(
     vtkSmartPointer<vtkRenderWindow>::Take(vtkBTFOffscreenWindow::NewRenderWindow()));
-  view->GetRenderWindow()->SetSize(1200, 480);
-  view->GetRenderer()->SetBackground(1, 1, 1);
+  plot->GetRenderWindow()->SetSize(1500, 480);
+  plot->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartMatrix> matrix;
-  matrix->SetSize(vtkVector2i(2, 1));
+  matrix->SetSize(vtkVector2i(3, 1));
   matrix->SetGutter(vtkVector2f(70.0, 60.0));
-  view->GetScene()->AddItem(matrix);
-  Chart(matrix, 0, "Frame time vs mesh size (N = 5)", "vertices", true, meshVertices,
-    { { "BTF mapper", meshBTF }, { "plain textured", meshPlain },
-      { "software renderer", meshSoftware } });
-  std::vector<double> softwareLine(termsN.size());
-  for (size_t i = 0; i < termsN.size(); ++i)
+  plot->GetScene()->AddItem(matrix);
+  Chart(matrix, 0, "Frame time vs mesh size (N = 5, per pixel)", "vertices", true,
+    "ms per frame (log)", true, meshVertices,
+    { { "BTF mapper", meshBTF }, { "plain textured", meshPlain } });
+  std::vector<double> termsX(terms.begin(), terms.end());
+  std::vector<std::pair<std::string, std::vector<double>>> ratios, psnrs;
+  for (int m = 0; m < 4; ++m)
   {
-    // piecewise-linear through the measured N
-    const double n = termsN[i];
-    size_t k = 0;
-    while (k + 2 < termsSoftwareN.size() && termsSoftwareN[k + 1] < n)
+    std::vector<double> ratio, psnr;
+    for (const ModeFigure& figure : torus.Figures)
     {
-      ++k;
+      if (figure.Mode == m)
+      {
+        ratio.push_back(figure.Time.Milliseconds / torus.Plain.Milliseconds);
+        psnr.push_back(std::isfinite(figure.PSNR) ? figure.PSNR : 100.0);
+      }
     }
-    const double t = (n - termsSoftwareN[k]) / (termsSoftwareN[k + 1] - termsSoftwareN[k]);
-    softwareLine[i] = termsSoftware[k] +
-      std::max(0.0, std::min(1.0, t)) * (termsSoftware[k + 1] - termsSoftware[k]);
+    ratios.emplace_back(Modes[m].Name, ratio);
+    psnrs.emplace_back(Modes[m].Name, psnr);
   }
-  Chart(matrix, 1, "Frame time vs N (about 20,000 triangles)", "terms N", false, termsN,
-    { { "BTF mapper", termsBTF }, { "plain textured", termsPlain },
-      { "software renderer (measured at 1, 5, 12, 40)", softwareLine } });
-  view->GetRenderWindow()->Render();
+  Chart(matrix, 1, "Torus: frame time / plain textured", "terms N", false,
+    "ratio to the plain mapper (log)", true, termsX, ratios);
+  Chart(matrix, 2, "Torus: PSNR against per pixel", "terms N", false, "dB (identical: 100)", false,
+    termsX, psnrs);
+  plot->GetRenderWindow()->Render();
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
+  grab->SetInput(plot->GetRenderWindow());
   grab->Update();
 
   mkdir(folder.c_str(), 0755);
@@ -576,30 +610,35 @@ int main(int argc, char* argv[])
              : "hardware OpenGL")
       << "},\n  \"window\": [" << Width << ", " << Height
       << "],\n  \"frames\": {\"warmup\": " << warmup << ", \"measured\": " << frames
-      << ", \"software_measured\": " << softwareFrames
       << ", \"camera\": \"orbits 1 degree per frame\"},\n  \"model\": {\"pattern\": \"hole\", "
       << "\"texels\": [64, 64], \"grid\": [6, 6, 6, 6], \"terms\": " << model->GetNumberOfTerms()
-      << ", \"channels\": " << model->GetNumberOfChannels()
-      << "},\n  \"surface\": {\"shape\": \"torus\", \"tiling\": " << Tiling
-      << ", \"software_texture_texels\": [" << Tiling * 64 << ", " << Tiling * 64
-      << "]},\n  \"targets\": {\"at_12_within_4x_plain\": " << (withinFour ? "true" : "false")
-      << ", \"at_12_ratio_to_plain\": " << at12.Milliseconds / flat.Milliseconds
-      << ", \"at_12_20x_faster_than_software\": " << (twentyTimes ? "true" : "false")
-      << ", \"at_12_speedup_over_software\": " << software12.Milliseconds / at12.Milliseconds
-      << "},\n  \"figures\": [\n";
-  for (size_t k = 0; k < figures.size(); ++k)
+      << ", \"channels\": " << model->GetNumberOfChannels() << "},\n  \"tiling\": " << Tiling
+      << ",\n  \"targets\": {\"goal\": \"some mode at N = 12 on the torus within 4 x the plain "
+         "mapper with >= 40 dB against per pixel\", \"met\": "
+      << (withinFour ? "true" : "false")
+      << ", \"best_mode\": " << Quote(best ? Modes[best->Mode].Name : "none")
+      << ", \"best_ratio\": " << bestRatio
+      << ", \"best_psnr\": " << (best ? Decibels(best->PSNR) : "null")
+      << "},\n  \"mesh_sizes\": [\n"
+      << meshJson.str() << "\n  ],\n  \"modes\": [\n";
+  bool first = true;
+  for (const Scene& scene : scenes)
   {
-    out << "    " << figures[k] << (k + 1 < figures.size() ? ",\n" : "\n");
+    for (const ModeFigure& figure : scene.Figures)
+    {
+      out << (first ? "" : ",\n") << "    {\"surface\": " << Quote(scene.Name)
+          << ", \"triangles\": " << scene.Surface->GetNumberOfPolys()
+          << ", \"terms\": " << figure.Terms << ", \"mode\": " << Quote(Modes[figure.Mode].Name)
+          << ", \"psnr_against_per_pixel\": " << Decibels(figure.PSNR)
+          << ", \"error\": " << Quote(figure.Error) << ", \"against_plain\": "
+          << Figure(std::string("BTF mapper, ") + Modes[figure.Mode].Name, figure.Time,
+               "plain textured vtkPolyDataMapper", scene.Plain,
+               "psnr_against_per_pixel: null where the images are identical")
+          << "}";
+      first = false;
+    }
   }
-  out << "  ],\n  \"mesh_sizes\": [\n"
-      << meshJson.str() << "\n  ],\n  \"terms\": [\n"
-      << termsJson.str() << "\n  ],\n  \"software_by_terms\": [";
-  for (size_t k = 0; k < termsSoftwareN.size(); ++k)
-  {
-    out << (k ? ", " : "") << "{\"terms\": " << termsSoftwareN[k]
-        << ", \"value\": " << termsSoftware[k] << ", \"unit\": \"ms/frame\"}";
-  }
-  out << "],\n  \"inverse_omega\": [\n"
+  out << "\n  ],\n  \"inverse_omega\": [\n"
       << omegaJson.str() << "\n  ],\n  \"formats\": [\n"
       << formatJson.str() << "\n  ],\n  \"plot\": " << Quote(folder + "/mapper.png") << "\n}\n";
   out.close();
@@ -608,10 +647,12 @@ int main(int argc, char* argv[])
     std::cerr << "could not write " << path << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "at N = 12: " << at12.Milliseconds / flat.Milliseconds
-            << " x the plain textured mapper (target <= 4: " << (withinFour ? "met" : "missed")
-            << "), " << software12.Milliseconds / at12.Milliseconds
-            << " x faster than the software renderer (target >= 20: "
-            << (twentyTimes ? "met" : "missed") << ")\nwrote " << path << std::endl;
+  std::cout << "at N = 12 on the torus: "
+            << (best ? std::string(Modes[best->Mode].Name) + " at " + std::to_string(bestRatio) +
+                     " x the plain textured mapper, " + Decibels(best->PSNR) +
+                     " dB against per pixel"
+                     : std::string("no mode with >= 40 dB"))
+            << " (target <= 4 x with >= 40 dB: " << (withinFour ? "met" : "missed") << ")\nwrote "
+            << path << std::endl;
   return EXIT_SUCCESS;
 }

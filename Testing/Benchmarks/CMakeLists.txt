@@ -17,8 +17,8 @@ if (TARGET vtkbtf::Sources)
       "VTKBTF_BENCHMARK_OUTPUT=\"${vtkbtf_benchmark_output}\"")
 endif ()
 
-# The GPU mapper against a plain textured mapper and the software renderer
-# (800 x 600 offscreen; needs a display: xvfb-run). The plot uses VTK's charts.
+# The GPU mapper's modes against a plain textured mapper (800 x 600
+# offscreen, without X where EGL works). The plot uses VTK's charts.
 find_package(VTK 9.1 QUIET COMPONENTS ChartsCore ViewsContext2D RenderingContextOpenGL2)
 if (TARGET vtkbtf::RenderingBTF AND TARGET vtkbtf::Sources AND TARGET vtkbtf::Factorization AND
     TARGET VTK::ChartsCore AND TARGET VTK::ViewsContext2D AND TARGET VTK::RenderingContextOpenGL2)
@@ -46,4 +46,7 @@ if (TARGET vtkbtf::RenderingBTF AND TARGET vtkbtf::Sources AND TARGET vtkbtf::Fa
   target_compile_definitions(vtkBTFBenchmarkMapper
     PRIVATE
       "VTKBTF_BENCHMARK_OUTPUT=\"${vtkbtf_benchmark_output}\"")
+  # Captures, PSNR and test surfaces shared with the mapper's tests.
+  target_include_directories(vtkBTFBenchmarkMapper
+    PRIVATE "${CMAKE_SOURCE_DIR}/Rendering/BTF/Testing/Cxx")
 endif ()
