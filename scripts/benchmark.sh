@@ -4,6 +4,8 @@
 #   factorization  the factorization trade-off (Python)
 #   mapper         the GPU mapper's frame rates (C++; rendering without X)
 #   synthesis      textons, retiling, synthesis search and per-stage costs (Python)
+#   splat          per-vertex G' splatted into atlas textures: error, seams, time (Python)
+#   atlas          the automatic atlas on three CGAL meshes against xatlas (Python)
 # Each writes its JSON (and plots) into build/benchmarks/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -32,6 +34,11 @@ case "$NAME" in
       /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_$part.py" \
         --output "$BUILD/benchmarks" "$@"
     done ;;
+  splat)
+    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_splat.py" --output "$BUILD/benchmarks" "$@" ;;
+  atlas)
+    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_atlas.py" \
+      --output "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2
     exit 2 ;;

@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,9 +56,36 @@ using Vec3 = std::array<double, 3>;
 using UV = std::array<double, 2>;
 using Faces = std::vector<vtkIdType>;
 
-// Texels between a chart's extent and the texels it is given, on each side,
-// so that rounding TCoords to float never reaches the gutter.
-constexpr double Margin = 0.05;
+// CGAL's default solver for ARAP (Eigen's sparse LU), factored once per
+// chart: ARAP's matrix is the same at every iteration, only the right-hand
+// sides change (CGAL's traits would factor it twice per iteration).
+class FactorOnce
+  : public CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+{
+  using Base =
+    CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+
+public:
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    if (!this->Factored)
+    {
+      if (!this->factor(A, D))
+      {
+        return false;
+      }
+      this->Factored = true;
+    }
+    D = 1;
+    return this->Base::linear_solver(B, X);
+  }
+
+private:
+  bool Factored = false;
+};
+
+// Texels between a chart's rectangle corner and its extent.
+constexpr double Margin = 0.01;
 
 Vec3 Sub(const Vec3& a, const Vec3& b)
 {
@@ -92,6 +120,7 @@ struct Surface
   std::vector<std::array<vtkIdType, 3>> T;
   std::vector<Vec3> N;   // unit face normals
   std::vector<double> A; // face areas
+  std::vector<Vec3> C;   // face centroids
   // The face across edge k (corners k, k + 1); -1 on a border. Across is the
   // same but -1 on seams too: what chart growth may cross.
   std::vector<std::array<vtkIdType, 3>> Neighbor;
@@ -111,6 +140,7 @@ void BuildSurface(vtkPolyData* clean, double seamAngle, Surface& s)
   s.T.resize(nf);
   s.N.resize(nf);
   s.A.resize(nf);
+  s.C.resize(nf);
   vtkIdType n;
   const vtkIdType* ids;
   std::unordered_map<std::uint64_t, std::pair<vtkIdType, int>> halfedges;
@@ -122,6 +152,10 @@ void BuildSurface(vtkPolyData* clean, double seamAngle, Surface& s)
     const Vec3 c = Cross(Sub(s.P[ids[1]], s.P[ids[0]]), Sub(s.P[ids[2]], s.P[ids[0]]));
     s.A[f] = 0.5 * std::sqrt(Dot(c, c));
     s.N[f] = Unit(c, Vec3{ 0.0, 0.0, 1.0 });
+    for (int d = 0; d < 3; ++d)
+    {
+      s.C[f][d] = (s.P[ids[0]][d] + s.P[ids[1]][d] + s.P[ids[2]][d]) / 3.0;
+    }
     for (int k = 0; k < 3; ++k)
     {
       halfedges[EdgeKey(ids[k], ids[(k + 1) % 3])] = { f, k };
@@ -153,6 +187,7 @@ struct Charting
 {
   const Surface& S;
   double CosCone;
+  double Compactness;
   std::vector<int> Chart;
   int Count = 0;
 
@@ -269,6 +304,11 @@ struct Charting
         seeds[c] = static_cast<vtkIdType>(f);
       }
     }
+    std::vector<double> radius2(this->Count, 0.0);
+    for (std::size_t f = 0; f < nf; ++f)
+    {
+      radius2[this->Chart[f]] += this->S.A[f] / vtkMath::Pi();
+    }
     std::fill(this->Chart.begin(), this->Chart.end(), -1);
     using Entry = std::tuple<double, vtkIdType, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
@@ -282,7 +322,9 @@ struct Charting
       {
         if (g >= 0 && this->Chart[g] == -1)
         {
-          queue.push(Entry{ 1.0 - Dot(this->S.N[g], axes[c]), g, c });
+          const Vec3 d = Sub(this->S.C[g], this->S.C[seeds[c]]);
+          queue.push(Entry{
+            1.0 - Dot(this->S.N[g], axes[c]) + this->Compactness * Dot(d, d) / radius2[c], g, c });
         }
       }
     };
@@ -314,7 +356,8 @@ struct Charting
       std::vector<Faces> faces(this->Count);
       std::vector<Vec3> sums(this->Count, Vec3{ 0.0, 0.0, 0.0 });
       std::vector<double> areas(this->Count, 0.0);
-      std::vector<std::map<int, double>> shared(this->Count);
+      std::vector<std::map<int, double>> shared(this->Count), touching(this->Count);
+      std::vector<double> perimeters(this->Count, 0.0);
       for (std::size_t f = 0; f < nf; ++f)
       {
         const int c = this->Chart[f];
@@ -364,7 +407,13 @@ struct Charting
             Unit(Vec3{ sums[c][0] + sums[d][0], sums[c][1] + sums[d][1], sums[c][2] + sums[d][2] },
               Vec3{ 0.0, 0.0, 1.0 });
           auto inCone = [&](vtkIdType f) { return Dot(this->S.N[f], axis) >= this->CosCone; };
-          if (std::all_of(faces[c].begin(), faces[c].end(), inCone) &&
+          // No less round (perimeter^2 / area) than the less round of the two.
+          auto roundness = [](double perimeter, double area)
+          { return perimeter * perimeter / area; };
+          const double perimeter = perimeters[c] + perimeters[d] - 2 * touching[c][d];
+          if (roundness(perimeter, areas[c] + areas[d]) <=
+              std::max(roundness(perimeters[c], areas[c]), roundness(perimeters[d], areas[d])) &&
+            std::all_of(faces[c].begin(), faces[c].end(), inCone) &&
             std::all_of(faces[d].begin(), faces[d].end(), inCone))
           {
             into[c] = d;
@@ -680,7 +729,9 @@ Flat Flatten(const Surface& s, const Patch& patch, int method)
     }
     else
     {
-      error = SMP::parameterize(mesh, SMP::ARAP_parameterizer_3<Mesh>(), border, uvmap);
+      using ARAP =
+        SMP::ARAP_parameterizer_3<Mesh, SMP::Two_vertices_parameterizer_3<Mesh>, FactorOnce>;
+      error = SMP::parameterize(mesh, ARAP(), border, uvmap);
     }
   }
   catch (...)
@@ -805,163 +856,199 @@ void Frame(const Surface& s, Chart& chart)
   chart.Height = hi[1] - lo[1];
 }
 
-// Where the packing puts a chart: its rectangle's texel corner, and whether
-// it is turned by 90 degrees.
-struct Place
+// A chart's point in one of its four orientations (turned by o times 90
+// degrees inside its rectangle, which turns into [0, W] x [0, H] or
+// [0, H] x [0, W]).
+UV Oriented(const Chart& chart, const UV& p, int o)
 {
-  int X = 0, Y = 0;
-  bool Turned = false;
+  switch (o)
+  {
+    case 1:
+      return { chart.Height - p[1], p[0] };
+    case 2:
+      return { chart.Width - p[0], chart.Height - p[1] };
+    case 3:
+      return { p[1], chart.Width - p[0] };
+    default:
+      return p;
+  }
+}
+
+// The texels a chart touches at k texels per unit length in orientation o,
+// as a column profile: in column j, rows Bottom[j] to Top[j] (inclusive).
+// Conservative: a triangle's columns and rows are widened by 1e-3 texels.
+struct Profile
+{
+  std::vector<int> Bottom, Top;
+  int MaximumTop = 0;
 };
 
-// Bottom-left skyline packing of rectangles (w, h) into [0, W) x [0, H).
-bool Skyline(
-  const std::vector<std::array<int, 2>>& sizes, int width, int height, std::vector<Place>& places)
+Profile MakeProfile(const Chart& chart, double k, int o)
 {
-  struct Segment
+  constexpr double eps = 1e-3;
+  const double extent = (o % 2 ? chart.Height : chart.Width) * k + 2 * Margin;
+  const int width = std::max(1, static_cast<int>(std::ceil(extent + eps)));
+  Profile profile;
+  profile.Bottom.assign(width, std::numeric_limits<int>::max());
+  profile.Top.assign(width, -1);
+  for (const auto& t : chart.Patch_.Triangles)
   {
-    int X, Y, W;
-  };
-  std::vector<std::size_t> order(sizes.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-    [&](std::size_t a, std::size_t b)
+    UV p[3];
+    for (int i = 0; i < 3; ++i)
     {
-      const int ma = std::max(sizes[a][0], sizes[a][1]), mb = std::max(sizes[b][0], sizes[b][1]);
-      if (ma != mb)
+      const UV q = Oriented(chart, chart.UVs[t[i]], o);
+      p[i] = { Margin + k * q[0], Margin + k * q[1] };
+    }
+    const double xmin = std::min({ p[0][0], p[1][0], p[2][0] });
+    const double xmax = std::max({ p[0][0], p[1][0], p[2][0] });
+    const int c0 = std::max(0, static_cast<int>(std::floor(xmin - eps)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(xmax + eps)) - 1);
+    for (int c = c0; c <= c1; ++c)
+    {
+      // The triangle's y range over the strip c <= x <= c + 1.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int i = 0; i < 3; ++i)
       {
-        return ma > mb;
+        const UV& a = p[i];
+        const UV& b = p[(i + 1) % 3];
+        if (a[0] >= c && a[0] <= c + 1)
+        {
+          lo = std::min(lo, a[1]);
+          hi = std::max(hi, a[1]);
+        }
+        for (const double x : { double(c), c + 1.0 })
+        {
+          if ((a[0] - x) * (b[0] - x) < 0.0)
+          {
+            const double y = a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]);
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
+          }
+        }
       }
-      return sizes[a][0] * static_cast<long>(sizes[a][1]) >
-        sizes[b][0] * static_cast<long>(sizes[b][1]);
-    });
-  places.assign(sizes.size(), Place());
-  std::vector<Segment> skyline{ { 0, 0, width } };
-  for (std::size_t r : order)
-  {
-    long bestTop = std::numeric_limits<long>::max();
-    int bestX = 0, bestY = 0, bestW = 0, bestH = 0;
-    bool bestTurned = false, found = false;
-    for (int turn = 0; turn < 2; ++turn)
-    {
-      const int w = turn ? sizes[r][1] : sizes[r][0];
-      const int h = turn ? sizes[r][0] : sizes[r][1];
-      for (std::size_t i = 0; i < skyline.size(); ++i)
+      if (lo > hi)
       {
-        const int x = skyline[i].X;
-        if (x + w > width)
-        {
-          break;
-        }
+        // Only within eps of the strip: the triangle's whole y range.
+        lo = std::min({ p[0][1], p[1][1], p[2][1] });
+        hi = std::max({ p[0][1], p[1][1], p[2][1] });
+      }
+      profile.Bottom[c] =
+        std::min(profile.Bottom[c], std::max(0, static_cast<int>(std::floor(lo - eps))));
+      profile.Top[c] = std::max(profile.Top[c], static_cast<int>(std::ceil(hi + eps)) - 1);
+    }
+  }
+  for (int c = 0; c < width; ++c)
+  {
+    profile.MaximumTop = std::max(profile.MaximumTop, profile.Top[c]);
+  }
+  return profile;
+}
+
+// Where the packing puts a chart: the texel of its rectangle's corner and
+// its orientation.
+struct Place
+{
+  int X = 0, Y = 0, Orientation = 0;
+};
+
+// Packs the charts at k texels per unit length into a size x size texture,
+// largest first, each where the top of its texels is lowest (then leftmost)
+// over a skyline of column heights, in the best of its four orientations:
+// texels under the skyline count as taken, so a chart's texels are at least
+// gutter + 1 texels (in x or y) from any other chart's and at least gutter
+// from the border. False when a chart does not fit.
+bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& order, double k,
+  int size, int gutter, std::vector<Place>& places)
+{
+  std::vector<int> height(size, gutter);
+  places.assign(charts.size(), Place());
+  const int limit = size - gutter; // rows and columns from gutter to limit - 1
+  for (std::size_t c : order)
+  {
+    int bestTop = std::numeric_limits<int>::max(), bestX = -1, bestY = 0, bestO = 0;
+    Profile best;
+    for (int o = 0; o < 4; ++o)
+    {
+      Profile profile = MakeProfile(charts[c], k, o);
+      const int width = static_cast<int>(profile.Bottom.size());
+      bool better = false;
+      for (int x = gutter; x + width <= limit; ++x)
+      {
         int y = 0;
-        for (std::size_t j = i; j < skyline.size() && skyline[j].X < x + w; ++j)
+        for (int j = 0; j < width && y + profile.MaximumTop < bestTop; ++j)
         {
-          y = std::max(y, skyline[j].Y);
+          if (profile.Top[j] >= 0)
+          {
+            y = std::max(y, height[x + j] - profile.Bottom[j]);
+          }
         }
-        if (y + h <= height && (y + h < bestTop || (y + h == bestTop && x < bestX)))
+        const int top = y + profile.MaximumTop;
+        if (top < bestTop && top < limit)
         {
-          bestTop = y + h;
+          bestTop = top;
           bestX = x;
           bestY = y;
-          bestW = w;
-          bestH = h;
-          bestTurned = turn != 0;
-          found = true;
+          bestO = o;
+          better = true;
         }
       }
+      if (better)
+      {
+        best = std::move(profile);
+      }
     }
-    if (!found)
+    if (bestX < 0)
     {
       return false;
     }
-    places[r] = { bestX, bestY, bestTurned };
-    // The new segment replaces what it covers.
-    std::vector<Segment> next;
-    next.reserve(skyline.size() + 2);
-    bool inserted = false;
-    for (const Segment& s : skyline)
+    places[c] = { bestX, bestY, bestO };
+    const int width = static_cast<int>(best.Bottom.size());
+    for (int j = 0; j < width; ++j)
     {
-      const int end = s.X + s.W;
-      if (end <= bestX || s.X >= bestX + bestW)
+      if (best.Top[j] < 0)
       {
-        if (!inserted && s.X >= bestX + bestW)
-        {
-          next.push_back({ bestX, bestY + bestH, bestW });
-          inserted = true;
-        }
-        next.push_back(s);
         continue;
       }
-      if (s.X < bestX)
+      const int top = bestY + best.Top[j] + 1 + gutter;
+      for (int x = std::max(0, bestX + j - gutter); x <= std::min(size - 1, bestX + j + gutter);
+           ++x)
       {
-        next.push_back({ s.X, s.Y, bestX - s.X });
-      }
-      if (!inserted)
-      {
-        next.push_back({ bestX, bestY + bestH, bestW });
-        inserted = true;
-      }
-      if (end > bestX + bestW)
-      {
-        next.push_back({ bestX + bestW, s.Y, end - bestX - bestW });
-      }
-    }
-    if (!inserted)
-    {
-      next.push_back({ bestX, bestY + bestH, bestW });
-    }
-    skyline.clear();
-    for (const Segment& s : next)
-    {
-      if (!skyline.empty() && skyline.back().Y == s.Y)
-      {
-        skyline.back().W += s.W;
-      }
-      else
-      {
-        skyline.push_back(s);
+        height[x] = std::max(height[x], top);
       }
     }
   }
   return true;
 }
 
-// Texels a chart of extent (w, h) is given at k texels per unit length,
-// with its gutter.
-std::array<int, 2> RectangleSize(const Chart& chart, double k, int gutter)
-{
-  return { static_cast<int>(std::ceil(k * chart.Width + 2 * Margin)) + gutter,
-    static_cast<int>(std::ceil(k * chart.Height + 2 * Margin)) + gutter };
-}
-
 // The packing of the charts into a texture of size texels: the largest
-// scale k (texels per unit length) that fits, or 0 when none does.
+// scale k (texels per unit length) that fits (bisection), or 0 when none
+// does.
 double PackScale(
   const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
 {
-  const int room = size - gutter;
+  const int room = size - 2 * gutter;
   if (room <= 0)
   {
     return 0.0;
   }
-  auto fits = [&](double k, std::vector<Place>& out)
-  {
-    std::vector<std::array<int, 2>> sizes(charts.size());
-    for (std::size_t c = 0; c < charts.size(); ++c)
+  std::vector<std::size_t> order(charts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b)
     {
-      sizes[c] = RectangleSize(charts[c], k, gutter);
-    }
-    return Skyline(sizes, room, room, out);
-  };
-  if (!fits(0.0, places))
+      return std::max(charts[a].Width, charts[a].Height) >
+        std::max(charts[b].Width, charts[b].Height);
+    });
+  if (!Pack(charts, order, 0.0, size, gutter, places))
   {
     return 0.0;
   }
   double lo = 0.0, hi = room / std::sqrt(area);
   std::vector<Place> trial;
-  for (int i = 0; i < 40 && hi - lo > 1e-6 * hi; ++i)
+  for (int i = 0; i < 24 && hi - lo > 1e-4 * hi; ++i)
   {
     const double mid = 0.5 * (lo + hi);
-    if (fits(mid, trial))
+    if (Pack(charts, order, mid, size, gutter, trial))
     {
       lo = mid;
       places = trial;
@@ -971,12 +1058,6 @@ double PackScale(
       hi = mid;
     }
   }
-  if (lo == 0.0)
-  {
-    // Even the smallest positive scale tried did not fit.
-    return 0.0;
-  }
-  fits(lo, places);
   return lo;
 }
 
@@ -1059,6 +1140,11 @@ int vtkBTFAtlas::RequestData(
     vtkErrorMacro("SeamAngle is " << this->SeamAngle << ", expected (0, 180] degrees");
     return 0;
   }
+  if (!(this->Compactness >= 0.0 && this->Compactness <= 100.0))
+  {
+    vtkErrorMacro("Compactness is " << this->Compactness << ", expected 0 to 100");
+    return 0;
+  }
   if (this->NumberOfLloydIterations < 0 || this->NumberOfLloydIterations > 20)
   {
     vtkErrorMacro(
@@ -1096,7 +1182,7 @@ int vtkBTFAtlas::RequestData(
 
   // Charts.
   Charting charting{ surface, std::cos(vtkMath::RadiansFromDegrees(this->MaximumChartAngle)),
-    std::vector<int>(nf, -1) };
+    this->Compactness, std::vector<int>(nf, -1) };
   charting.GrowLeftovers();
   for (int i = 0; i < this->NumberOfLloydIterations; ++i)
   {
@@ -1188,48 +1274,50 @@ int vtkBTFAtlas::RequestData(
   const std::size_t smallest =
     std::min_element(componentAreas.begin(), componentAreas.end()) - componentAreas.begin();
   std::vector<Place> places;
-  auto works = [&](int size, std::vector<Place>& out)
-  {
-    const double k = PackScale(charts, totalArea, size, this->Gutter, out);
-    return k > 0.0 && k * k * componentAreas[smallest] >= 1.0 ? k : 0.0;
-  };
   const double k = PackScale(charts, totalArea, this->TextureSize, this->Gutter, places);
-  if (!(k > 0.0 && k * k * componentAreas[smallest] >= 1.0))
+  if (k == 0.0)
   {
+    // The smallest size at which the charts fit at all (doubling, then
+    // bisection; the charts are then a few texels each).
     std::vector<Place> scratch;
+    auto fits = [&](long size)
+    { return PackScale(charts, totalArea, static_cast<int>(size), this->Gutter, scratch) > 0.0; };
     long lo = this->TextureSize, hi = 2L * this->TextureSize;
-    while (hi <= (1L << 20) && works(static_cast<int>(hi), scratch) == 0.0)
+    while (hi <= 32768 && !fits(hi))
     {
       lo = hi;
       hi *= 2;
     }
     std::ostringstream smallestSize;
-    if (hi > (1L << 20))
+    if (hi > 32768)
     {
-      smallestSize << "none up to " << (1L << 20) << " works";
+      smallestSize << "none up to 32768 works";
     }
     else
     {
       while (hi - lo > 1)
       {
         const long mid = (lo + hi) / 2;
-        (works(static_cast<int>(mid), scratch) > 0.0 ? hi : lo) = mid;
+        (fits(mid) ? hi : lo) = mid;
       }
       smallestSize << "the smallest that works is " << hi;
     }
-    if (k == 0.0)
-    {
-      vtkErrorMacro("TextureSize " << this->TextureSize << " is too small for " << charts.size()
-                                   << " charts with a gutter of " << this->Gutter
-                                   << " texels: " << smallestSize.str());
-    }
-    else
-    {
-      vtkErrorMacro("a connected component of "
-        << componentFaces[smallest] << " triangles covers " << k * k * componentAreas[smallest]
-        << " texels at TextureSize " << this->TextureSize
-        << ", less than one texel; for one texel TextureSize " << smallestSize.str());
-    }
+    vtkErrorMacro("TextureSize " << this->TextureSize << " is too small for " << charts.size()
+                                 << " charts with a gutter of " << this->Gutter
+                                 << " texels: " << smallestSize.str());
+    return 0;
+  }
+  const double covered = k * k * componentAreas[smallest];
+  if (covered < 1.0)
+  {
+    // The texels per unit length grow about linearly with the room inside
+    // the border: the size that gives the component one texel, roughly.
+    const double room = this->TextureSize - 2.0 * this->Gutter;
+    vtkErrorMacro("a connected component of "
+      << componentFaces[smallest] << " triangles covers " << covered << " texels at TextureSize "
+      << this->TextureSize << ", less than one texel (a TextureSize of about "
+      << std::ceil(2.0 * this->Gutter + room / std::sqrt(covered))
+      << " would give it one; or remove it)");
     return 0;
   }
   this->UpdateProgress(0.9);
@@ -1266,11 +1354,9 @@ int vtkBTFAtlas::RequestData(
       const vtkIdType v = chart.Patch_.Vertices[i];
       points->SetPoint(next, surface.P[v].data());
       outPD->CopyData(cleanPD, v, next);
-      const UV& p = chart.UVs[i];
-      const double x = place.Turned ? chart.Height - p[1] : p[0];
-      const double y = place.Turned ? p[0] : p[1];
-      finalUV[next] = { (this->Gutter + place.X + Margin + k * x) / size,
-        (this->Gutter + place.Y + Margin + k * y) / size };
+      const UV p = Oriented(chart, chart.UVs[i], place.Orientation);
+      finalUV[next] = { (place.X + Margin + k * p[0]) / size,
+        (place.Y + Margin + k * p[1]) / size };
       tcoords->SetTypedTuple(next,
         std::array<float, 2>{
           static_cast<float>(finalUV[next][0]), static_cast<float>(finalUV[next][1]) }
@@ -1323,6 +1409,7 @@ void vtkBTFAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Gutter: " << this->Gutter << "\n";
   os << indent << "MaximumChartAngle: " << this->MaximumChartAngle << "\n";
   os << indent << "SeamAngle: " << this->SeamAngle << "\n";
+  os << indent << "Compactness: " << this->Compactness << "\n";
   os << indent << "NumberOfLloydIterations: " << this->NumberOfLloydIterations << "\n";
   os << indent << "Method: "
      << (this->Method == LSCM      ? "LSCM"

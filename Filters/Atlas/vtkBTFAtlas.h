@@ -23,10 +23,14 @@
  * 3. NumberOfLloydIterations times (as in D-charts / variational shape
  *    approximation): every chart is reseeded at its most central triangle
  *    (deepest from its boundary, then closest to its mean normal) and all
- *    charts regrow together against their fixed mean normals.
+ *    charts regrow together against their fixed mean normals, cheapest first
+ *    (cost 1 - n.N plus Compactness times the squared distance from the
+ *    seed over the chart's area / pi, for round charts).
  * 4. Merging: neighbouring charts are merged, smallest first and into the
  *    neighbour with the longest shared (non-seam) boundary, while all the
- *    triangles of the union stay within MaximumChartAngle of its mean normal.
+ *    triangles of the union stay within MaximumChartAngle of its mean normal
+ *    and the union is no less round (perimeter^2 / area) than the less round
+ *    of the two.
  * 5. Disks: a chart is kept only if it is a topological disk (edge-connected,
  *    Euler characteristic V - E + F = 1, one boundary loop that passes each
  *    of its vertices once); any other chart is split in two (triangles
@@ -42,20 +46,24 @@
  * (as above) and tried again (counted in AtlasSplitCharts).
  *
  * Packing: every chart is scaled so that its area in the plane equals its
- * 3D area (a uniform texel density), rotated to its minimum-area bounding
- * rectangle, and the rectangles (each chart's texels plus Gutter texels) are
- * packed by a bottom-left skyline (largest first, each in the better of two
- * orientations) into a TextureSize x TextureSize texture with Gutter texels
- * kept free at the texture's border, at the largest common scale that fits
- * (bisection). Between the texels that two charts touch there are then at
- * least Gutter texels that no chart touches.
+ * 3D area (a uniform texel density) and rotated to its minimum-area bounding
+ * rectangle. The charts are placed largest first into a TextureSize x
+ * TextureSize texture over a skyline of column heights: each chart, in the
+ * best of its four 90-degree orientations, where the top of its texels
+ * (rasterized conservatively as a column profile: the lowest and highest
+ * texel it touches in each column) comes lowest, then leftmost; the texels
+ * under the skyline count as taken, so charts nest into the hollows of the
+ * ones below. The common scale is the largest that fits (bisection).
+ * Between the texels that two charts touch there are then at least Gutter
+ * texels that no chart touches, and Gutter texels at the texture's border.
  *
  * Refused (an error and a failed RequestData, with an empty output): what
  * vtkBTFCleanSurface refuses; a TextureSize too small for the charts and the
  * gutter (the message gives the smallest TextureSize that works); a
  * connected component that would cover less than one texel (the message
- * gives its triangle count, its texel area and the smallest TextureSize that
- * gives it one); parameters out of range.
+ * gives its triangle count, its texel area and about the TextureSize that
+ * would give it one, estimated from the scale at this size); parameters out
+ * of range.
  *
  * Output: the cleaned mesh cut along the chart seams: one output point per
  * (chart, cleaned point) pair, the points of chart 0 first; the triangles in
@@ -170,6 +178,18 @@ public:
 
   ///@{
   /**
+   * Weight of the distance from the seed in the cost of the Lloyd regrowth:
+   * cost = 1 - n.N + Compactness d^2 / (A / pi), d the distance between the
+   * triangle's and the seed's centroids, A the chart's area before the
+   * iteration. Rounder charts fill their bounding rectangles better. 0 to
+   * 100; default 1 (0: by normals alone).
+   */
+  vtkSetMacro(Compactness, double);
+  vtkGetMacro(Compactness, double);
+  ///@}
+
+  ///@{
+  /**
    * Reseed-and-regrow iterations of the charting. 0 to 20; default 3.
    */
   vtkSetMacro(NumberOfLloydIterations, int);
@@ -197,6 +217,7 @@ protected:
   int Gutter = 2;
   double MaximumChartAngle = 60.0;
   double SeamAngle = 90.0;
+  double Compactness = 1.0;
   int NumberOfLloydIterations = 3;
   int Method = BEST;
 
