@@ -19,8 +19,31 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ASAN="${VTKBTF_ASAN_BUILD_DIR:-$ROOT/build-asan}"
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
 
+# -O1 rather than Release's -O3: the sanitizers' usual level, and the CGAL
+# and Eigen sources compile several times faster instrumented (an -O3 ASan
+# build took over an hour on two cores).
+configure() {
+  cmake -S "$ROOT" -B "$ASAN" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" \
+    -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
+}
+# setup.sh installs the packages that are missing and builds build-asan/;
+# it configures only a folder that has no build.ninja, so build-asan/ is
+# configured here first wherever cmake already runs (and again after
+# setup.sh where it did not).
+configured=0
+if command -v cmake > /dev/null && configure; then
+  configured=1
+fi
 CFLAGS="$FLAGS" CXXFLAGS="$FLAGS" LDFLAGS="-fsanitize=address,undefined" \
   VTKBTF_BUILD_DIR="$ASAN" nice -n 10 "$ROOT/scripts/setup.sh"
+if [ "$configured" = 0 ]; then
+  configure
+  nice -n 10 cmake --build "$ASAN" -j "$(nproc)"
+fi
 
 # ASAN_OPTIONS reads OPTIONS/<executable name>.options where there is one.
 OPTIONS="$ASAN/sanitizer-options"
