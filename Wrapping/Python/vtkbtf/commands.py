@@ -10,7 +10,7 @@ import time
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 import vtkbtf
-from vtkbtf import arrays, evaluation, meshes, sheets, synthesis
+from vtkbtf import arrays, evaluation, meshes, sheets
 from vtkbtf.progress import StageError
 
 Source = vtkbtf.vtkBTFHeightFieldSource
@@ -350,6 +350,8 @@ def inspect(args, monitor):
 
 
 def synthesize(args, monitor):
+    from vtkbtf import synthesis
+
     os.makedirs(args.output, exist_ok=True)
     timer = synthesis.Timer()
     start = time.perf_counter()

@@ -57,18 +57,17 @@ class Timer:
 
 
 def field_value(data, name):
-    """The first value of a field data array, as a Python number (None when
-    the array is missing)."""
+    """A field data array as a Python number (one value) or list, in its
+    own type (int or float); None when the array is missing."""
     array = data.GetFieldData().GetArray(name)
     if array is None:
         return None
-    if array.GetNumberOfComponents() == 1 and array.GetNumberOfTuples() == 1:
-        value = array.GetTuple1(0)
-        return int(value) if float(value).is_integer() and array.GetDataType() != 11 else value
-    return numpy_support.vtk_to_numpy(array).ravel().tolist()
+    values = numpy_support.vtk_to_numpy(array).ravel().tolist()
+    return values[0] if len(values) == 1 else values
 
 
 def fields(data, names):
+    """{name: field_value} of the named field data arrays."""
     return {name: field_value(data, name) for name in names}
 
 
