@@ -5,13 +5,20 @@
  * OpenRegularFile() opens a file for reading only if it is a regular file:
  * the open does not block (a FIFO would wait for a writer forever), and the
  * opened descriptor is checked, so that what is read is what was checked.
+ *
+ * FromLittleEndian() and ToLittleEndian() are the readers' and writers'
+ * one byte-order codec (vtkByteSwap) for the little-endian values of the
+ * file formats.
  */
 
 #ifndef vtkBTFIOUtilities_h
 #define vtkBTFIOUtilities_h
 
+#include "vtkByteSwap.h"
+
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -38,6 +45,29 @@ std::string OpenRegularFile(const std::string& name, FilePointer& file, uint64_t
  * that claims more pixels than this times its file's bytes is damaged.
  */
 constexpr double MaximumCompressionRatio = 1100.0;
+
+/**
+ * The value of type T (an integer or floating-point type vtkByteSwap knows)
+ * stored little-endian in the sizeof(T) bytes at bytes.
+ */
+template <typename T>
+T FromLittleEndian(const void* bytes)
+{
+  T value;
+  std::memcpy(&value, bytes, sizeof(T));
+  vtkByteSwap::SwapLE(&value);
+  return value;
+}
+
+/**
+ * Store value little-endian in the sizeof(T) bytes at bytes.
+ */
+template <typename T>
+void ToLittleEndian(T value, void* bytes)
+{
+  vtkByteSwap::SwapLE(&value);
+  std::memcpy(bytes, &value, sizeof(T));
+}
 }
 
 #endif

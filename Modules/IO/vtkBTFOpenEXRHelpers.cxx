@@ -286,12 +286,7 @@ std::string OpenAndParse(InputStream& stream, const std::function<std::string()>
 //------------------------------------------------------------------------------
 int32_t Int32At(const std::string& bytes, size_t offset)
 {
-  uint32_t bits = 0;
-  for (int b = 0; b < 4; ++b)
-  {
-    bits |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[offset + b])) << (8 * b);
-  }
-  return static_cast<int32_t>(bits);
+  return vtkBTFIOUtilities::FromLittleEndian<int>(bytes.data() + offset);
 }
 
 //------------------------------------------------------------------------------

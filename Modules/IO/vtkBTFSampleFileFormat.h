@@ -24,8 +24,9 @@
 #ifndef vtkBTFSampleFileFormat_h
 #define vtkBTFSampleFileFormat_h
 
+#include "vtkBTFIOUtilities.h" // For the byte-order codec
+
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,7 @@ inline std::string EncodeDoubles(const std::vector<double>& values)
   std::string bytes(8 * values.size(), '\0');
   for (size_t i = 0; i < values.size(); ++i)
   {
-    uint64_t bits;
-    std::memcpy(&bits, &values[i], 8);
-    for (int b = 0; b < 8; ++b)
-    {
-      bytes[8 * i + b] = static_cast<char>((bits >> (8 * b)) & 0xff);
-    }
+    vtkBTFIOUtilities::ToLittleEndian(values[i], &bytes[8 * i]);
   }
   return bytes;
 }
@@ -63,12 +59,7 @@ inline std::vector<double> DecodeDoubles(const char* bytes, size_t count)
   std::vector<double> values(count);
   for (size_t i = 0; i < count; ++i)
   {
-    uint64_t bits = 0;
-    for (int b = 0; b < 8; ++b)
-    {
-      bits |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[8 * i + b])) << (8 * b);
-    }
-    std::memcpy(&values[i], &bits, 8);
+    values[i] = vtkBTFIOUtilities::FromLittleEndian<double>(bytes + 8 * i);
   }
   return values;
 }
@@ -78,11 +69,7 @@ inline std::string EncodeInt32s(const std::vector<int32_t>& values)
   std::string bytes(4 * values.size(), '\0');
   for (size_t i = 0; i < values.size(); ++i)
   {
-    const uint32_t bits = static_cast<uint32_t>(values[i]);
-    for (int b = 0; b < 4; ++b)
-    {
-      bytes[4 * i + b] = static_cast<char>((bits >> (8 * b)) & 0xff);
-    }
+    vtkBTFIOUtilities::ToLittleEndian<int>(values[i], &bytes[4 * i]);
   }
   return bytes;
 }

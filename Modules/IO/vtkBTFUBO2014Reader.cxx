@@ -18,6 +18,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <half.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -67,47 +69,14 @@ uint64_t CheckedSum(uint64_t a, uint64_t b, const std::string& what)
   return a + b;
 }
 
-uint32_t LittleEndian32(const unsigned char* p)
-{
-  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
-    (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
-}
+using vtkBTFIOUtilities::FromLittleEndian;
 
-float FloatFromBits(uint32_t bits)
+// IEEE 754 binary16 to float (exact), through Imath's half.
+float HalfToFloat(const unsigned char* p)
 {
-  float value;
-  std::memcpy(&value, &bits, sizeof(value));
+  half value;
+  value.setBits(FromLittleEndian<unsigned short>(p));
   return value;
-}
-
-double DoubleFromBits(uint64_t bits)
-{
-  double value;
-  std::memcpy(&value, &bits, sizeof(value));
-  return value;
-}
-
-// IEEE 754 binary16 to float; every half value is exactly a float.
-float HalfToFloat(uint16_t half)
-{
-  const bool negative = (half & 0x8000u) != 0;
-  const int exponent = (half >> 10) & 0x1f;
-  const int mantissa = half & 0x3ff;
-  float magnitude;
-  if (exponent == 0)
-  {
-    magnitude = std::ldexp(static_cast<float>(mantissa), -24);
-  }
-  else if (exponent == 31)
-  {
-    magnitude =
-      mantissa ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
-  }
-  else
-  {
-    magnitude = std::ldexp(static_cast<float>(mantissa + 1024), exponent - 25);
-  }
-  return negative ? -magnitude : magnitude;
 }
 
 double DecodeScalar(const unsigned char* p, int scalarSize)
@@ -115,12 +84,11 @@ double DecodeScalar(const unsigned char* p, int scalarSize)
   switch (scalarSize)
   {
     case 2:
-      return HalfToFloat(static_cast<uint16_t>(p[0] | (p[1] << 8)));
+      return HalfToFloat(p);
     case 4:
-      return FloatFromBits(LittleEndian32(p));
+      return FromLittleEndian<float>(p);
     default:
-      return DoubleFromBits(static_cast<uint64_t>(LittleEndian32(p)) |
-        (static_cast<uint64_t>(LittleEndian32(p + 4)) << 32));
+      return FromLittleEndian<double>(p);
   }
 }
 
@@ -207,22 +175,21 @@ public:
   {
     unsigned char bytes[4];
     this->Read(bytes, 4, what);
-    return LittleEndian32(bytes);
+    return FromLittleEndian<unsigned int>(bytes);
   }
 
   int32_t I32(const std::string& what)
   {
-    const uint32_t bits = this->U32(what);
-    int32_t value;
-    std::memcpy(&value, &bits, sizeof(value));
-    return value;
+    unsigned char bytes[4];
+    this->Read(bytes, 4, what);
+    return FromLittleEndian<int>(bytes);
   }
 
   float F32(const std::string& what)
   {
     unsigned char bytes[4];
     this->Read(bytes, 4, what);
-    return FloatFromBits(LittleEndian32(bytes));
+    return FromLittleEndian<float>(bytes);
   }
 
   std::string Chars(uint64_t count, const std::string& what)
@@ -533,8 +500,8 @@ void ReadSampling(Source& source, Header& header)
     source.Read(bytes.data(), bytes.size(), "the light list of " + view);
     for (uint32_t l = 0; l < lights; ++l)
     {
-      const float theta = FloatFromBits(LittleEndian32(&bytes[8 * static_cast<size_t>(l)]));
-      const float phi = FloatFromBits(LittleEndian32(&bytes[8 * static_cast<size_t>(l) + 4]));
+      const float theta = FromLittleEndian<float>(&bytes[8 * static_cast<size_t>(l)]);
+      const float phi = FromLittleEndian<float>(&bytes[8 * static_cast<size_t>(l) + 4]);
       const size_t image = static_cast<size_t>(v) * header.Lights + l;
       Direction(theta, phi, "light " + std::to_string(l) + " of " + view,
         &header.LightDirections[3 * image]);
@@ -605,8 +572,7 @@ void ReadHeightMap(Source& source, Header& header, bool read)
   header.HeightMap.resize(static_cast<size_t>(count));
   for (size_t k = 0; k < header.HeightMap.size(); ++k)
   {
-    header.HeightMap[k] =
-      HalfToFloat(static_cast<uint16_t>(bytes[2 * k] | (bytes[2 * k + 1] << 8)));
+    header.HeightMap[k] = HalfToFloat(&bytes[2 * k]);
     if (!std::isfinite(header.HeightMap[k]))
     {
       Fail("the height map value " + std::to_string(k) + " is not finite");
