@@ -137,6 +137,48 @@ TriangleMap MapOf(
   return map;
 }
 
+// The smaller singular value of a triangle's Jacobian M (0 if invalid).
+double SmallestScale(const TriangleMap& map)
+{
+  if (!map.Valid)
+  {
+    return 0.0;
+  }
+  const double(*M)[2] = map.M;
+  const double a = M[0][0] * M[0][0] + M[1][0] * M[1][0];
+  const double b = M[0][0] * M[0][1] + M[1][0] * M[1][1];
+  const double c = M[0][1] * M[0][1] + M[1][1] * M[1][1];
+  const double root = std::sqrt((a - c) * (a - c) + 4.0 * b * b);
+  return std::sqrt(std::max(0.0, 0.5 * (a + c - root)));
+}
+
+// Whether the texel square of centre (x, y) and side 1 overlaps the triangle
+// q (texel coordinates), by separating axes: x, y and the edges' normals.
+bool SquareTouchesTriangle(double x, double y, const double q[3][2])
+{
+  if (std::max({ q[0][0], q[1][0], q[2][0] }) < x - 0.5 ||
+    std::min({ q[0][0], q[1][0], q[2][0] }) > x + 0.5 ||
+    std::max({ q[0][1], q[1][1], q[2][1] }) < y - 0.5 ||
+    std::min({ q[0][1], q[1][1], q[2][1] }) > y + 0.5)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* a = q[k];
+    const double* b = q[(k + 1) % 3];
+    const double* c = q[(k + 2) % 3];
+    const double nx = a[1] - b[1], ny = b[0] - a[0];
+    const double pa = nx * a[0] + ny * a[1], pc = nx * c[0] + ny * c[1];
+    const double centre = nx * x + ny * y, half = 0.5 * (std::abs(nx) + std::abs(ny));
+    if (centre + half < std::min(pa, pc) || centre - half > std::max(pa, pc))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // One splat of a vertex: into chart Chart through atlas triangle Triangle.
 struct Target
 {
@@ -496,7 +538,14 @@ int vtkBTFSplatGeometryMaps::RequestData(
       {
         const double area = areas[v] > 0.0 ? areas[v] : meanArea;
         const double h = std::sqrt(2.0 * area / std::sqrt(3.0));
-        const double radius = support * kernelScale * h;
+        // The support on the surface, with the prefilter's part in units of
+        // length through the nearest triangle's smallest scale (texels per
+        // unit length), so that texels near a seam that the texture-space
+        // footprint covers get the splat in both charts.
+        const double scale = SmallestScale(maps[nearest[v]]);
+        const double radius = support *
+          std::sqrt(kernelScale * kernelScale * h * h +
+            (scale > 0.0 ? PrefilterVariance / (scale * scale) : 0.0));
         double p[3];
         retiledPoints->GetPoint(v, p);
         targets[v].push_back({ nearest[v], chartOf[nearest[v]] });
@@ -590,11 +639,25 @@ int vtkBTFSplatGeometryMaps::RequestData(
   for (std::size_t t = 0; t < T; ++t)
   {
     const double(*q)[2] = maps[t].Texel;
-    const vtkIdType id = Wrap(std::llround((q[0][0] + q[1][0] + q[2][0]) / 3.0), X) +
-      static_cast<vtkIdType>(X) * Wrap(std::llround((q[0][1] + q[1][1] + q[2][1]) / 3.0), Y);
-    if (label[id] < 0)
+    const long long x0 =
+      static_cast<long long>(std::floor(std::min({ q[0][0], q[1][0], q[2][0] }) - 0.5));
+    const long long x1 =
+      static_cast<long long>(std::ceil(std::max({ q[0][0], q[1][0], q[2][0] }) + 0.5));
+    const long long y0 =
+      static_cast<long long>(std::floor(std::min({ q[0][1], q[1][1], q[2][1] }) - 0.5));
+    const long long y1 =
+      static_cast<long long>(std::ceil(std::max({ q[0][1], q[1][1], q[2][1] }) + 0.5));
+    for (long long y = y0; y <= y1 && y - y0 <= Y; ++y)
     {
-      label[id] = chartOf[t];
+      for (long long x = x0; x <= x1 && x - x0 <= X; ++x)
+      {
+        const vtkIdType id = Wrap(x, X) + static_cast<vtkIdType>(X) * Wrap(y, Y);
+        if (label[id] < 0 &&
+          SquareTouchesTriangle(static_cast<double>(x), static_cast<double>(y), q))
+        {
+          label[id] = chartOf[t];
+        }
+      }
     }
   }
   {
@@ -1010,12 +1073,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
   }
 
   auto addValue = [&](const char* name, double value)
-  {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    output->GetFieldData()->AddArray(array);
-  };
+  { btfatlas::AddFieldValue(output, name, value); };
   addValue(MAXIMUM_DISTANCE(), relativeDistance);
   addValue(READBACK_ERROR(), valueSquares > 0.0 ? std::sqrt(errorSquares / valueSquares) : 0.0);
   addValue(SEAM_JUMP(), seamPairs ? std::sqrt(seamSquares / seamPairs) : 0.0);

@@ -26,10 +26,12 @@
  * (repeated outside [0, 1]^2).
  *
  * **Charts.** Every texel belongs to one chart: the chart of the atlas
- * triangle that contains its centre (or, for a triangle that contains no
- * centre, the texel nearest its centroid); the other texels (gutters,
- * unused space) take the chart of the nearest such texel (breadth-first over
- * 4-neighbours, periodic, first come in texel order). A splat only writes
+ * triangle that contains its centre; else of a triangle that touches its
+ * square (so that every texel a chart touches, e.g. at a sharp corner, is
+ * the chart's: with the atlas's gutter no other chart touches it); the
+ * other texels (gutters, unused space) take the chart of the nearest such
+ * texel (breadth-first over 4-neighbours, periodic, first come in texel
+ * order). A splat only writes
  * texels of its own chart, and the hole filling stays within a chart, so no
  * texel mixes values of two charts: the gutters between charts are filled
  * with each chart's own values up to the middle of the gutter, and a box
@@ -41,10 +43,11 @@
  * triangles') and a spacing h_p = sqrt(2 A_p / sqrt(3)) (the edge length of
  * an equilateral mesh with that vertex area). Its nearest atlas triangle
  * (CGAL AABB tree) gives its chart; every other chart with a triangle within
- * the splat's support radius R of p (a seam nearby) gets a splat too, from
- * its own nearest triangle, so that both sides of a seam see the same
- * vertices. For a triangle with texture-space Jacobian M (2 x 2, texels per
- * unit length, from the plane of the triangle to the texture) the splat is
+ * the splat's support radius R of p (a seam nearby; R includes the texel
+ * prefilter's reach, converted to length by the nearest triangle's smallest
+ * scale) gets a splat too, from its own nearest triangle, so that both sides
+ * of a seam and their gutters see the same vertices. For a triangle with texture-space Jacobian M
+ * (2 x 2, texels per unit length, from the plane of the triangle to the texture) the splat is
  * centred at the affine image of p's projection onto the triangle's plane
  * (extrapolated beyond the triangle's edges) and is, with d the offset of a
  * texel centre in texels:
@@ -53,11 +56,12 @@
  *   on the surface mapped through M, convolved with the texel prefilter
  *   (variance 1/4 texel^2): V = s^2 h_p^2 M M^T + I / 4, weight
  *   w = a_p exp(-d^T V^-1 d / 2) / (2 pi sqrt(det V)) for d^T V^-1 d <= 9
- *   (R = 3 s h_p);
+ *   (R = 3 sqrt(s^2 h_p^2 + 1/(4 m^2)), m the smallest scale of M);
  * - WindowedSinc (the paper's): a radial Lanczos-2 kernel
  *   sinc(r) sinc(r / 2), r = sqrt(d^T V^-1 d) < 2, with
  *   V = 4 s^2 h_p^2 M M^T + I / 4 (its first zero one spacing away for
- *   s = 1/2), scaled so that it integrates to a_p (R = 4 s h_p);
+ *   s = 1/2), scaled so that it integrates to a_p (R = 2 sqrt(4 s^2 h_p^2 +
+ *   1/(4 m^2)));
  * where a_p = A_p |det M| is the vertex's area in texels, so that the
  * weights of a well covered texel sum to about 1. Each texel's value is
  * sum w G' / sum w (accumulated in double).

@@ -273,12 +273,7 @@ int vtkBTFTransferOrientation::RequestData(
     pd->SetNormals(outNormals);
   }
   auto addValue = [&](const char* name, double value)
-  {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    output->GetFieldData()->AddArray(array);
-  };
+  { btfatlas::AddFieldValue(output, name, value); };
   addValue(MAXIMUM_DISTANCE(), relative);
   addValue(DEGENERATE(), static_cast<double>(degenerate.load()));
   return 1;

@@ -85,7 +85,10 @@ public:
   ///@{
   /**
    * The largest distance of an input point from the source surface, as a
-   * fraction of the source's bounding-box diagonal. Default 0.001.
+   * fraction of the source's bounding-box diagonal. Default 0.01: the
+   * original vertices stand off a retiled surface by up to the retiling's
+   * Hausdorff distance (vtkBTFRetile bounds it at 0.001 of the diagonal by
+   * default, and lifts that bound on request).
    */
   vtkSetMacro(MaximumDistance, double);
   vtkGetMacro(MaximumDistance, double);
@@ -99,7 +102,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Symmetry = 1;
-  double MaximumDistance = 0.001;
+  double MaximumDistance = 0.01;
 
 private:
   vtkBTFTransferOrientation(const vtkBTFTransferOrientation&) = delete;

@@ -1,2 +1,3 @@
 vtkbtf_add_python_tests(
-  test_atlas.py)
+  test_atlas.py
+  test_splat.py)
