@@ -207,6 +207,17 @@ struct Scene
   }
 };
 
+// The quadric patch's view in the progressive, layer and mode tests: one
+// scene light, the camera above the patch, exposure 2.
+inline void SetQuadricPatchView(Scene& scene)
+{
+  scene.AddLight(-0.6, 0.8, 0.9);
+  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
+               up[3] = { 0.0, 0.0, 1.0 };
+  scene.SetCamera(position, focal, up);
+  scene.Mapper->SetExposure(2.0);
+}
+
 // An RGB image and the depth buffer of a rendered window.
 struct Capture
 {

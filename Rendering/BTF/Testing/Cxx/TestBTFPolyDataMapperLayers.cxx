@@ -58,11 +58,7 @@ int TestBTFPolyDataMapperLayers(int, char*[])
   auto padded = Padded(four, 8);
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, four);
-  scene.AddLight(-0.6, 0.8, 0.9);
-  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
-               up[3] = { 0.0, 0.0, 1.0 };
-  scene.SetCamera(position, focal, up);
-  scene.Mapper->SetExposure(2.0);
+  btfmapper::SetQuadricPatchView(scene);
   bool ok = true;
 
   const btfmapper::Capture reference = btfmapper::Grab(scene.Window);

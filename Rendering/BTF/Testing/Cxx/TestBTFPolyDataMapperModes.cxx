@@ -92,11 +92,7 @@ int TestBTFPolyDataMapperModes(int, char*[])
 
   auto patch = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(patch, model);
-  scene.AddLight(-0.6, 0.8, 0.9);
-  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
-               up[3] = { 0.0, 0.0, 1.0 };
-  scene.SetCamera(position, focal, up);
-  scene.Mapper->SetExposure(2.0);
+  btfmapper::SetQuadricPatchView(scene);
   Images images;
   ok &= Render(scene, "patch", images);
   const double quadric = Agreement(images, "patch");

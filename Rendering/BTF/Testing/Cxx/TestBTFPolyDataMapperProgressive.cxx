@@ -31,11 +31,7 @@ int TestBTFPolyDataMapperProgressive(int argc, char* argv[])
   auto model = btfmapper::HeightFieldModel(vtkBTFHeightFieldSource::Weave, 32, 4, 10);
   auto surface = btfmapper::QuadricPatch(48, 2.0);
   btfmapper::Scene scene(surface, model);
-  scene.AddLight(-0.6, 0.8, 0.9);
-  const double position[3] = { 0.8, -3.9, 4.7 }, focal[3] = { 0.0, 0.0, 0.25 },
-               up[3] = { 0.0, 0.0, 1.0 };
-  scene.SetCamera(position, focal, up);
-  scene.Mapper->SetExposure(2.0);
+  btfmapper::SetQuadricPatchView(scene);
   bool ok = true;
 
   const int steps[4] = { 1, 2, 5, 10 };
