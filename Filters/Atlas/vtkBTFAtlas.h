@@ -161,7 +161,7 @@ public:
 
   ///@{
   /**
-   * Half-angle (degrees) of a chart's normal cone. In (0, 90); default 60.
+   * Half-angle (degrees) of a chart's normal cone. In (0, 90); default 75.
    */
   vtkSetMacro(MaximumChartAngle, double);
   vtkGetMacro(MaximumChartAngle, double);
@@ -182,7 +182,7 @@ public:
    * cost = 1 - n.N + Compactness d^2 / (A / pi), d the distance between the
    * triangle's and the seed's centroids, A the chart's area before the
    * iteration. Rounder charts fill their bounding rectangles better. 0 to
-   * 100; default 1 (0: by normals alone).
+   * 100; default 0.2 (0: by normals alone).
    */
   vtkSetMacro(Compactness, double);
   vtkGetMacro(Compactness, double);
@@ -215,9 +215,9 @@ protected:
 
   int TextureSize = 1024;
   int Gutter = 2;
-  double MaximumChartAngle = 60.0;
+  double MaximumChartAngle = 75.0;
   double SeamAngle = 90.0;
-  double Compactness = 1.0;
+  double Compactness = 0.2;
   int NumberOfLloydIterations = 3;
   int Method = BEST;
 

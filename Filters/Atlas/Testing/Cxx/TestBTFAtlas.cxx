@@ -375,7 +375,7 @@ int TestBTFAtlas(int, char*[])
           FieldValue(out, vtkBTFAtlas::STRETCH_LINF()) < 1.0 + 1e-3,
         name + ": stretch is not 1");
       Check(FieldValue(out, vtkBTFAtlas::CHARTS()) >= 2,
-        name + ": 180 degrees of normals in one chart of a 60 degree cone");
+        name + ": 180 degrees of normals in one chart of a 75 degree cone");
     }
   }
 
