@@ -1140,6 +1140,15 @@ bool ResetPeak()
   return static_cast<bool>(clear);
 }
 
+// Under AddressSanitizer (scripts/sanitize.sh) freed blocks wait in its
+// quarantine (256 MiB) and its shadow memory is resident too, so the
+// process's peak is not the reader's: 469 MiB there for a 76 MiB model.
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool AddressSanitizer = true;
+#else
+constexpr bool AddressSanitizer = false;
+#endif
+
 // A model of 100000 x 1 texels and 3 x 67 terms: the reader's buffer was
 // sized for 16 scanlines whatever the height, 1.29 GB for an 80 MB model
 // from a file of 92 KB. Reading it now takes a few times the model.
@@ -1164,7 +1173,7 @@ bool TestWideModel()
     return false;
   }
   const long long modelBytes = 4LL * 3 * 67 * (100000 + 1);
-  const bool measured = ResetPeak();
+  const bool measured = !AddressSanitizer && ResetPeak();
   const long long before = StatusBytes("VmRSS:");
   const Result result = Read(file);
   const long long peak = StatusBytes("VmHWM:");
