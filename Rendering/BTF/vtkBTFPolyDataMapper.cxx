@@ -11,6 +11,7 @@
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSceneLights.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -118,9 +119,11 @@ bool ClearGLErrors()
 std::vector<signed char> ToBytes(const std::vector<float>& values)
 {
   std::vector<signed char> bytes(values.size());
+  constexpr long levels = vtkBTFVocabulary::Int8Levels;
   for (size_t i = 0; i < values.size(); ++i)
   {
-    bytes[i] = static_cast<signed char>(std::max(-127L, std::min(127L, std::lround(values[i]))));
+    bytes[i] =
+      static_cast<signed char>(std::max(-levels, std::min(levels, std::lround(values[i]))));
   }
   return bytes;
 }
@@ -520,7 +523,7 @@ bool vtkBTFPolyDataMapper::PlanTextures(
   }
 
   // Int8 models are uploaded as signed normalized bytes when every term has
-  // its scales; their product (times 127^2) goes to the shader.
+  // its scales; their product (times the levels squared) goes to the shader.
   layout.Bytes = model->GetQuantization() == vtkBTFModel::Int8;
   for (int c = 0; layout.Bytes && c < layout.Channels; ++c)
   {
@@ -538,6 +541,7 @@ void vtkBTFPolyDataMapper::ComputeTermScales(vtkBTFModel* model, const TextureLa
 {
   Internals& in = *this->Internal;
   in.TermScales.assign(static_cast<size_t>(4) * layout.Layers, 0.0f);
+  constexpr double levels = vtkBTFVocabulary::Int8Levels;
   // A term whose geometry maps or PAFs are all zero adds nothing: scale 0,
   // so that a layer of such terms is not evaluated.
   auto zero = [&](vtkFloatArray* values, int t)
@@ -564,7 +568,7 @@ void vtkBTFPolyDataMapper::ComputeTermScales(vtkBTFModel* model, const TextureLa
       }
       in.TermScales[4 * g + j] = layout.Bytes
         ? static_cast<float>(model->GetGeometryScales(c)->GetValue(t) *
-            model->GetPAFScales(c)->GetValue(t) * 127.0 * 127.0)
+            model->GetPAFScales(c)->GetValue(t) * levels * levels)
         : 1.0f;
     }
   }
@@ -1018,7 +1022,8 @@ std::string vtkBTFPolyDataMapper::GetShaderDefines() const
           << "#define BTF_COLOR_LINEAR_TRANSFORM " << vtkBTFModel::LinearTransform << "\n"
           << "#define BTF_COLOR_LOG_YUV " << vtkBTFModel::LogYUV << "\n"
           << "#define BTF_COLOR_LOG_RGB " << vtkBTFModel::LogRGB << "\n"
-          << "#define BTF_COLOR_MODEL " << in.ColorModel << "\n";
+          << "#define BTF_COLOR_MODEL " << in.ColorModel << "\n"
+          << "#define BTF_LOG_EPSILON " << std::scientific << vtkBTFVocabulary::LogEpsilon << "\n";
   return defines.str();
 }
 

@@ -1,8 +1,8 @@
 // vtkBTFPolyDataMapper: the BTF evaluation's uniforms and functions, in the
 // fragment shader and, for PAFs per vertex, in the vertex shader too. The
 // mapper defines BTF_CHANNELS, BTF_LAYERS_PER_CHANNEL, BTF_LAYERS,
-// BTF_LIGHTS, BTF_OMEGA, BTF_NEAREST, BTF_COLOR_MODEL and the colour-model
-// values BTF_COLOR_* (vtkBTFModel's) before it.
+// BTF_LIGHTS, BTF_OMEGA, BTF_NEAREST, BTF_COLOR_MODEL, the colour-model
+// values BTF_COLOR_* (vtkBTFModel's) and BTF_LOG_EPSILON before it.
 uniform sampler2DArray btfGeometryMaps;
 uniform sampler3D btfPAFs;
 #if BTF_OMEGA != 0
@@ -96,12 +96,12 @@ vec3 btfChannelsToRGB(vec3 c)
   return vec3(c.x);
 #else
 #if BTF_COLOR_MODEL == BTF_COLOR_LOG_RGB
-  return exp(c) - 1e-5;
+  return exp(c) - BTF_LOG_EPSILON;
 #else
   vec3 linear = c;
 #if BTF_COLOR_MODEL == BTF_COLOR_LOG_YUV
   float scale = exp(c.x);
-  linear = vec3(scale - 1e-5, c.y * scale, c.z * scale);
+  linear = vec3(scale - BTF_LOG_EPSILON, c.y * scale, c.z * scale);
 #endif
 #if BTF_COLOR_MODEL == BTF_COLOR_RGB
   return linear;

@@ -14,11 +14,13 @@
 #include "vtkBTFPolyDataMapper.h"
 #include "vtkBTFSoftwareRenderer.h"
 #include "vtkBTFSurfaceFrames.h"
+#include "vtkBTFVocabulary.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunction.h"
@@ -365,13 +367,9 @@ inline std::vector<char> HorizonMask(
   const double exposure = scene.Mapper->GetExposure();
   scene.Mapper->SetModelData(unit);
   scene.Mapper->SetExposure(1.0);
-  auto toSRGB = [](double linear)
-  {
-    linear = std::min(1.0, std::max(0.0, linear));
-    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-  };
-  const int threshold =
-    static_cast<int>(std::ceil(255.0 * toSRGB(std::sin(degrees * 3.14159265358979 / 180.0))));
+  const double cosine =
+    std::min(1.0, std::max(0.0, std::sin(vtkMath::RadiansFromDegrees(degrees))));
+  const int threshold = static_cast<int>(std::ceil(255.0 * vtkBTFVocabulary::EncodeSRGB(cosine)));
   std::vector<char> mask;
   for (vtkLight* source : sources)
   {
@@ -396,9 +394,9 @@ inline std::vector<char> HorizonMask(
       auto* bytes = static_cast<unsigned char*>(image->GetScalarPointer());
       for (vtkIdType t = 0; t < radiance->GetNumberOfTuples(); ++t)
       {
-        const double value = radiance->GetComponent(t, 0);
+        const double value = std::min(1.0, std::max(0.0, radiance->GetComponent(t, 0)));
         bytes[4 * t] = bytes[4 * t + 1] = bytes[4 * t + 2] = static_cast<unsigned char>(
-          std::lround(255.0 * (pass == 1 ? toSRGB(value) : std::min(1.0, value))));
+          std::lround(255.0 * (pass == 1 ? vtkBTFVocabulary::EncodeSRGB(value) : value)));
         bytes[4 * t + 3] = 255;
       }
       cpu[pass] = TexturedImage(scene, surface, image, model, true);
