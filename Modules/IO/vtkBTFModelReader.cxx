@@ -66,114 +66,65 @@ struct ModelHeader
   int PartIndex[2] = { -1, -1 }; // geometry, pafs
 };
 
-// Check the headers against the format (vtkBTFModelFileFormat.h) and the
-// file's length.
-std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
-{
-  Exr::ScannedHeader scanned;
-  std::string problem = Exr::ScanHeader(
-    stream, true, "a vtkbtf model file",
-    [](const std::string& attributeName)
-    {
-      return attributeName == "name" || attributeName == "type" || attributeName == "chunkCount" ||
-        attributeName == "dataWindow" || attributeName == "compression" ||
-        attributeName == "channels" || attributeName.compare(0, 6, "vtkbtf") == 0;
-    },
-    scanned);
-  if (!problem.empty())
-  {
-    return problem;
-  }
-  std::ostringstream msg;
-  const RawAttribute* attribute = nullptr;
+const char* const PartNames[2] = { Format::GeometryPart, Format::PAFPart };
 
-  // The parts, by name.
-  const char* partNames[2] = { Format::GeometryPart, Format::PAFPart };
-  std::vector<std::string> partNamesSeen;
+// The parts by name: header.PartIndex of each, no other part.
+std::string FindParts(const Exr::ScannedHeader& scanned, ModelHeader& header)
+{
+  std::vector<std::string> seen;
   for (size_t p = 0; p < scanned.Parts.size(); ++p)
   {
-    msg.str("");
-    msg << "the header of part " << p;
-    if (!(problem = Exr::FindAttribute(scanned.Parts[p], "name", "string", attribute, msg.str()))
-           .empty())
+    const RawAttribute* attribute = nullptr;
+    const std::string problem = Exr::FindAttribute(
+      scanned.Parts[p], "name", "string", attribute, "the header of part " + std::to_string(p));
+    if (!problem.empty())
     {
       return problem;
     }
-    partNamesSeen.push_back(attribute->Bytes);
+    seen.push_back(attribute->Bytes);
   }
   // A missing part first: it says more than the unknown one that took its
   // place.
   for (int q = 0; q < 2; ++q)
   {
-    for (size_t p = 0; p < partNamesSeen.size(); ++p)
+    for (size_t p = 0; p < seen.size(); ++p)
     {
-      if (partNamesSeen[p] == partNames[q])
+      if (seen[p] == PartNames[q])
       {
         if (header.PartIndex[q] >= 0)
         {
-          return "the file has two parts '" + partNamesSeen[p] + "'";
+          return "the file has two parts '" + seen[p] + "'";
         }
         header.PartIndex[q] = static_cast<int>(p);
       }
     }
     if (header.PartIndex[q] < 0)
     {
-      return "the file has no part '" + std::string(partNames[q]) + "'";
+      return "the file has no part '" + std::string(PartNames[q]) + "'";
     }
   }
-  for (const std::string& partName : partNamesSeen)
+  for (const std::string& partName : seen)
   {
-    if (partName != partNames[0] && partName != partNames[1])
+    if (partName != PartNames[0] && partName != PartNames[1])
     {
       return "the file has a part '" + partName + "', which a vtkbtf model file has not";
     }
   }
-  const Exr::AttributeMap& attributes = scanned.Parts[header.PartIndex[0]];
-  const std::string where = "the header of part 'geometry'";
-  auto find = [&](const char* attributeName, const char* type, const RawAttribute*& out)
-  { return Exr::FindAttribute(attributes, attributeName, type, out, where); };
+  return std::string();
+}
 
-  if (attributes.find(Format::FormatAttribute) == attributes.end())
-  {
-    return "an OpenEXR file without the vtkbtfFormat tag, not a vtkbtf model file";
-  }
-  if (!(problem = find(Format::FormatAttribute, "string", attribute)).empty())
+// Tag, version, the int attributes and the angular grid (part "geometry").
+std::string ReadCounts(const Exr::PartHeader& part, ModelHeader& header)
+{
+  std::string problem =
+    part.FormatTag(Format::FormatAttribute, Format::FormatTag, "a vtkbtf model file");
+  if (!problem.empty() ||
+    !(problem = part.Version(Format::VersionAttribute, Format::OldestVersion, Format::Version,
+        "vtkbtf model file", header.Version))
+       .empty())
   {
     return problem;
   }
-  if (attribute->Bytes != Format::FormatTag)
-  {
-    return "the vtkbtfFormat tag is '" + attribute->Bytes + "', expected '" + Format::FormatTag +
-      "'";
-  }
-  if (!(problem = find(Format::VersionAttribute, "int", attribute)).empty())
-  {
-    return problem;
-  }
-  header.Version = attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1;
-  if (header.Version < Format::OldestVersion || header.Version > Format::Version)
-  {
-    msg.str("");
-    msg << "vtkbtf model file version " << header.Version
-        << " is not supported (this reader reads versions " << Format::OldestVersion << " to "
-        << Format::Version << ")";
-    return msg.str();
-  }
-
-  auto readInt = [&](const char* attributeName, int& out) -> std::string
-  {
-    std::string error = find(attributeName, "int", attribute);
-    if (!error.empty())
-    {
-      return error;
-    }
-    if (attribute->Bytes.size() != 4)
-    {
-      return "the " + std::string(attributeName) + " attribute is not one int";
-    }
-    out = Int32At(attribute->Bytes, 0);
-    return std::string();
-  };
   struct IntField
   {
     const char* Name;
@@ -189,16 +140,16 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
     { Format::LightCosineFactorAttribute, &header.LightCosineFactor, 0, 1 },
     { Format::QuantizationAttribute, &header.Quantization, vtkBTFModel::Float32,
       vtkBTFModel::Int8 } };
+  std::ostringstream msg;
   for (const IntField& field : ints)
   {
-    if (!(problem = readInt(field.Name, *field.Value)).empty())
+    if (!(problem = part.Int(field.Name, *field.Value)).empty())
     {
       return problem;
     }
     if (*field.Value < field.Min || *field.Value > field.Max ||
       (field.Value == &header.Channels && header.Channels == 2))
     {
-      msg.str("");
       msg << "the " << field.Name << " attribute is " << *field.Value << ", outside [" << field.Min
           << ", " << field.Max << "]"
           << (field.Value == &header.Channels ? " (a model has 1 or 3 channels)" : "");
@@ -207,57 +158,31 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
   }
   if (header.Version < 2 && header.Quantization == vtkBTFModel::Int8)
   {
-    msg.str("");
     msg << "an Int8 model in vtkbtf model file version " << header.Version
         << " (levels stored as halves) is not read any more: this reader reads Int8 models from "
            "version 2 on (one byte a level)";
     return msg.str();
   }
-  const int w = header.Width, h = header.Height, m = header.Images, n = header.Terms;
-  const int channels = header.Channels;
-  if (static_cast<int64_t>(n) * channels > 1000000)
+  if (static_cast<int64_t>(header.Terms) * header.Channels > 1000000)
   {
-    msg.str("");
-    msg << "the model's " << channels << " x " << n << " terms are more than a file can hold";
+    msg << "the model's " << header.Channels << " x " << header.Terms
+        << " terms are more than a file can hold";
     return msg.str();
   }
+  problem = part.AngularGrid(Format::AngularGridAttribute, Format::Int32ArrayType, header.Images,
+    "the model's", header.HasGrid, header.Grid);
+  Format::PAFImageSize(
+    header.HasGrid, header.Grid, header.Images, header.PAFWidth, header.PAFHeight);
+  return problem;
+}
 
-  if (attributes.count(Format::AngularGridAttribute))
-  {
-    if (!(problem = find(Format::AngularGridAttribute, Format::Int32ArrayType, attribute)).empty())
-    {
-      return problem;
-    }
-    if (attribute->Bytes.size() != 16)
-    {
-      return "the vtkbtfAngularGrid attribute is not 4 ints";
-    }
-    int64_t images = 1;
-    for (int d = 0; d < 4; ++d)
-    {
-      header.Grid[d] = Int32At(attribute->Bytes, 4 * d);
-      // Each factor at most M keeps the product from overflowing.
-      if (header.Grid[d] < 1 || header.Grid[d] > m)
-      {
-        images = -1;
-        break;
-      }
-      images *= header.Grid[d];
-    }
-    if (images != m)
-    {
-      msg.str("");
-      msg << "the angular grid " << header.Grid[0] << " x " << header.Grid[1] << " x "
-          << header.Grid[2] << " x " << header.Grid[3] << " does not have the model's " << m
-          << " images";
-      return msg.str();
-    }
-    header.HasGrid = true;
-  }
-  Format::PAFImageSize(header.HasGrid, header.Grid, m, header.PAFWidth, header.PAFHeight);
-
-  // Both parts: type, data window, compression, chunks, channels.
-  const int sizes[2][2] = { { w, h }, { header.PAFWidth, header.PAFHeight } };
+// Both parts' type, data window, compression, chunks and channels, and
+// their pixels against the file's length.
+std::string CheckPixelParts(const Exr::ScannedHeader& scanned, const ModelHeader& header)
+{
+  const int n = header.Terms, channels = header.Channels;
+  const int sizes[2][2] = { { header.Width, header.Height },
+    { header.PAFWidth, header.PAFHeight } };
   const bool packed = header.Quantization == vtkBTFModel::Int8;
   const int wantedType = header.Quantization == vtkBTFModel::Float32
     ? Imf::FLOAT
@@ -267,70 +192,42 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
   const int slots = Format::FileChannels(packed, n);
   uint64_t chunks = 0;
   double minimumPayload = 0.0;
+  std::ostringstream msg;
   for (int q = 0; q < 2; ++q)
   {
-    const Exr::AttributeMap& part = scanned.Parts[header.PartIndex[q]];
-    const std::string partWhere = "the header of part '" + std::string(partNames[q]) + "'";
-    auto findIn = [&](const char* attributeName, const char* type)
-    { return Exr::FindAttribute(part, attributeName, type, attribute, partWhere); };
-    if (!(problem = findIn("type", "string")).empty())
+    const std::string partName = PartNames[q];
+    const Exr::PartHeader part(scanned.Parts[header.PartIndex[q]], partName);
+    const RawAttribute* attribute = nullptr;
+    std::string problem = part.Find("type", "string", attribute);
+    if (!problem.empty())
     {
       return problem;
     }
     if (attribute->Bytes != "scanlineimage")
     {
-      return "part '" + std::string(partNames[q]) + "' is of type '" + attribute->Bytes +
+      return "part '" + partName + "' is of type '" + attribute->Bytes +
         "', expected 'scanlineimage'";
     }
-    if (!(problem = findIn("dataWindow", "box2i")).empty())
-    {
-      return problem;
-    }
-    int32_t window[4];
-    if (!(problem = Exr::DataWindow(*attribute, window)).empty())
-    {
-      return problem;
-    }
     const int pw = sizes[q][0], ph = sizes[q][1];
-    if (window[0] != 0 || window[1] != 0 || window[2] != pw - 1 || window[3] != ph - 1)
-    {
-      msg.str("");
-      msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
-          << window[3] << ") of part '" << partNames[q]
-          << "' does not match the model, which needs (0, 0) - (" << pw - 1 << ", " << ph - 1
-          << ")";
-      return msg.str();
-    }
-    if (!(problem = findIn("compression", "compression")).empty())
-    {
-      return problem;
-    }
     int linesPerBlock = 1;
     double maxRatio = 1.0;
-    if (!(problem = Exr::LosslessCompression(*attribute, linesPerBlock, maxRatio)).empty())
-    {
-      return problem;
-    }
-    if (!(problem = findIn("chunkCount", "int")).empty())
+    if (!(problem = part.DataWindow(pw, ph, "the model")).empty() ||
+      !(problem = part.Compression(linesPerBlock, maxRatio)).empty() ||
+      !(problem = part.Find("chunkCount", "int", attribute)).empty())
     {
       return problem;
     }
     const int64_t expectedChunks = (static_cast<int64_t>(ph) + linesPerBlock - 1) / linesPerBlock;
     if (attribute->Bytes.size() != 4 || Int32At(attribute->Bytes, 0) != expectedChunks)
     {
-      msg.str("");
-      msg << "part '" << partNames[q] << "' claims "
+      msg << "part '" << partName << "' claims "
           << (attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1)
           << " chunks, its data window and compression make " << expectedChunks;
       return msg.str();
     }
     chunks += static_cast<uint64_t>(expectedChunks);
-    if (!(problem = findIn("channels", "chlist")).empty())
-    {
-      return problem;
-    }
     std::map<std::string, int> types;
-    if (!(problem = Exr::ChannelTypes(*attribute, types)).empty())
+    if (!(problem = part.Channels(types)).empty())
     {
       return problem;
     }
@@ -344,13 +241,13 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
         auto it = types.find(channel);
         if (it == types.end())
         {
-          return "part '" + std::string(partNames[q]) + "' has no channel " + channel;
+          return "part '" + partName + "' has no channel " + channel;
         }
         if (it->second != wantedType)
         {
-          return "channel " + channel + " of part '" + partNames[q] +
-            "' is not of the pixel type of " + (packed ? "an " : "a ") +
-            QuantizationName(header.Quantization) + " model (" + wantedTypeName + ")";
+          return "channel " + channel + " of part '" + partName + "' is not of the pixel type of " +
+            (packed ? "an " : "a ") + QuantizationName(header.Quantization) + " model (" +
+            wantedTypeName + ")";
         }
       }
     }
@@ -358,69 +255,27 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
     {
       if (!expected.count(channel.first))
       {
-        return "part '" + std::string(partNames[q]) + "' has a channel " + channel.first +
-          ", which a model of " + std::to_string(channels) + " channels and " + std::to_string(n) +
-          " terms has not";
+        return "part '" + partName + "' has a channel " + channel.first + ", which a model of " +
+          std::to_string(channels) + " channels and " + std::to_string(n) + " terms has not";
       }
     }
     minimumPayload += static_cast<double>(pw) * ph * channels * slots *
       (wantedType == Imf::HALF ? 2 : 4) / maxRatio;
   }
+  msg << "a model of " << header.Width << " x " << header.Height << " texels, " << header.Images
+      << " images and " << n << " terms";
+  return Exr::CheckPixelData(scanned, chunks, minimumPayload, msg.str());
+}
 
-  // The offset tables (8 bytes per chunk) follow the headers; the chunks
-  // cannot decode to more than maxRatio times what is left.
-  const uint64_t tablesEnd = scanned.HeaderEnd + 8 * chunks;
-  if (tablesEnd > scanned.FileSize)
-  {
-    msg.str("");
-    msg << "the file is truncated: it ends inside its offset tables (" << scanned.FileSize
-        << " bytes, the tables of " << chunks << " chunks end at " << tablesEnd << ")";
-    return msg.str();
-  }
-  if (minimumPayload > static_cast<double>(scanned.FileSize - tablesEnd))
-  {
-    msg.str("");
-    msg << "the header claims a model of " << w << " x " << h << " texels, " << m << " images and "
-        << n << " terms, more than the file's " << scanned.FileSize << " bytes can hold";
-    return msg.str();
-  }
-
-  // The arrays of doubles, their sizes given by the model's.
-  auto readDoubles = [&](const std::string& attributeName, int64_t count,
-                       std::vector<double>& out) -> std::string
-  {
-    std::string error = find(attributeName.c_str(), Format::DoubleArrayType, attribute);
-    if (!error.empty())
-    {
-      return error;
-    }
-    const size_t bytes = attribute->Bytes.size();
-    if ((count >= 0 && bytes != 8 * static_cast<uint64_t>(count)) || bytes % 8 != 0)
-    {
-      std::ostringstream sizes;
-      sizes << "the " << attributeName << " attribute holds " << bytes << " bytes, expected ";
-      if (count >= 0)
-      {
-        sizes << count << " doubles (" << 8 * count << " bytes)";
-      }
-      else
-      {
-        sizes << "a whole number of doubles";
-      }
-      return sizes.str();
-    }
-    out = vtkBTFSampleFileFormat::DecodeDoubles(attribute->Bytes.data(), bytes / 8);
-    for (double v : out)
-    {
-      if (!std::isfinite(v))
-      {
-        return "the " + attributeName + " attribute holds a value that is not finite";
-      }
-    }
-    return std::string();
-  };
+// The arrays of doubles of part "geometry", their sizes given by the
+// model's.
+std::string ReadArrays(const Exr::PartHeader& part, ModelHeader& header)
+{
+  const int n = header.Terms, channels = header.Channels;
+  const char* type = Format::DoubleArrayType;
   std::vector<double> values;
-  if (!(problem = readDoubles(Format::ColorTransformAttribute, 9, values)).empty())
+  std::string problem = part.Doubles(Format::ColorTransformAttribute, type, 9, true, values);
+  if (!problem.empty())
   {
     return problem;
   }
@@ -432,7 +287,7 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
       return "the colour transform in the vtkbtfColorTransform attribute is singular";
     }
   }
-  if (!(problem = readDoubles(Format::TilingAttribute, 2, values)).empty())
+  if (!(problem = part.Doubles(Format::TilingAttribute, type, 2, true, values)).empty())
   {
     return problem;
   }
@@ -442,56 +297,57 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
   header.PAFScales.resize(channels);
   for (int c = 0; c < channels; ++c)
   {
-    if (!(problem =
-            readDoubles(Format::PerChannel(Format::SpectrumAttribute, c), -1, header.Spectra[c]))
+    if (!(problem = part.Doubles(
+            Format::PerChannel(Format::SpectrumAttribute, c), type, -1, true, header.Spectra[c]))
            .empty() ||
-      !(problem = readDoubles(
-          Format::PerChannel(Format::GeometryScalesAttribute, c), n, header.GeometryScales[c]))
+      !(problem = part.Doubles(Format::PerChannel(Format::GeometryScalesAttribute, c), type, n,
+          true, header.GeometryScales[c]))
          .empty() ||
-      !(problem =
-          readDoubles(Format::PerChannel(Format::PAFScalesAttribute, c), n, header.PAFScales[c]))
+      !(problem = part.Doubles(
+          Format::PerChannel(Format::PAFScalesAttribute, c), type, n, true, header.PAFScales[c]))
          .empty())
     {
       return problem;
     }
-    if (header.Quantization == vtkBTFModel::Int8)
+    for (int s = 0; header.Quantization == vtkBTFModel::Int8 && s < 2; ++s)
     {
-      for (int s = 0; s < 2; ++s)
+      const std::vector<double>& scales = s == 0 ? header.GeometryScales[c] : header.PAFScales[c];
+      for (int i = 0; i < n; ++i)
       {
-        const std::vector<double>& scales = s == 0 ? header.GeometryScales[c] : header.PAFScales[c];
-        for (int i = 0; i < n; ++i)
+        if (!(scales[i] > 0.0))
         {
-          if (!(scales[i] > 0.0))
-          {
-            msg.str("");
-            msg << "the " << (s == 0 ? "geometry" : "PAF") << " scale of term " << i
-                << " of channel " << c << " is " << scales[i]
-                << "; an Int8 model needs positive scales";
-            return msg.str();
-          }
+          std::ostringstream msg;
+          msg << "the " << (s == 0 ? "geometry" : "PAF") << " scale of term " << i << " of channel "
+              << c << " is " << scales[i] << "; an Int8 model needs positive scales";
+          return msg.str();
         }
       }
     }
   }
-  if (attributes.count(Format::TotalEnergyAttribute))
+  if (part.Has(Format::TotalEnergyAttribute))
   {
-    if (!(problem = readDoubles(Format::TotalEnergyAttribute, channels, header.Energy)).empty())
+    if (!(problem = part.Doubles(Format::TotalEnergyAttribute, type, channels, true, header.Energy))
+           .empty())
     {
       return problem;
     }
     header.HasEnergy = true;
   }
+  const int64_t directions = 3 * static_cast<int64_t>(header.Images);
   if (!(problem =
-          readDoubles(Format::ViewDirectionsAttribute, 3 * static_cast<int64_t>(m), header.Views))
-         .empty() ||
-    !(problem =
-        readDoubles(Format::LightDirectionsAttribute, 3 * static_cast<int64_t>(m), header.Lights))
-       .empty())
+          part.Doubles(Format::ViewDirectionsAttribute, type, directions, true, header.Views))
+         .empty())
   {
     return problem;
   }
-  // The directions (and grid) as a sample holds them, checked as vtkBTFSample
-  // checks a sample's.
+  return part.Doubles(Format::LightDirectionsAttribute, type, directions, true, header.Lights);
+}
+
+// The directions (and grid) as a sample holds them, checked as vtkBTFSample
+// checks a sample's.
+std::string CheckDirections(ModelHeader& header)
+{
+  const int m = header.Images;
   vtkNew<vtkFieldData> fd;
   for (int d = 0; d < 2; ++d)
   {
@@ -513,12 +369,37 @@ std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
     }
     fd->AddArray(grid);
   }
-  problem = vtkBTFSample::ValidateDirections(fd, m);
-  if (!problem.empty())
+  const std::string problem = vtkBTFSample::ValidateDirections(fd, m);
+  return problem.empty() ? problem
+                         : "the file's directions are not those of a BTF sample: " + problem;
+}
+
+// Check the headers against the format (vtkBTFModelFileFormat.h) and the
+// file's length, step by step.
+std::string ParseHeader(Exr::InputStream& stream, ModelHeader& header)
+{
+  Exr::ScannedHeader scanned;
+  std::string problem = Exr::ScanHeader(
+    stream, true, "a vtkbtf model file",
+    [](const std::string& attributeName)
+    {
+      return attributeName == "name" || attributeName == "type" || attributeName == "chunkCount" ||
+        attributeName == "dataWindow" || attributeName == "compression" ||
+        attributeName == "channels" || attributeName.compare(0, 6, "vtkbtf") == 0;
+    },
+    scanned);
+  if (!problem.empty() || !(problem = FindParts(scanned, header)).empty())
   {
-    return "the file's directions are not those of a BTF sample: " + problem;
+    return problem;
   }
-  return std::string();
+  const Exr::PartHeader geometry(scanned.Parts[header.PartIndex[0]], Format::GeometryPart);
+  if (!(problem = ReadCounts(geometry, header)).empty() ||
+    !(problem = CheckPixelParts(scanned, header)).empty() ||
+    !(problem = ReadArrays(geometry, header)).empty())
+  {
+    return problem;
+  }
+  return CheckDirections(header);
 }
 
 // One part's pixels into the model's arrays, decoding each value.

@@ -1,9 +1,12 @@
 #include "vtkBTFOpenEXRHelpers.h"
 
+#include "vtkBTFSampleFileFormat.h"
+
 #include <Iex.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -686,6 +689,221 @@ std::string ChannelTypes(
     }
     types[channel] = type;
     pos += 16;
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+PartHeader::PartHeader(const AttributeMap& attributes, const std::string& part)
+  : Attributes(attributes)
+  , Part(part)
+  , WhereText(part.empty() ? "the header" : "the header of part '" + part + "'")
+{
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Find(const char* name, const char* type, const RawAttribute*& out) const
+{
+  return FindAttribute(this->Attributes, name, type, out, this->WhereText);
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::FormatTag(const char* name, const char* tag, const char* fileKind) const
+{
+  if (!this->Has(name))
+  {
+    return "an OpenEXR file without the " + std::string(name) + " tag, not " + fileKind;
+  }
+  const RawAttribute* attribute = nullptr;
+  std::string problem = this->Find(name, "string", attribute);
+  if (problem.empty() && attribute->Bytes != tag)
+  {
+    problem =
+      "the " + std::string(name) + " tag is '" + attribute->Bytes + "', expected '" + tag + "'";
+  }
+  return problem;
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Version(
+  const char* name, int oldest, int newest, const char* format, int& version) const
+{
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find(name, "int", attribute);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  version = attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1;
+  if (version < oldest || version > newest)
+  {
+    std::ostringstream msg;
+    msg << format << " version " << version << " is not supported (this reader reads version";
+    if (oldest == newest)
+    {
+      msg << " " << newest << ")";
+    }
+    else
+    {
+      msg << "s " << oldest << " to " << newest << ")";
+    }
+    return msg.str();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Int(const char* name, int& value) const
+{
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find(name, "int", attribute);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (attribute->Bytes.size() != 4)
+  {
+    return "the " + std::string(name) + " attribute is not one int";
+  }
+  value = Int32At(attribute->Bytes, 0);
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Doubles(const std::string& name, const char* type, int64_t count,
+  bool finite, std::vector<double>& values, const std::string& expected) const
+{
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find(name.c_str(), type, attribute);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  const size_t bytes = attribute->Bytes.size();
+  if ((count >= 0 && bytes != 8 * static_cast<uint64_t>(count)) || bytes % 8 != 0)
+  {
+    std::ostringstream msg;
+    msg << "the " << name << " attribute holds " << bytes << " bytes, expected ";
+    if (count < 0)
+    {
+      msg << "a whole number of doubles";
+    }
+    else
+    {
+      msg << (expected.empty() ? std::to_string(count) + " doubles" : expected) << " (" << 8 * count
+          << " bytes)";
+    }
+    return msg.str();
+  }
+  values = vtkBTFSampleFileFormat::DecodeDoubles(attribute->Bytes.data(), bytes / 8);
+  for (double v : values)
+  {
+    if (finite && !std::isfinite(v))
+    {
+      return "the " + name + " attribute holds a value that is not finite";
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::AngularGrid(
+  const char* name, const char* type, int images, const char* whose, bool& has, int grid[4]) const
+{
+  has = false;
+  if (!this->Has(name))
+  {
+    return std::string();
+  }
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find(name, type, attribute);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (attribute->Bytes.size() != 16)
+  {
+    return "the " + std::string(name) + " attribute is not 4 ints";
+  }
+  int64_t product = 1;
+  for (int d = 0; d < 4; ++d)
+  {
+    grid[d] = Int32At(attribute->Bytes, 4 * d);
+    // Each factor at most the images keeps the product from overflowing.
+    if (grid[d] < 1 || grid[d] > images)
+    {
+      product = -1;
+      break;
+    }
+    product *= grid[d];
+  }
+  if (product != images)
+  {
+    std::ostringstream msg;
+    msg << "the angular grid " << grid[0] << " x " << grid[1] << " x " << grid[2] << " x "
+        << grid[3] << " does not have " << whose << " " << images << " images";
+    return msg.str();
+  }
+  has = true;
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::DataWindow(int64_t width, int64_t height, const std::string& against) const
+{
+  const RawAttribute* attribute = nullptr;
+  int32_t window[4];
+  std::string problem = this->Find("dataWindow", "box2i", attribute);
+  if (problem.empty())
+  {
+    problem = vtkBTFOpenEXRHelpers::DataWindow(*attribute, window);
+  }
+  if (problem.empty() &&
+    (window[0] != 0 || window[1] != 0 || window[2] != width - 1 || window[3] != height - 1))
+  {
+    std::ostringstream msg;
+    msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
+        << window[3] << ")" << (this->Part.empty() ? "" : " of part '" + this->Part + "'")
+        << " does not match " << against << ", which needs (0, 0) - (" << width - 1 << ", "
+        << height - 1 << ")";
+    problem = msg.str();
+  }
+  return problem;
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Compression(int& linesPerBlock, double& maxRatio) const
+{
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find("compression", "compression", attribute);
+  return problem.empty() ? LosslessCompression(*attribute, linesPerBlock, maxRatio) : problem;
+}
+
+//------------------------------------------------------------------------------
+std::string PartHeader::Channels(std::map<std::string, int>& types) const
+{
+  const RawAttribute* attribute = nullptr;
+  const std::string problem = this->Find("channels", "chlist", attribute);
+  return problem.empty() ? ChannelTypes(*attribute, types) : problem;
+}
+
+//------------------------------------------------------------------------------
+std::string CheckPixelData(
+  const ScannedHeader& header, uint64_t chunks, double pixelBytes, const std::string& claim)
+{
+  const uint64_t tablesEnd = header.HeaderEnd + 8 * chunks;
+  std::ostringstream msg;
+  if (tablesEnd > header.FileSize)
+  {
+    msg << "the file is truncated: it ends inside its offset tables (" << header.FileSize
+        << " bytes, the tables of " << chunks << " chunks end at " << tablesEnd << ")";
+    return msg.str();
+  }
+  if (pixelBytes > static_cast<double>(header.FileSize - tablesEnd))
+  {
+    msg << "the header claims " << claim << ", more than the file's " << header.FileSize
+        << " bytes can hold";
+    return msg.str();
   }
   return std::string();
 }

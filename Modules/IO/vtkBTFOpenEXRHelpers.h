@@ -174,6 +174,77 @@ std::string ChannelTypes(
   const RawAttribute& attribute, std::map<std::string, int>& types, bool allowSubsampled = false);
 
 /**
+ * The checks the vtkbtf sample and model readers make on one part's
+ * attributes, as ScanHeader kept them. Each returns an empty string or the
+ * problem, naming the attribute and, in a multi-part file, the part.
+ */
+class PartHeader
+{
+public:
+  /** part names the part in messages; empty for a single-part file. */
+  explicit PartHeader(const AttributeMap& attributes, const std::string& part = std::string());
+
+  bool Has(const char* name) const { return this->Attributes.count(name) != 0; }
+  /** "the header" or "the header of part 'pafs'". */
+  const std::string& Where() const { return this->WhereText; }
+
+  /** The attribute name of the given type (FindAttribute). */
+  std::string Find(const char* name, const char* type, const RawAttribute*& out) const;
+  /**
+   * The string attribute name is tag; fileKind names the file the tag says
+   * ("a vtkbtf model file").
+   */
+  std::string FormatTag(const char* name, const char* tag, const char* fileKind) const;
+  /**
+   * The int attribute name is a version in [oldest, newest]; format names
+   * the format ("vtkbtf model file").
+   */
+  std::string Version(
+    const char* name, int oldest, int newest, const char* format, int& version) const;
+  /** One int. */
+  std::string Int(const char* name, int& value) const;
+  /**
+   * An opaque array of little-endian doubles of the given type: count of
+   * them (any whole number when count < 0), each finite when finite is
+   * true. expected describes count in messages ("3 doubles for each of the
+   * 16 images"); empty, it says "<count> doubles".
+   */
+  std::string Doubles(const std::string& name, const char* type, int64_t count, bool finite,
+    std::vector<double>& values, const std::string& expected = std::string()) const;
+  /**
+   * The optional angular grid attribute (4 little-endian int32 of the given
+   * type): has tells whether there is one; if so, its product must be
+   * images, which whose ("the model's") names in messages.
+   */
+  std::string AngularGrid(const char* name, const char* type, int images, const char* whose,
+    bool& has, int grid[4]) const;
+  /**
+   * The data window is (0, 0) - (width - 1, height - 1); against names what
+   * sets that size ("the model", "the dimensions 5 x 4 x 16").
+   */
+  std::string DataWindow(int64_t width, int64_t height, const std::string& against) const;
+  /** A lossless compression (LosslessCompression). */
+  std::string Compression(int& linesPerBlock, double& maxRatio) const;
+  /** The channel list, channel name -> Imf::PixelType (ChannelTypes). */
+  std::string Channels(std::map<std::string, int>& types) const;
+
+private:
+  const AttributeMap& Attributes;
+  std::string Part;
+  std::string WhereText;
+};
+
+/**
+ * After the headers of a scanned file come its offset tables, 8 bytes per
+ * chunk of the given number, then the pixels: the tables must fit in the
+ * file, and pixelBytes (the decoded pixels of every part divided by their
+ * parts' compression bound) must fit in what is left. claim describes the
+ * pixels in messages ("a model of 5 x 4 texels, ...").
+ */
+std::string CheckPixelData(
+  const ScannedHeader& header, uint64_t chunks, double pixelBytes, const std::string& claim);
+
+/**
  * For an OpenEXR file that another library (OpenImageIO) is to read, of any
  * kind (tiled, deep, multi-part): walk its headers as ScanHeader does, every
  * attribute size checked against the file's length, then check each part's

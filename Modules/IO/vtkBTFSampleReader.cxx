@@ -17,8 +17,10 @@
 
 #include <ImfFrameBuffer.h>
 #include <ImfInputFile.h>
+#include <ImfPixelType.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -63,38 +65,17 @@ std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
   {
     return problem;
   }
-  const Exr::AttributeMap& attributes = scanned.Parts[0];
-  const uint64_t headerEnd = scanned.HeaderEnd, fileSize = scanned.FileSize;
-  auto find = [&](const char* attributeName, const char* type, const RawAttribute*& out)
-  { return Exr::FindAttribute(attributes, attributeName, type, out); };
+  const Exr::PartHeader part(scanned.Parts[0]);
   const RawAttribute* attribute = nullptr;
   std::ostringstream msg;
-
-  if (attributes.find(Format::FormatAttribute) == attributes.end())
-  {
-    return "an OpenEXR file without the vtkbtfFormat tag, not a vtkbtf sample file";
-  }
-  if (!(problem = find(Format::FormatAttribute, "string", attribute)).empty())
-  {
-    return problem;
-  }
-  if (attribute->Bytes != Format::FormatTag)
-  {
-    return "the vtkbtfFormat tag is '" + attribute->Bytes + "', expected '" + Format::FormatTag +
-      "'";
-  }
-  if (!(problem = find(Format::VersionAttribute, "int", attribute)).empty())
-  {
-    return problem;
-  }
-  if (attribute->Bytes.size() != 4 || Int32At(attribute->Bytes, 0) != Format::Version)
-  {
-    msg << "vtkbtf sample file version "
-        << (attribute->Bytes.size() == 4 ? Int32At(attribute->Bytes, 0) : -1)
-        << " is not supported (this reader reads version " << Format::Version << ")";
-    return msg.str();
-  }
-  if (!(problem = find(Format::DimensionsAttribute, "v3i", attribute)).empty())
+  int version = 0;
+  if (!(problem =
+          part.FormatTag(Format::FormatAttribute, Format::FormatTag, "a vtkbtf sample file"))
+         .empty() ||
+    !(problem = part.Version(
+        Format::VersionAttribute, Format::Version, Format::Version, "vtkbtf sample file", version))
+       .empty() ||
+    !(problem = part.Find(Format::DimensionsAttribute, "v3i", attribute)).empty())
   {
     return problem;
   }
@@ -105,56 +86,25 @@ std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
   header.X = Int32At(attribute->Bytes, 0);
   header.Y = Int32At(attribute->Bytes, 4);
   header.M = Int32At(attribute->Bytes, 8);
+  msg << "the dimensions " << header.X << " x " << header.Y << " x " << header.M;
+  const std::string dimensions = msg.str();
   if (header.X < 1 || header.Y < 1 || header.M < 1)
   {
-    msg << "the dimensions " << header.X << " x " << header.Y << " x " << header.M
-        << " are not positive";
-    return msg.str();
+    return dimensions + " are not positive";
   }
   const int64_t height = static_cast<int64_t>(header.Y) * header.M;
   if (height > INT32_MAX)
   {
-    msg << "the dimensions " << header.X << " x " << header.Y << " x " << header.M
-        << " overflow an OpenEXR image (Y * M = " << height << ")";
-    return msg.str();
-  }
-
-  if (!(problem = find("dataWindow", "box2i", attribute)).empty())
-  {
-    return problem;
-  }
-  int32_t window[4];
-  if (!(problem = Exr::DataWindow(*attribute, window)).empty())
-  {
-    return problem;
-  }
-  if (window[0] != 0 || window[1] != 0 || window[2] != header.X - 1 || window[3] != height - 1)
-  {
-    msg << "the data window (" << window[0] << ", " << window[1] << ") - (" << window[2] << ", "
-        << window[3] << ") does not match the dimensions " << header.X << " x " << header.Y << " x "
-        << header.M << ", which need (0, 0) - (" << header.X - 1 << ", " << height - 1 << ")";
-    return msg.str();
-  }
-
-  if (!(problem = find("compression", "compression", attribute)).empty())
-  {
-    return problem;
+    return dimensions + " overflow an OpenEXR image (Y * M = " + std::to_string(height) + ")";
   }
   // Lossless compressions only, each with its scanlines per block and a
   // bound on how much larger the pixels can be than the file's bytes.
   int linesPerBlock = 1;
   double maxRatio = 1.0;
-  if (!(problem = Exr::LosslessCompression(*attribute, linesPerBlock, maxRatio)).empty())
-  {
-    return problem;
-  }
-
-  if (!(problem = find("channels", "chlist", attribute)).empty())
-  {
-    return problem;
-  }
   std::map<std::string, int> channelTypes;
-  if (!(problem = Exr::ChannelTypes(*attribute, channelTypes)).empty())
+  if (!(problem = part.DataWindow(header.X, height, dimensions)).empty() ||
+    !(problem = part.Compression(linesPerBlock, maxRatio)).empty() ||
+    !(problem = part.Channels(channelTypes)).empty())
   {
     return problem;
   }
@@ -165,7 +115,7 @@ std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
     {
       return "the file has no channel " + std::string(channel) + " (it needs R, G and B)";
     }
-    if (it->second != 1 && it->second != 2)
+    if (it->second != Imf::HALF && it->second != Imf::FLOAT)
     {
       return "channel " + std::string(channel) + " is not of type half or float";
     }
@@ -174,79 +124,32 @@ std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
   {
     return "the channels R, G and B are not of one pixel type";
   }
-  header.Half = channelTypes["R"] == 1;
+  header.Half = channelTypes["R"] == Imf::HALF;
 
   // The offset table (8 bytes per block) follows the header; the pixel
   // blocks cannot decode to more than maxRatio times what is left.
   const uint64_t blocks = static_cast<uint64_t>((height + linesPerBlock - 1) / linesPerBlock);
-  if (headerEnd + 8 * blocks > fileSize)
-  {
-    msg << "the file is truncated: it ends inside its offset table (" << fileSize
-        << " bytes, the table of " << blocks << " blocks ends at " << headerEnd + 8 * blocks << ")";
-    return msg.str();
-  }
-  const double payload = static_cast<double>(fileSize - headerEnd - 8 * blocks);
   const double rawBytes =
     static_cast<double>(header.X) * static_cast<double>(height) * 3.0 * (header.Half ? 2.0 : 4.0);
-  if (rawBytes > maxRatio * payload)
+  msg.str("");
+  msg << header.X << " x " << header.Y << " x " << header.M << " texels (" << rawBytes
+      << " bytes of pixels)";
+  if (!(problem = Exr::CheckPixelData(scanned, blocks, rawBytes / maxRatio, msg.str())).empty())
   {
-    msg << "the header claims " << header.X << " x " << header.Y << " x " << header.M << " texels ("
-        << rawBytes << " bytes of pixels), more than the file's " << fileSize << " bytes can hold";
-    return msg.str();
+    return problem;
   }
-
-  for (int d = 0; d < 2; ++d)
+  const std::string perImage = "3 doubles for each of the " + std::to_string(header.M) + " images";
+  if (!(problem = part.Doubles(Format::ViewDirectionsAttribute, Format::DoubleArrayType,
+          3 * static_cast<int64_t>(header.M), false, header.Views, perImage))
+         .empty() ||
+    !(problem = part.Doubles(Format::LightDirectionsAttribute, Format::DoubleArrayType,
+        3 * static_cast<int64_t>(header.M), false, header.Lights, perImage))
+       .empty())
   {
-    const char* directions =
-      d == 0 ? Format::ViewDirectionsAttribute : Format::LightDirectionsAttribute;
-    if (!(problem = find(directions, Format::DoubleArrayType, attribute)).empty())
-    {
-      return problem;
-    }
-    const uint64_t expected = 24 * static_cast<uint64_t>(header.M);
-    if (attribute->Bytes.size() != expected)
-    {
-      msg << "the " << directions << " attribute holds " << attribute->Bytes.size()
-          << " bytes, expected 3 doubles for each of the " << header.M << " images (" << expected
-          << " bytes)";
-      return msg.str();
-    }
-    (d == 0 ? header.Views : header.Lights) =
-      Format::DecodeDoubles(attribute->Bytes.data(), 3 * static_cast<size_t>(header.M));
+    return problem;
   }
-
-  if (attributes.count(Format::AngularGridAttribute))
-  {
-    if (!(problem = find(Format::AngularGridAttribute, Format::Int32ArrayType, attribute)).empty())
-    {
-      return problem;
-    }
-    if (attribute->Bytes.size() != 16)
-    {
-      return "the vtkbtfAngularGrid attribute is not 4 ints";
-    }
-    int64_t images = 1;
-    for (int d = 0; d < 4; ++d)
-    {
-      header.Grid[d] = Int32At(attribute->Bytes, 4 * d);
-      // Each factor at most M keeps the product from overflowing.
-      if (header.Grid[d] < 1 || header.Grid[d] > header.M)
-      {
-        images = -1;
-        break;
-      }
-      images *= header.Grid[d];
-    }
-    if (images != header.M)
-    {
-      msg << "the angular grid " << header.Grid[0] << " x " << header.Grid[1] << " x "
-          << header.Grid[2] << " x " << header.Grid[3] << " does not have the file's " << header.M
-          << " images";
-      return msg.str();
-    }
-    header.HasGrid = true;
-  }
-  return std::string();
+  return part.AngularGrid(Format::AngularGridAttribute, Format::Int32ArrayType, header.M,
+    "the file's", header.HasGrid, header.Grid);
 }
 }
 
