@@ -65,8 +65,8 @@ public:
   /**
    * The folder to read.
    */
-  vtkSetStringMacro(DirectoryName);
-  vtkGetStringMacro(DirectoryName);
+  vtkSetFilePathMacro(DirectoryName);
+  vtkGetFilePathMacro(DirectoryName);
   ///@}
 
   ///@{

@@ -52,8 +52,8 @@ public:
   /**
    * Name of the file to read.
    */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
+  vtkSetFilePathMacro(FileName);
+  vtkGetFilePathMacro(FileName);
   ///@}
 
   /**
@@ -61,6 +61,13 @@ public:
    * error message).
    */
   int CanReadFile(const char* name);
+
+  /**
+   * The file name extension (".exr") and a description of the format, as
+   * VTK's readers give them.
+   */
+  const char* GetFileExtensions() { return ".exr"; }
+  const char* GetDescriptiveName() { return "vtkbtf BTF model file (OpenEXR)"; }
 
 protected:
   vtkBTFModelReader();

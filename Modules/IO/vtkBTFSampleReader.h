@@ -45,8 +45,8 @@ public:
   /**
    * Name of the file to read.
    */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
+  vtkSetFilePathMacro(FileName);
+  vtkGetFilePathMacro(FileName);
   ///@}
 
   /**
@@ -54,6 +54,13 @@ public:
    * (no error message).
    */
   int CanReadFile(const char* name);
+
+  /**
+   * The file name extension (".exr") and a description of the format, as
+   * VTK's readers give them.
+   */
+  const char* GetFileExtensions() { return ".exr"; }
+  const char* GetDescriptiveName() { return "vtkbtf BTF sample file (OpenEXR)"; }
 
   /**
    * Pixel type of the file seen by the last information pass:

@@ -309,3 +309,22 @@ def test_failed_writes_leave_no_file(tmp_path):
     ok, message, _ = write(model, tmp_path / "views.exr")
     assert ok == 0 and "ViewDirections" in message
     assert os.listdir(tmp_path) == []
+
+
+def test_file_paths_and_format_names(tmp_path):
+    # FileName is a file path (vtkSetFilePathMacro): a pathlib.Path works.
+    path = tmp_path / "model.exr"
+    writer = vtkbtf.vtkBTFModelWriter()
+    writer.SetInputData(make_model(3, 2, 2, seed=3))
+    writer.SetFileName(path)
+    assert writer.Write() == 1
+    reader = vtkbtf.vtkBTFModelReader()
+    reader.SetFileName(path)
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfTerms() == 2
+    assert reader.GetFileName() == str(path)
+    for reader in (vtkbtf.vtkBTFModelReader(), vtkbtf.vtkBTFSampleReader()):
+        assert reader.GetFileExtensions() == ".exr"
+        assert "vtkbtf" in reader.GetDescriptiveName()
+    assert vtkbtf.vtkBTFModelReader().CanReadFile(str(path)) == 1
+    assert vtkbtf.vtkBTFSampleReader().CanReadFile(str(path)) == 0
