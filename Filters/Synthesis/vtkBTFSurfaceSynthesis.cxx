@@ -981,20 +981,20 @@ int vtkBTFSurfaceSynthesis::RequestData(
   {
     vtkErrorMacro(<< "Scale " << this->Scale << " puts the whole " << width << " x " << height
                   << " sample within one triangle (the mean edge is " << edgeTexels
-                  << " texels); raise Scale or retile the mesh more densely");
+                  << " texels); lower Scale or retile the mesh more densely");
     return 0;
   }
   if (edgeTexels > this->NeighbourhoodRadius)
   {
     vtkErrorMacro(<< "Scale " << this->Scale << " makes the mean edge " << edgeTexels
                   << " texels, more than the NeighbourhoodRadius " << this->NeighbourhoodRadius
-                  << ": the neighbourhoods would be empty; raise Scale or retile more densely");
+                  << ": the neighbourhoods would be empty; lower Scale or retile more densely");
     return 0;
   }
   if (edgeTexels < 0.5)
   {
     vtkErrorMacro(<< "Scale " << this->Scale << " makes the mean edge " << edgeTexels
-                  << " texels: less than a texel per triangle (at least 0.5 per edge); lower "
+                  << " texels: less than a texel per triangle (at least 0.5 per edge); raise "
                      "Scale or retile the mesh more coarsely");
     return 0;
   }
