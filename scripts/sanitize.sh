@@ -11,7 +11,11 @@
 # /usr/bin/python3 or cmake, which are not instrumented, so the sanitizer
 # runtime is preloaded into every test and leaks are checked only in the
 # C++ executables (through a per-executable options file: the interpreter's
-# own allocations would be reported). The fuzz tests (label fuzz) are left out:
+# own allocations would be reported). libstdc++ is preloaded with the
+# runtime: Python does not link it, and ASan's __cxa_throw interceptor, set up
+# before libstdc++ is loaded, would otherwise abort at the first C++ exception
+# that an instrumented module throws (CHECK failed: real___cxa_throw != 0).
+# The fuzz tests (label fuzz) are left out:
 # scripts/fuzz.sh runs them sanitized in their own build. The exit status is
 # ctest's.
 set -euo pipefail
@@ -56,5 +60,6 @@ export ASAN_OPTIONS="detect_leaks=0:include_if_exists=$OPTIONS/%b.options"
 export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$ASAN"
-xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$(g++ -print-file-name=libasan.so)" \
+PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libstdc++.so)"
+xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$PRELOAD" \
   nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz "$@"
