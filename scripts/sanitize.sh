@@ -60,6 +60,9 @@ export ASAN_OPTIONS="detect_leaks=0:include_if_exists=$OPTIONS/%b.options"
 export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$ASAN"
+# The fixtures' set-up (cmake -E tar extracting the CGAL meshes) hangs with
+# the runtime preloaded: it runs first, without it.
+ctest --output-on-failure -R ExtractCGALMeshes
 PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libstdc++.so)"
 xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$PRELOAD" \
-  nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz "$@"
+  nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz -FS ".*" "$@"
