@@ -171,7 +171,9 @@ int vtkBTFTransferOrientation::RequestData(
         {
           for (int k = 0; k < 3; ++k)
           {
-            const double* m = sourceNormals->GetTuple3(ids[k]);
+            // GetTuple3's buffer is shared between threads: copy instead.
+            double m[3];
+            sourceNormals->GetTuple(ids[k], m);
             for (int j = 0; j < 3; ++j)
             {
               normal[j] += w[k] * m[j];
@@ -195,7 +197,9 @@ int vtkBTFTransferOrientation::RequestData(
         bool valid[3];
         for (int k = 0; k < 3; ++k)
         {
-          valid[k] = Project(normal, tangents->GetTuple3(ids[k]), corner[k]);
+          double t[3];
+          tangents->GetTuple(ids[k], t);
+          valid[k] = Project(normal, t, corner[k]);
         }
         double sum[3] = { 0, 0, 0 };
         for (int k = 0; k < 3; ++k)
