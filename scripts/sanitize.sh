@@ -61,8 +61,8 @@ export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$ASAN"
 # The fixtures' set-up (cmake -E tar extracting the CGAL meshes) hangs with
-# the runtime preloaded: it runs first, without it.
+# the runtime preloaded: it runs first, without it, and not again.
 ctest --output-on-failure -R ExtractCGALMeshes
 PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libstdc++.so)"
 xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$PRELOAD" \
-  nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz -FS ".*" "$@"
+  nice -n 10 ctest --output-on-failure --timeout 1800 -j "$(nproc)" -LE fuzz -FS ".*" -E ExtractCGALMeshes "$@"
