@@ -326,10 +326,10 @@ void CheckAtlas(vtkBTFAtlas* atlas, vtkPolyData* input, const std::string& name)
 
 bool Run(vtkBTFAtlas* atlas, vtkPolyData* input, const std::string& name)
 {
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   atlas->SetInputData(input);
   const bool ok = btftest::Run(atlas, catcher);
-  Check(ok, name + " was refused: " + catcher->Message);
+  Check(ok, name + " was refused: " + catcher->GetErrorMessage());
   if (ok)
   {
     CheckAtlas(atlas, input, name);
@@ -418,14 +418,14 @@ int TestBTFAtlas(int, char*[])
     atlas->SetTextureSize(8);
     atlas->SetGutter(2);
     ExpectRefusal(atlas, sphere, "too small for");
-    vtkNew<btftest::ErrorCatcher> catcher;
+    vtkNew<vtkTest::ErrorObserver> catcher;
     btftest::Run(atlas, catcher);
     const std::string key = "the smallest that works is ";
-    const auto at = catcher->Message.find(key);
-    Check(at != std::string::npos, "no smallest size in '" + catcher->Message + "'");
+    const auto at = catcher->GetErrorMessage().find(key);
+    Check(at != std::string::npos, "no smallest size in '" + catcher->GetErrorMessage() + "'");
     if (at != std::string::npos)
     {
-      const int smallest = std::stoi(catcher->Message.substr(at + key.size()));
+      const int smallest = std::stoi(catcher->GetErrorMessage().substr(at + key.size()));
       atlas->SetTextureSize(smallest);
       Run(atlas, sphere, "sphere at the smallest texture size " + std::to_string(smallest));
       atlas->SetTextureSize(smallest - 1);

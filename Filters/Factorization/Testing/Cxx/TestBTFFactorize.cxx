@@ -1,4 +1,5 @@
 // vtkBTFFactorize against samples of known singular values and structure.
+#include "BTFSourcesTestUtilities.h"
 #include "vtkAlgorithm.h"
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFFactorize.h"
@@ -110,18 +111,6 @@ double ReconstructionError(vtkBTFModel* model, vtkImageData* sample, int terms, 
       }
   return relative ? worst : worst / largest;
 }
-
-struct MessageCounter : public vtkCommand
-{
-  static MessageCounter* New() { return new MessageCounter; }
-  void Execute(vtkObject*, unsigned long, void* text) override
-  {
-    ++this->Count;
-    this->Last = static_cast<const char*>(text);
-  }
-  int Count = 0;
-  std::string Last;
-};
 
 const char* MethodName(int method)
 {
@@ -325,27 +314,30 @@ int TestBTFFactorize(int, char*[])
   // 4. N above the rank is clamped with a warning; N = 0 is rejected.
   {
     vtkNew<vtkBTFFactorize> factorize;
-    vtkNew<MessageCounter> warnings, errors;
+    vtkNew<vtkTest::ErrorObserver> warnings, errors;
     factorize->AddObserver(vtkCommand::WarningEvent, warnings);
     factorize->AddObserver(vtkCommand::ErrorEvent, errors);
-    vtkNew<MessageCounter> pipelineErrors;
+    vtkNew<vtkTest::ErrorObserver> pipelineErrors;
     factorize->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
     factorize->SetInputData(known);
     factorize->SetMethodToExact();
     factorize->SetNumberOfTerms(100);
     factorize->Update();
-    if (warnings->Count != 1 || factorize->GetOutput()->GetNumberOfTerms() != 24)
+    if (btftest::CountMessages(warnings->GetWarningMessage(), "Warning: In ") != 1 ||
+      factorize->GetOutput()->GetNumberOfTerms() != 24)
     {
-      std::cerr << "N = 100 on a rank-24 sample: " << warnings->Count << " warnings, "
-                << factorize->GetOutput()->GetNumberOfTerms() << " terms\n";
+      std::cerr << "N = 100 on a rank-24 sample: "
+                << btftest::CountMessages(warnings->GetWarningMessage(), "Warning: In ")
+                << " warnings, " << factorize->GetOutput()->GetNumberOfTerms() << " terms\n";
       ok = false;
     }
     factorize->SetNumberOfTerms(0);
     factorize->Update();
-    if (errors->Count != 1 || errors->Last.find("at least 1") == std::string::npos ||
+    if (btftest::CountMessages(errors->GetErrorMessage()) != 1 ||
+      errors->GetErrorMessage().find("at least 1") == std::string::npos ||
       factorize->GetOutput()->GetNumberOfTerms() != 0)
     {
-      std::cerr << "N = 0 was not rejected: " << errors->Last << "\n";
+      std::cerr << "N = 0 was not rejected: " << errors->GetErrorMessage() << "\n";
       ok = false;
     }
   }
@@ -356,18 +348,18 @@ int TestBTFFactorize(int, char*[])
     auto broken = MakeSample(width, height, grid,
       [&](int x, int k, int c) { return x == 5 + 6 * 2 && k == 7 && c == 1 ? bad : 1.0; });
     vtkNew<vtkBTFFactorize> factorize;
-    vtkNew<MessageCounter> errors;
+    vtkNew<vtkTest::ErrorObserver> errors;
     factorize->AddObserver(vtkCommand::ErrorEvent, errors);
-    vtkNew<MessageCounter> pipelineErrors;
+    vtkNew<vtkTest::ErrorObserver> pipelineErrors;
     factorize->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
     factorize->SetInputData(broken);
     factorize->Update();
-    if (errors->Count != 1 ||
-      errors->Last.find("invalid BTF sample: the sample has a non-finite value") ==
+    if (btftest::CountMessages(errors->GetErrorMessage()) != 1 ||
+      errors->GetErrorMessage().find("invalid BTF sample: the sample has a non-finite value") ==
         std::string::npos ||
-      errors->Last.find("at texel (5, 2), image 7, channel 1") == std::string::npos)
+      errors->GetErrorMessage().find("at texel (5, 2), image 7, channel 1") == std::string::npos)
     {
-      std::cerr << "a non-finite value was not named: '" << errors->Last << "'\n";
+      std::cerr << "a non-finite value was not named: '" << errors->GetErrorMessage() << "'\n";
       ok = false;
     }
   }
@@ -404,7 +396,7 @@ int TestBTFFactorize(int, char*[])
       { vtkBTFFactorize::Exact, vtkBTFFactorize::Gram, vtkBTFFactorize::Randomized })
     {
       vtkNew<vtkBTFFactorize> factorize;
-      vtkNew<MessageCounter> warnings;
+      vtkNew<vtkTest::ErrorObserver> warnings;
       factorize->AddObserver(vtkCommand::WarningEvent, warnings);
       factorize->SetInputData(tiny);
       factorize->SetMethod(method);
@@ -529,19 +521,21 @@ int TestBTFFactorize(int, char*[])
     auto saturated = MakeSample(
       width, height, grid, [](int, int, int) { return std::numeric_limits<float>::max(); });
     vtkNew<vtkBTFFactorize> factorize;
-    vtkNew<MessageCounter> errors;
+    vtkNew<vtkTest::ErrorObserver> errors;
     factorize->AddObserver(vtkCommand::ErrorEvent, errors);
-    vtkNew<MessageCounter> pipelineErrors;
+    vtkNew<vtkTest::ErrorObserver> pipelineErrors;
     factorize->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
     factorize->SetInputData(saturated);
     factorize->SetMethod(method);
     factorize->SetNumberOfTerms(2);
     factorize->Update();
-    if (errors->Count != 1 || errors->Last.find("beyond the float range") == std::string::npos ||
-      errors->Last.find("largest value is 3.40282e+38") == std::string::npos ||
+    if (btftest::CountMessages(errors->GetErrorMessage()) != 1 ||
+      errors->GetErrorMessage().find("beyond the float range") == std::string::npos ||
+      errors->GetErrorMessage().find("largest value is 3.40282e+38") == std::string::npos ||
       factorize->GetOutput()->GetNumberOfTerms() != 0)
     {
-      std::cerr << MethodName(method) << ": FLT_MAX everywhere gave '" << errors->Last << "'\n";
+      std::cerr << MethodName(method) << ": FLT_MAX everywhere gave '" << errors->GetErrorMessage()
+                << "'\n";
       ok = false;
     }
   }

@@ -12,6 +12,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
 
 #include <functional>
 #include <iostream>
@@ -19,31 +20,27 @@
 
 namespace btftest
 {
-// Counts the errors of an algorithm and keeps their messages, so that an
-// expected error does not reach the test's output (where "ERROR:" fails it).
-class ErrorCatcher : public vtkCommand
+// The number of messages in the text a vtkTest::ErrorObserver gathered:
+// VTK starts each error with "ERROR: In " and each warning with
+// "Warning: In ".
+inline int CountMessages(const std::string& text, const std::string& start = "ERROR: In ")
 {
-public:
-  static ErrorCatcher* New() { return new ErrorCatcher; }
-  void Execute(vtkObject*, unsigned long, void* data) override
+  int count = 0;
+  for (auto at = text.find(start); at != std::string::npos; at = text.find(start, at + 1))
   {
-    ++this->Count;
-    this->Message += data ? static_cast<const char*>(data) : "";
-    this->Message += "\n";
+    ++count;
   }
-  int Count = 0;
-  std::string Message;
-};
+  return count;
+}
 
 // Update alg; true when the pipeline succeeded. Errors are caught into
-// catcher (if given) instead of being printed.
-inline bool Run(vtkAlgorithm* alg, ErrorCatcher* catcher = nullptr)
+// catcher (if given, cleared first) instead of being printed.
+inline bool Run(vtkAlgorithm* alg, vtkTest::ErrorObserver* catcher = nullptr)
 {
   unsigned long tag = 0, executiveTag = 0;
   if (catcher)
   {
-    catcher->Count = 0;
-    catcher->Message.clear();
+    catcher->Clear();
     tag = alg->AddObserver(vtkCommand::ErrorEvent, catcher);
     executiveTag = alg->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
   }
@@ -61,10 +58,11 @@ inline bool Run(vtkAlgorithm* alg, ErrorCatcher* catcher = nullptr)
 // expected; otherwise says on std::cerr what came instead.
 inline bool FailsWith(vtkAlgorithm* alg, const char* expected)
 {
-  vtkNew<ErrorCatcher> errors;
-  if (Run(alg, errors) || errors->Message.find(expected) == std::string::npos)
+  vtkNew<vtkTest::ErrorObserver> errors;
+  if (Run(alg, errors) || errors->GetErrorMessage().find(expected) == std::string::npos)
   {
-    std::cerr << "expected an error with \"" << expected << "\", got: " << errors->Message << "\n";
+    std::cerr << "expected an error with \"" << expected << "\", got: " << errors->GetErrorMessage()
+              << "\n";
     return false;
   }
   return true;

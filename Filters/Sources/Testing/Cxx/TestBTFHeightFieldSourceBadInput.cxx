@@ -25,10 +25,10 @@ bool ExpectFailure(const char* what, const char* fragment,
 {
   auto source = Small();
   spoil(source);
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   const bool ran = btftest::Run(source, catcher);
   bool ok = true;
-  if (ran || catcher->Count == 0)
+  if (ran || !catcher->GetError())
   {
     std::cerr << what << ": expected a failure with an error\n";
     ok = false;
@@ -38,9 +38,10 @@ bool ExpectFailure(const char* what, const char* fragment,
     std::cerr << what << ": the output is not empty\n";
     ok = false;
   }
-  if (catcher->Message.find(fragment) == std::string::npos)
+  if (catcher->GetErrorMessage().find(fragment) == std::string::npos)
   {
-    std::cerr << what << ": the messages '" << catcher->Message << "' lack '" << fragment << "'\n";
+    std::cerr << what << ": the messages '" << catcher->GetErrorMessage() << "' lack '" << fragment
+              << "'\n";
     ok = false;
   }
   return ok;
@@ -257,17 +258,18 @@ int TestBTFHeightFieldSourceBadInput(int, char*[])
   }
   vtkNew<vtkImageData> field;
   source->SetHeightImage(nullptr);
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   source->AddObserver(vtkCommand::ErrorEvent, catcher);
-  if (source->GenerateHeightField(field) || catcher->Count != 1)
+  if (source->GenerateHeightField(field) || btftest::CountMessages(catcher->GetErrorMessage()) != 1)
   {
     std::cerr << "GenerateHeightField accepted a User pattern without an image\n";
     ok = false;
   }
   source->SetPatternToTube();
   source->SetHeightScale(nan);
-  if (source->GenerateHeightField(field) || catcher->Count != 2 ||
-    catcher->Message.find("HeightScale is nan") == std::string::npos)
+  if (source->GenerateHeightField(field) ||
+    btftest::CountMessages(catcher->GetErrorMessage()) != 2 ||
+    catcher->GetErrorMessage().find("HeightScale is nan") == std::string::npos)
   {
     std::cerr << "GenerateHeightField accepted HeightScale NaN\n";
     ok = false;

@@ -183,10 +183,10 @@ bool Broken()
   mesh->GetPointData()->SetTCoords(tcoords);
   vtkNew<vtkBTFSurfaceFrames> frames;
   frames->SetInputData(mesh);
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   if (!btftest::Run(frames, catcher))
   {
-    std::cerr << "the broken mesh failed: " << catcher->Message << "\n";
+    std::cerr << "the broken mesh failed: " << catcher->GetErrorMessage() << "\n";
     return false;
   }
   vtkPolyData* out = frames->GetOutput();
@@ -223,10 +223,10 @@ bool BadInput()
   source->SetParametricFunction(patch);
   vtkNew<vtkBTFSurfaceFrames> frames;
   frames->SetInputConnection(source->GetOutputPort());
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   // Texture coordinates are off by default.
   if (btftest::Run(frames, catcher) ||
-    catcher->Message.find("texture coordinates") == std::string::npos)
+    catcher->GetErrorMessage().find("texture coordinates") == std::string::npos)
   {
     std::cerr << "a mesh without texture coordinates was accepted\n";
     ok = false;
@@ -235,7 +235,8 @@ bool BadInput()
   for (double tiling : { 0.0, -2.0, std::nan("") })
   {
     frames->SetTilingFactor(tiling);
-    if (btftest::Run(frames, catcher) || catcher->Message.find("TilingFactor") == std::string::npos)
+    if (btftest::Run(frames, catcher) ||
+      catcher->GetErrorMessage().find("TilingFactor") == std::string::npos)
     {
       std::cerr << "TilingFactor " << tiling << " was accepted\n";
       ok = false;

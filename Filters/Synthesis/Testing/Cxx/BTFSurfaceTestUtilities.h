@@ -60,12 +60,12 @@ inline std::string Text(double value)
 inline void ExpectRefusal(
   vtkPolyDataAlgorithm* algorithm, vtkPolyData* input, const std::string& words)
 {
-  vtkNew<ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   algorithm->SetInputData(input);
   const bool ok = Run(algorithm, catcher);
   Check(!ok, "accepted what should fail with '" + words + "'");
-  Check(catcher->Message.find(words) != std::string::npos,
-    "the message '" + catcher->Message + "' does not say '" + words + "'");
+  Check(catcher->GetErrorMessage().find(words) != std::string::npos,
+    "the message '" + catcher->GetErrorMessage() + "' does not say '" + words + "'");
   Check(algorithm->GetOutput()->GetNumberOfPoints() == 0, "a refusal left an output");
 }
 // A mesh of libcgal-demo's data/meshes, extracted by the ctest fixture.

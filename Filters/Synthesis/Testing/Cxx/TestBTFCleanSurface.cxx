@@ -71,10 +71,10 @@ vtkSmartPointer<vtkPolyData> CleanMesh(vtkBTFCleanSurface* clean, const std::str
   {
     return nullptr;
   }
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   clean->SetInputData(raw);
   const bool ok = btftest::Run(clean, catcher);
-  Check(ok, name + " was refused: " + catcher->Message);
+  Check(ok, name + " was refused: " + catcher->GetErrorMessage());
   if (!ok)
   {
     return nullptr;
@@ -162,13 +162,13 @@ int TestBTFCleanSurface(int, char*[])
     auto torus = btftest::Torus(40, 20);
     clean->SetInputData(torus);
     clean->SetMergeTolerance(0.0);
-    vtkNew<btftest::ErrorCatcher> catcher;
+    vtkNew<vtkTest::ErrorObserver> catcher;
     Check(!btftest::Run(clean, catcher) &&
-        catcher->Message.find("non-manifold edges") != std::string::npos,
+        catcher->GetErrorMessage().find("non-manifold edges") != std::string::npos,
       "the unmerged parametric torus was not refused for its non-manifold edges");
     clean->SetMergeTolerance(1e-9);
     const bool ok = btftest::Run(clean, catcher);
-    Check(ok, "the merged torus was refused: " + catcher->Message);
+    Check(ok, "the merged torus was refused: " + catcher->GetErrorMessage());
     Check(btftest::SurfaceProblem(clean->GetOutput()).empty() &&
         btftest::EulerCharacteristic(clean->GetOutput()) == 0 &&
         clean->GetNumberOfBorderEdges() == 0,

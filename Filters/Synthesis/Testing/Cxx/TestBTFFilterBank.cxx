@@ -203,7 +203,7 @@ bool TestOrientation()
 
 bool TestBadInput()
 {
-  vtkNew<btftest::ErrorCatcher> errors;
+  vtkNew<vtkTest::ErrorObserver> errors;
   vtkNew<vtkBTFFilterBank> bank;
   auto volume = vtkSmartPointer<vtkImageData>::New();
   volume->SetDimensions(4, 4, 3);
@@ -212,18 +212,18 @@ bool TestBadInput()
   scalars->FillValue(1.0f);
   volume->GetPointData()->SetScalars(scalars);
   bank->SetInputData(volume);
-  if (btftest::Run(bank, errors) ||
-    errors.GetPointer()->Message.find("2D image") == std::string::npos)
+  if (btftest::Run(bank, errors) || errors->GetErrorMessage().find("2D image") == std::string::npos)
   {
-    std::cerr << "a 3D image was not refused: " << errors->Message << "\n";
+    std::cerr << "a 3D image was not refused: " << errors->GetErrorMessage() << "\n";
     return false;
   }
   auto bare = vtkSmartPointer<vtkImageData>::New();
   bare->SetDimensions(4, 4, 1);
   bank->SetInputData(bare);
-  if (btftest::Run(bank, errors) || errors->Message.find("no point scalars") == std::string::npos)
+  if (btftest::Run(bank, errors) ||
+    errors->GetErrorMessage().find("no point scalars") == std::string::npos)
   {
-    std::cerr << "an image without scalars was not refused: " << errors->Message << "\n";
+    std::cerr << "an image without scalars was not refused: " << errors->GetErrorMessage() << "\n";
     return false;
   }
   return true;

@@ -106,7 +106,7 @@ double Smoothness(vtkPolyData* out, int n)
   return vtkMath::DegreesFromRadians(sum / edges.size());
 }
 
-bool Field(vtkBTFOrientationField* field, vtkPolyData* input, btftest::ErrorCatcher* catcher)
+bool Field(vtkBTFOrientationField* field, vtkPolyData* input, vtkTest::ErrorObserver* catcher)
 {
   field->SetInputData(input);
   return btftest::Run(field, catcher);
@@ -116,9 +116,9 @@ bool Field(vtkBTFOrientationField* field, vtkPolyData* input, btftest::ErrorCatc
 // and the count of singular triangles the count of nonzero indices.
 void CheckIndices(vtkBTFOrientationField* field, vtkPolyData* input, const std::string& name)
 {
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   const bool ok = Field(field, input, catcher);
-  Check(ok, name + " was refused: " + catcher->Message);
+  Check(ok, name + " was refused: " + catcher->GetErrorMessage());
   vtkPolyData* out = field->GetOutput();
   CheckFrames(out, name);
   const long chi = btftest::EulerCharacteristic(out);
@@ -152,7 +152,7 @@ void CheckIndices(vtkBTFOrientationField* field, vtkPolyData* input, const std::
 int TestBTFOrientationField(int, char*[])
 {
   vtkNew<vtkBTFOrientationField> field;
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   bool ok = false;
 
   // A tilted plane and a constant direction: the projection, exactly, for
@@ -176,7 +176,7 @@ int TestBTFOrientationField(int, char*[])
   {
     field->SetSymmetry(n);
     ok = Field(field, plane->GetOutput(), catcher);
-    Check(ok, "the plane was refused: " + catcher->Message);
+    Check(ok, "the plane was refused: " + catcher->GetErrorMessage());
     vtkPolyData* out = field->GetOutput();
     CheckFrames(out, "plane");
     double worst = 0.0;

@@ -90,7 +90,7 @@ void CheckNormals(vtkPolyData* surface, const std::string& name)
     against == 0, name + ": " + std::to_string(against) + " triangles face against the normals");
 }
 
-bool Retile(vtkBTFRetile* retile, vtkPolyData* input, btftest::ErrorCatcher* catcher)
+bool Retile(vtkBTFRetile* retile, vtkPolyData* input, vtkTest::ErrorObserver* catcher)
 {
   retile->SetInputData(input);
   return btftest::Run(retile, catcher);
@@ -123,7 +123,7 @@ void CheckMetrics(vtkBTFRetile* retile, vtkPolyData* input, const std::string& n
 int TestBTFRetile(int, char*[])
 {
   vtkNew<vtkBTFRetile> retile;
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   bool ok = false;
 
   // The quadric patch to a vertex count: points on z = x^2 / 2 + y^2 / 4
@@ -132,7 +132,7 @@ int TestBTFRetile(int, char*[])
     auto patch = btftest::QuadricPatch(64);
     retile->SetTargetNumberOfVertices(3000);
     ok = Retile(retile, patch, catcher);
-    Check(ok, "the quadric patch was refused: " + catcher->Message);
+    Check(ok, "the quadric patch was refused: " + catcher->GetErrorMessage());
     vtkPolyData* out = retile->GetOutput();
     const double count = static_cast<double>(out->GetNumberOfPoints());
     Check(std::abs(count / 3000.0 - 1.0) < 0.05,
@@ -169,7 +169,7 @@ int TestBTFRetile(int, char*[])
     // ProtectBorders: every input border vertex stays.
     retile->ProtectBordersOn();
     ok = Retile(retile, patch, catcher);
-    Check(ok, "the protected quadric was refused: " + catcher->Message);
+    Check(ok, "the protected quadric was refused: " + catcher->GetErrorMessage());
     std::set<std::vector<double>> kept;
     for (vtkIdType i = 0; i < retile->GetOutput()->GetNumberOfPoints(); ++i)
     {
@@ -195,7 +195,7 @@ int TestBTFRetile(int, char*[])
     auto torus = btftest::Torus(120, 60);
     retile->SetTargetEdgeLength(0.07);
     ok = Retile(retile, torus, catcher);
-    Check(ok, "the torus was refused: " + catcher->Message);
+    Check(ok, "the torus was refused: " + catcher->GetErrorMessage());
     vtkPolyData* out = retile->GetOutput();
     const double mean = btftest::FieldValue(out, vtkBTFRetile::MEAN_EDGE_LENGTH());
     Check(std::abs(mean / 0.07 - 1.0) < 0.15, "torus: mean edge length " + Text(mean));
@@ -223,7 +223,7 @@ int TestBTFRetile(int, char*[])
     auto sphere = btftest::Sphere(radius, 64);
     retile->SetTargetNumberOfVertices(2000);
     ok = Retile(retile, sphere, catcher);
-    Check(ok, "the sphere was refused: " + catcher->Message);
+    Check(ok, "the sphere was refused: " + catcher->GetErrorMessage());
     vtkPolyData* out = retile->GetOutput();
     Check(std::abs(out->GetNumberOfPoints() / 2000.0 - 1.0) < 0.05, "sphere: vertex count");
     double inside = 0.0, outside = 0.0, outward = 1.0;
@@ -259,7 +259,7 @@ int TestBTFRetile(int, char*[])
     ExpectRefusal(retile, cube, "Hausdorff distance");
     retile->SetFeatureAngle(45.0);
     ok = Retile(retile, cube, catcher);
-    Check(ok, "the cube with features was refused: " + catcher->Message);
+    Check(ok, "the cube with features was refused: " + catcher->GetErrorMessage());
     vtkPolyData* out = retile->GetOutput();
     double off = 0.0;
     int corners = 0;
@@ -285,7 +285,7 @@ int TestBTFRetile(int, char*[])
   {
     retile->SetTargetNumberOfVertices(10000);
     ok = Retile(retile, holes, catcher);
-    Check(ok, "holes.off was refused: " + catcher->Message);
+    Check(ok, "holes.off was refused: " + catcher->GetErrorMessage());
     std::vector<std::pair<vtkIdType, vtkIdType>> border;
     std::size_t before = 0, after = 0;
     btftest::Borders(holes, border, before);

@@ -473,24 +473,11 @@ void Direction(float theta, float phi, double d[3])
 }
 
 //------------------------------------------------------------------------------
-class ErrorCounter : public vtkCommand
-{
-public:
-  static ErrorCounter* New() { return new ErrorCounter; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    ++this->Count;
-    this->Last = data ? static_cast<const char*>(data) : "";
-  }
-  int Count = 0;
-  std::string Last;
-};
-
 struct Run
 {
   vtkSmartPointer<vtkBTFUBO2014Reader> Reader;
   int Ok = 0;
-  int Errors = 0;
+  bool Failed = false;
   std::string Message;
 };
 
@@ -519,7 +506,7 @@ Run Read(const std::string& path, int port, vtkBTFUBO2014Reader* existing = null
     run.Reader = vtkSmartPointer<vtkBTFUBO2014Reader>::New();
   }
   run.Reader->SetFileName(path.empty() ? nullptr : path.c_str());
-  vtkNew<ErrorCounter> errors, executiveErrors;
+  vtkNew<vtkTest::ErrorObserver> errors, executiveErrors;
   const unsigned long tag = run.Reader->AddObserver(vtkCommand::ErrorEvent, errors);
   const unsigned long executiveTag =
     run.Reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
@@ -527,8 +514,8 @@ Run Read(const std::string& path, int port, vtkBTFUBO2014Reader* existing = null
                     : run.Reader->GetExecutive()->Update(port);
   run.Reader->RemoveObserver(tag);
   run.Reader->GetExecutive()->RemoveObserver(executiveTag);
-  run.Errors = errors->Count;
-  run.Message = errors->Last;
+  run.Failed = errors->GetError();
+  run.Message = errors->GetErrorMessage();
   return run;
 }
 
@@ -536,12 +523,11 @@ bool ExpectFailure(
   const std::string& what, const std::string& data, const std::string& fragment, int port = 0)
 {
   const Run run = Read(Save("corrupt", data), port);
-  if (run.Ok || run.Errors < 1 || run.Message.find("UBO2014 file '") == std::string::npos ||
+  if (run.Ok || !run.Failed || run.Message.find("UBO2014 file '") == std::string::npos ||
     run.Message.find(fragment) == std::string::npos)
   {
     std::cerr << what << ": expected a failed update with an error naming '" << fragment
-              << "', got ok=" << run.Ok << ", " << run.Errors << " errors, last '" << run.Message
-              << "'\n";
+              << "', got ok=" << run.Ok << ", errors '" << run.Message << "'\n";
     return false;
   }
   return true;
@@ -722,7 +708,7 @@ bool CheckValid(const std::string& what, const Spec& spec)
   btfiotest::KeepSeed("ubo2014", path);
   btfiotest::KeepSeed("ubo2014_model", path);
   Run run = Read(path, 0);
-  if (!run.Ok || run.Errors)
+  if (!run.Ok || run.Failed)
   {
     std::cerr << what << ": reading failed: " << run.Message << "\n";
     return false;
@@ -731,7 +717,7 @@ bool CheckValid(const std::string& what, const Spec& spec)
   // Port 0's update also produced port 1.
   ok &= CheckFactors(what + " (port 1 with port 0)", spec, run.Reader->GetOutput(1));
   Run factors = Read(path, 1);
-  if (!factors.Ok || factors.Errors)
+  if (!factors.Ok || factors.Failed)
   {
     std::cerr << what << ": reading the factors failed: " << factors.Message << "\n";
     return false;
@@ -760,12 +746,11 @@ bool CheckTruncations(const std::string& what, const std::string& data, int port
   {
     Save("prefix", data.substr(0, n));
     const Run run = Read(path, port);
-    if (run.Ok || run.Errors < 1 || run.Message.find("UBO2014 file '") == std::string::npos ||
+    if (run.Ok || !run.Failed || run.Message.find("UBO2014 file '") == std::string::npos ||
       run.Message.find("truncated") == std::string::npos)
     {
       std::cerr << what << ": the prefix of " << n << " of " << data.size()
-                << " bytes gave ok=" << run.Ok << ", " << run.Errors << " errors, last '"
-                << run.Message << "'\n";
+                << " bytes gave ok=" << run.Ok << ", errors '" << run.Message << "'\n";
       std::remove(path.c_str());
       return false;
     }
@@ -805,7 +790,7 @@ bool CheckLazyPorts()
   Run cutInfo = Read(cut, -1);
   cutInfo.Reader->GetOutputInformation(0)->Get(
     vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  if (!cutInfo.Ok || cutInfo.Errors || !std::equal(extent, extent + 6, expected0))
+  if (!cutInfo.Ok || cutInfo.Failed || !std::equal(extent, extent + 6, expected0))
   {
     std::cerr << "lazy: RequestInformation read more than the header\n";
     ok = false;
@@ -839,7 +824,7 @@ bool CheckLazyPorts()
   const std::string model = Save("model5", Write(spec));
   ok &= ExpectFailure("colour model 5 on port 0", Write(spec), "colour model 5");
   Run model1 = Read(model, 1);
-  if (!model1.Ok || model1.Errors ||
+  if (!model1.Ok || model1.Failed ||
     !CheckFactors("colour model 5 port 1", spec, model1.Reader->GetOutput(1)))
   {
     std::cerr << "lazy: port 1 of a colour model 5 file failed: " << model1.Message << "\n";
@@ -1021,18 +1006,20 @@ bool CheckCorruptions()
   ok &= ExpectFailure("a factor beyond float", Write(wide), "non-finite value");
   {
     vtkNew<vtkBTFUBO2014ModelReader> reader;
-    vtkNew<ErrorCounter> errors, executiveErrors;
+    vtkNew<vtkTest::ErrorObserver> errors, executiveErrors;
     reader->AddObserver(vtkCommand::ErrorEvent, errors);
     reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
     reader->SetFileName(Save("wide", Write(wide)).c_str());
     reader->Update();
     // Stored texel 4 is x 1 of file row 1, the bottom one: VTK texel (1, 0).
-    if (errors->Count < 1 ||
-      errors->Last.find("S*V^T at texel 1, component 0 of channel 1 is 9.9e+86, beyond the range "
-                        "of the model's floats") == std::string::npos ||
+    if (!errors->GetError() ||
+      errors->GetErrorMessage().find(
+        "S*V^T at texel 1, component 0 of channel 1 is 9.9e+86, beyond the range "
+        "of the model's floats") == std::string::npos ||
       reader->GetOutput()->GetNumberOfChannels() != 0)
     {
-      std::cerr << "a factor beyond float in the model reader: '" << errors->Last << "'\n";
+      std::cerr << "a factor beyond float in the model reader: '" << errors->GetErrorMessage()
+                << "'\n";
       ok = false;
     }
     std::remove(PathOf("wide").c_str());

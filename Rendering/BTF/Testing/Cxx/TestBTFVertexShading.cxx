@@ -127,10 +127,10 @@ bool Expect(bool condition, const std::string& what)
 // An error run: fails, with `words` in the message.
 bool ExpectError(vtkBTFVertexShading* shading, const std::string& words, const std::string& what)
 {
-  vtkNew<btftest::ErrorCatcher> catcher;
+  vtkNew<vtkTest::ErrorObserver> catcher;
   const bool ran = btftest::Run(shading, catcher);
-  return Expect(!ran && catcher->Message.find(words) != std::string::npos,
-    what + " (message: " + catcher->Message + ")");
+  return Expect(!ran && catcher->GetErrorMessage().find(words) != std::string::npos,
+    what + " (message: " + catcher->GetErrorMessage() + ")");
 }
 }
 
