@@ -1,6 +1,7 @@
 #include "vtkBTFAtlas.h"
 
 #include "vtkBTFCleanSurface.h"
+#include "vtkBTFMetrics.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -1095,19 +1096,6 @@ std::vector<double> ComponentAreas(const Surface& s, std::vector<vtkIdType>& com
   }
   return areas;
 }
-
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-vtkSmartPointer<vtkDoubleArray> Value(const char* name, double value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(value);
-  return array;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -1387,16 +1375,16 @@ int vtkBTFAtlas::RequestData(
   output->GetCellData()->AddArray(chartIds);
   output->GetFieldData()->ShallowCopy(clean->GetFieldData());
   vtkFieldData* fd = output->GetFieldData();
-  fd->AddArray(Value(CHARTS(), static_cast<double>(charts.size())));
-  fd->AddArray(Value(UTILIZATION(), stretch.A2));
-  fd->AddArray(Value(STRETCH_L2(), stretch.NormalizedL2()));
-  fd->AddArray(Value(STRETCH_LINF(), stretch.NormalizedLInf()));
-  fd->AddArray(Value(TEXELS_PER_UNIT_LENGTH(), k));
-  fd->AddArray(Value(LSCM_CHARTS(), byMethod[LSCM]));
-  fd->AddArray(Value(ARAP_CHARTS(), byMethod[ARAP]));
-  fd->AddArray(Value(SPLIT_CHARTS(), static_cast<double>(splits)));
-  fd->AddArray(Value(FLIPPED_TRIANGLES(), static_cast<double>(stretch.Flipped)));
-  fd->AddArray(Value(SECONDS(), Seconds(start)));
+  vtkBTFMetrics::Add(fd, CHARTS(), static_cast<double>(charts.size()));
+  vtkBTFMetrics::Add(fd, UTILIZATION(), stretch.A2);
+  vtkBTFMetrics::Add(fd, STRETCH_L2(), stretch.NormalizedL2());
+  vtkBTFMetrics::Add(fd, STRETCH_LINF(), stretch.NormalizedLInf());
+  vtkBTFMetrics::Add(fd, TEXELS_PER_UNIT_LENGTH(), k);
+  vtkBTFMetrics::Add(fd, LSCM_CHARTS(), byMethod[LSCM]);
+  vtkBTFMetrics::Add(fd, ARAP_CHARTS(), byMethod[ARAP]);
+  vtkBTFMetrics::Add(fd, SPLIT_CHARTS(), static_cast<double>(splits));
+  vtkBTFMetrics::Add(fd, FLIPPED_TRIANGLES(), static_cast<double>(stretch.Flipped));
+  vtkBTFMetrics::Add(fd, SECONDS(), vtkBTFMetrics::SecondsSince(start));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 #include "vtkBTFOrientationField.h"
 
 #include "vtkBTFCleanSurface.h"
+#include "vtkBTFMetrics.h"
 #include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -93,19 +94,6 @@ Vec Transport(const Vec& a, const Vec& b, const Vec& v)
   const Vec kv = Cross(k, v);
   const double s = Dot(k, v) / (1.0 + c);
   return { c * v[0] + kv[0] + s * k[0], c * v[1] + kv[1] + s * k[1], c * v[2] + kv[2] + s * k[2] };
-}
-
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-vtkSmartPointer<vtkDoubleArray> Value(const char* name, double value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(value);
-  return array;
 }
 }
 
@@ -441,14 +429,14 @@ int vtkBTFOrientationField::RequestData(
   pd->AddArray(bitangents);
   output->GetCellData()->AddArray(indices);
   vtkFieldData* fd = output->GetFieldData();
-  fd->AddArray(Value(SMOOTHNESS(), smoothness));
-  fd->AddArray(Value(DEVIATION(), aligned ? deviation / aligned * 180.0 / M_PI : 0.0));
+  vtkBTFMetrics::Add(fd, SMOOTHNESS(), smoothness);
+  vtkBTFMetrics::Add(fd, DEVIATION(), aligned ? deviation / aligned * 180.0 / M_PI : 0.0);
   vtkNew<vtkIdTypeArray> singularities;
   singularities->SetName(SINGULARITIES());
   singularities->InsertNextValue(singular);
   fd->AddArray(singularities);
-  fd->AddArray(Value(INDEX_SUM(), indexSum));
-  fd->AddArray(Value(SECONDS(), Seconds(start)));
+  vtkBTFMetrics::Add(fd, INDEX_SUM(), indexSum);
+  vtkBTFMetrics::Add(fd, SECONDS(), vtkBTFMetrics::SecondsSince(start));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 #include "vtkBTFRetile.h"
 
 #include "vtkBTFCleanSurface.h"
+#include "vtkBTFMetrics.h"
 #include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -84,20 +85,6 @@ struct Projection
     return this->Remeshed->point(v);
   }
 };
-
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-template <typename T>
-vtkSmartPointer<vtkDoubleArray> Value(const char* name, T value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(static_cast<double>(value));
-  return array;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -466,16 +453,16 @@ int vtkBTFRetile::RequestData(
   passesArray->SetName(PASSES());
   passesArray->InsertNextValue(std::min(pass + 1, passes));
   fd->AddArray(passesArray);
-  fd->AddArray(Value(TARGET_EDGE_LENGTH(), length));
-  fd->AddArray(Value(MEAN_EDGE_LENGTH(), mean));
-  fd->AddArray(Value(MINIMUM_ANGLE(), minimumAngle));
+  vtkBTFMetrics::Add(fd, TARGET_EDGE_LENGTH(), length);
+  vtkBTFMetrics::Add(fd, MEAN_EDGE_LENGTH(), mean);
+  vtkBTFMetrics::Add(fd, MINIMUM_ANGLE(), minimumAngle);
   vtkNew<vtkDoubleArray> spread;
   spread->SetName(EDGE_LENGTH_SPREAD());
   spread->SetNumberOfComponents(3);
   spread->InsertNextTuple3(deviation / mean, shortest / mean, longest / mean);
   fd->AddArray(spread);
-  fd->AddArray(Value(HAUSDORFF_DISTANCE(), hausdorff));
-  fd->AddArray(Value(SECONDS(), Seconds(start)));
+  vtkBTFMetrics::Add(fd, HAUSDORFF_DISTANCE(), hausdorff);
+  vtkBTFMetrics::Add(fd, SECONDS(), vtkBTFMetrics::SecondsSince(start));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -7,4 +7,4 @@ set(classes
 
 vtk_module_add_module(vtkbtf::Core
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkBTFVocabulary.h)
+  NOWRAP_HEADERS vtkBTFMetrics.h vtkBTFVocabulary.h)
