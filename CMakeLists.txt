@@ -56,16 +56,17 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 # needs an object store all the same.
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 
-# pytest files of a module run under ctest with the build tree's package.
+# pytest files of a module run under ctest with the build tree's package
+# and the tests' shared helpers (Testing/Python/btftesting.py, a plugin).
 function (vtkbtf_add_python_tests)
   foreach (test_file IN LISTS ARGN)
     get_filename_component(test_name "${test_file}" NAME_WE)
     add_test(NAME "${_vtk_build_test}Python-${test_name}"
-      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider -p btftesting
               "${CMAKE_CURRENT_SOURCE_DIR}/${test_file}"
       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties("${_vtk_build_test}Python-${test_name}" PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${vtkbtf_python_build_dir};VTKBTF_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+      ENVIRONMENT "PYTHONPATH=${vtkbtf_python_build_dir}:${CMAKE_SOURCE_DIR}/Testing/Python;VTKBTF_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
   endforeach ()
 endfunction ()
 

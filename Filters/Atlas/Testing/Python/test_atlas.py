@@ -7,12 +7,11 @@ import re
 
 import numpy as np
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
-from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
 
 import vtkbtf
+from btftesting import run_catching_errors
 
 
 def torus():
@@ -26,19 +25,6 @@ def torus():
 
 def field(surface, name):
     return numpy_support.vtk_to_numpy(surface.GetFieldData().GetArray(name))[0]
-
-
-def run_catching_errors(algorithm):
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def catch(caller, event, message):
-        messages.append(message)
-
-    algorithm.AddObserver("ErrorEvent", catch)
-    algorithm.GetExecutive().AddObserver("ErrorEvent", catch)
-    ok = algorithm.GetExecutive().Update()
-    return ok, "".join(messages)
 
 
 def test_torus_atlas():

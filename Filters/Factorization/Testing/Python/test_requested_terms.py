@@ -13,6 +13,7 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection
 
 import vtkbtf
+from btftesting import small_factorization
 
 REQUESTED = vtkbtf.vtkBTFModelAlgorithm.REQUESTED_TERMS()
 
@@ -33,14 +34,8 @@ def taken(counts):
 
 
 def make_pipeline(terms=12):
-    source = vtkbtf.vtkBTFHeightFieldSource()
-    source.SetPatternToHole()
-    source.SetTextureSize(32, 32)
-    source.SetAngularResolution(4, 4, 4, 4)
-    source.SetRaysPerTexel(1)
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputConnection(source.GetOutputPort())
-    factorize.SetNumberOfTerms(terms)
+    factorize = small_factorization("Hole", terms, exact=False)
+    source = factorize.GetInputAlgorithm()
     quantize = vtkbtf.vtkBTFQuantize()
     quantize.SetInputConnection(factorize.GetOutputPort())
     return source, factorize, quantize

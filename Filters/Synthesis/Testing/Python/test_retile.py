@@ -6,12 +6,12 @@ with their message."""
 import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkPoints
+from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
 
 import vtkbtf
+from btftesting import run_catching_errors
 
 
 def arrays(surface):
@@ -27,19 +27,6 @@ def field(surface, name):
 def area(points, triangles):
     p = points[triangles]
     return 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum()
-
-
-def run_catching_errors(algorithm):
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def catch(caller, event, message):
-        messages.append(message)
-
-    algorithm.AddObserver("ErrorEvent", catch)
-    algorithm.GetExecutive().AddObserver("ErrorEvent", catch)
-    ok = algorithm.GetExecutive().Update()
-    return ok, "".join(messages)
 
 
 @pytest.fixture(scope="module")

@@ -23,20 +23,13 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
 
 import vtkbtf
+from btftesting import small_factorization
 
 SIZE = 200
 
 
 def make_pipeline():
-    source = vtkbtf.vtkBTFHeightFieldSource()
-    source.SetPatternToBean()
-    source.SetTextureSize(16, 16)
-    source.SetAngularResolution(4, 4, 4, 4)
-    source.SetRaysPerTexel(1)
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputConnection(source.GetOutputPort())
-    factorize.SetMethodToExact()
-    factorize.SetNumberOfTerms(6)
+    factorize = small_factorization("Bean", 6, size=16)
 
     patch = vtkParametricFunctionSource()
     patch.SetParametricFunction(vtkbtf.vtkBTFParametricQuadricPatch())

@@ -10,19 +10,7 @@ from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection
 
 import vtkbtf
-
-
-def make_factorization(terms=8):
-    source = vtkbtf.vtkBTFHeightFieldSource()
-    source.SetPatternToHole()
-    source.SetTextureSize(32, 32)
-    source.SetAngularResolution(4, 4, 4, 4)
-    source.SetRaysPerTexel(1)
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputConnection(source.GetOutputPort())
-    factorize.SetMethodToExact()
-    factorize.SetNumberOfTerms(terms)
-    return factorize
+from btftesting import small_factorization
 
 
 def make_surface(model):
@@ -66,7 +54,7 @@ def make_shading(surface):
 
 
 def test_colors_are_the_srgb_of_the_radiance():
-    factorize = make_factorization()
+    factorize = small_factorization("Hole", 8)
     factorize.Update()
     model = vtkbtf.vtkBTFModel()
     model.DeepCopy(factorize.GetOutput())
@@ -88,7 +76,7 @@ def test_colors_are_the_srgb_of_the_radiance():
 
 
 def test_shading_asks_the_factorization_for_its_terms():
-    factorize = make_factorization(terms=8)
+    factorize = small_factorization("Hole", 8)
     factorize.Update()
     shading = make_shading(make_surface(factorize.GetOutput()))
     shading.SetBTFConnection(factorize.GetOutputPort())
@@ -98,7 +86,7 @@ def test_shading_asks_the_factorization_for_its_terms():
 
 
 def test_missing_geometry_maps_is_an_error():
-    factorize = make_factorization(terms=2)
+    factorize = small_factorization("Hole", 2)
     factorize.Update()
     surface = make_surface(factorize.GetOutput())
     surface.GetPointData().RemoveArray("GeometryMaps")
