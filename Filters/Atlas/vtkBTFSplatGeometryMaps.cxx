@@ -21,6 +21,7 @@
 #include "vtkStaticPointLocator.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -186,20 +187,32 @@ struct Target
   int Chart;
 };
 
-// Bilinear read (repeated) of the model's first `terms` terms of every
-// channel at texture coordinates (u, v), into out (C terms values).
-void ReadBack(vtkBTFModel* model, int terms, double u, double v, double* out)
+// The four texels (repeated) and weights of a bilinear read at texture
+// coordinates (u, v) of a w x h texture.
+void BilinearTexels(int w, int h, double u, double v, vtkIdType texels[4], double weights[4])
 {
-  const int w = model->GetWidth(), h = model->GetHeight(), n = model->GetNumberOfTerms();
   const double x = u * w - 0.5, y = v * h - 0.5;
   const double fx = std::floor(x), fy = std::floor(y);
   const double ax = x - fx, ay = y - fy;
   const long long x0 = static_cast<long long>(fx), y0 = static_cast<long long>(fy);
-  const vtkIdType texels[4] = { Wrap(x0, w) + static_cast<vtkIdType>(w) * Wrap(y0, h),
-    Wrap(x0 + 1, w) + static_cast<vtkIdType>(w) * Wrap(y0, h),
-    Wrap(x0, w) + static_cast<vtkIdType>(w) * Wrap(y0 + 1, h),
-    Wrap(x0 + 1, w) + static_cast<vtkIdType>(w) * Wrap(y0 + 1, h) };
-  const double weights[4] = { (1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay };
+  texels[0] = Wrap(x0, w) + static_cast<vtkIdType>(w) * Wrap(y0, h);
+  texels[1] = Wrap(x0 + 1, w) + static_cast<vtkIdType>(w) * Wrap(y0, h);
+  texels[2] = Wrap(x0, w) + static_cast<vtkIdType>(w) * Wrap(y0 + 1, h);
+  texels[3] = Wrap(x0 + 1, w) + static_cast<vtkIdType>(w) * Wrap(y0 + 1, h);
+  weights[0] = (1 - ax) * (1 - ay);
+  weights[1] = ax * (1 - ay);
+  weights[2] = (1 - ax) * ay;
+  weights[3] = ax * ay;
+}
+
+// Bilinear read (repeated) of the model's first `terms` terms of every
+// channel at texture coordinates (u, v), into out (C terms values).
+void ReadBack(vtkBTFModel* model, int terms, double u, double v, double* out)
+{
+  const int n = model->GetNumberOfTerms();
+  vtkIdType texels[4];
+  double weights[4];
+  BilinearTexels(model->GetWidth(), model->GetHeight(), u, v, texels, weights);
   for (int c = 0; c < model->GetNumberOfChannels(); ++c)
   {
     const float* maps = model->GetGeometryMaps(c)->GetPointer(0);
@@ -690,136 +703,163 @@ int vtkBTFSplatGeometryMaps::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  // Splatting, in vertex order.
-  std::vector<double> g(K);
-  for (vtkIdType v = 0; v < V; ++v)
+  // The reconstruction T: per-vertex coefficients (V x K) to texel values
+  // (sums, texels x K): the splats normalized by their weights, the charts
+  // no splat reached, the pull-push. T is linear in the coefficients (the
+  // weights and confidences do not depend on them); the first pass
+  // accumulates the weights, the coverage and the empty charts.
+  vtkIdType insideTexels = 0, covered = 0;
+  int emptyCharts = 0;
+  std::vector<vtkIdType> fillVertex(charts, -1);
+  auto splat = [&](const std::vector<double>& coefficients, bool first) -> bool
   {
-    if (v % 4096 == 0)
+    std::fill(sums.begin(), sums.end(), 0.0);
+    for (vtkIdType v = 0; v < V; ++v)
     {
-      this->UpdateProgress(0.3 + 0.4 * static_cast<double>(v) / V);
-      if (this->GetAbortExecute())
+      if (v % 4096 == 0)
       {
-        output->Initialize();
-        return 0;
-      }
-    }
-    gprime->GetTuple(v, g.data());
-    const double area = areas[v] > 0.0 ? areas[v] : meanArea;
-    const double h = std::sqrt(2.0 * area / std::sqrt(3.0));
-    double p[3];
-    retiledPoints->GetPoint(v, p);
-    for (const Target& target : targets[v])
-    {
-      const TriangleMap& map = maps[target.Triangle];
-      double corners[3][3], b[3];
-      btfatlas::Corners(triangles, target.Triangle, corners);
-      if (!map.Valid || !btfatlas::PlaneBarycentric(corners[0], corners[1], corners[2], p, b))
-      {
-        continue;
-      }
-      const double cx = b[0] * map.Texel[0][0] + b[1] * map.Texel[1][0] + b[2] * map.Texel[2][0];
-      const double cy = b[0] * map.Texel[0][1] + b[1] * map.Texel[1][1] + b[2] * map.Texel[2][1];
-      const double(*M)[2] = map.M;
-      const double k2 = kernelScale * kernelScale * h * h;
-      const double vxx = k2 * (M[0][0] * M[0][0] + M[0][1] * M[0][1]) + PrefilterVariance;
-      const double vxy = k2 * (M[0][0] * M[1][0] + M[0][1] * M[1][1]);
-      const double vyy = k2 * (M[1][0] * M[1][0] + M[1][1] * M[1][1]) + PrefilterVariance;
-      const double detV = vxx * vyy - vxy * vxy;
-      const double ixx = vyy / detV, ixy = -vxy / detV, iyy = vxx / detV;
-      const double mass = area * std::abs(M[0][0] * M[1][1] - M[0][1] * M[1][0]) /
-        (2.0 * vtkMath::Pi() * std::sqrt(detV) * normalization);
-      const double rx = support * std::sqrt(vxx), ry = support * std::sqrt(vyy);
-      if (!(rx < X && ry < Y))
-      {
-        continue;
-      }
-      const long long x0 = static_cast<long long>(std::ceil(cx - rx));
-      const long long x1 = static_cast<long long>(std::floor(cx + rx));
-      const long long y0 = static_cast<long long>(std::ceil(cy - ry));
-      const long long y1 = static_cast<long long>(std::floor(cy + ry));
-      for (long long y = y0; y <= y1; ++y)
-      {
-        const double dy = y - cy;
-        const vtkIdType row = static_cast<vtkIdType>(X) * Wrap(y, Y);
-        for (long long x = x0; x <= x1; ++x)
+        if (first)
         {
-          const double dx = x - cx;
-          const double q = ixx * dx * dx + 2.0 * ixy * dx * dy + iyy * dy * dy;
-          if (q >= support * support)
+          this->UpdateProgress(0.3 + 0.4 * static_cast<double>(v) / V);
+        }
+        if (this->GetAbortExecute())
+        {
+          return false;
+        }
+      }
+      const double* g = &coefficients[static_cast<std::size_t>(v) * K];
+      const double area = areas[v] > 0.0 ? areas[v] : meanArea;
+      const double h = std::sqrt(2.0 * area / std::sqrt(3.0));
+      double p[3];
+      retiledPoints->GetPoint(v, p);
+      for (const Target& target : targets[v])
+      {
+        const TriangleMap& map = maps[target.Triangle];
+        double corners[3][3], b[3];
+        btfatlas::Corners(triangles, target.Triangle, corners);
+        if (!map.Valid || !btfatlas::PlaneBarycentric(corners[0], corners[1], corners[2], p, b))
+        {
+          continue;
+        }
+        const double cx = b[0] * map.Texel[0][0] + b[1] * map.Texel[1][0] + b[2] * map.Texel[2][0];
+        const double cy = b[0] * map.Texel[0][1] + b[1] * map.Texel[1][1] + b[2] * map.Texel[2][1];
+        const double(*M)[2] = map.M;
+        const double k2 = kernelScale * kernelScale * h * h;
+        const double vxx = k2 * (M[0][0] * M[0][0] + M[0][1] * M[0][1]) + PrefilterVariance;
+        const double vxy = k2 * (M[0][0] * M[1][0] + M[0][1] * M[1][1]);
+        const double vyy = k2 * (M[1][0] * M[1][0] + M[1][1] * M[1][1]) + PrefilterVariance;
+        const double detV = vxx * vyy - vxy * vxy;
+        const double ixx = vyy / detV, ixy = -vxy / detV, iyy = vxx / detV;
+        const double mass = area * std::abs(M[0][0] * M[1][1] - M[0][1] * M[1][0]) /
+          (2.0 * vtkMath::Pi() * std::sqrt(detV) * normalization);
+        const double rx = support * std::sqrt(vxx), ry = support * std::sqrt(vyy);
+        if (!(rx < X && ry < Y))
+        {
+          continue;
+        }
+        const long long x0 = static_cast<long long>(std::ceil(cx - rx));
+        const long long x1 = static_cast<long long>(std::floor(cx + rx));
+        const long long y0 = static_cast<long long>(std::ceil(cy - ry));
+        const long long y1 = static_cast<long long>(std::floor(cy + ry));
+        for (long long y = y0; y <= y1; ++y)
+        {
+          const double dy = y - cy;
+          const vtkIdType row = static_cast<vtkIdType>(X) * Wrap(y, Y);
+          for (long long x = x0; x <= x1; ++x)
           {
-            continue;
-          }
-          const vtkIdType id = Wrap(x, X) + row;
-          if (label[id] != target.Chart)
-          {
-            continue;
-          }
-          const double w = mass * (sinc ? Lanczos(std::sqrt(q)) : std::exp(-0.5 * q));
-          weight[id] += w;
-          double* sum = &sums[static_cast<std::size_t>(id) * K];
-          for (int k = 0; k < K; ++k)
-          {
-            sum[k] += w * g[k];
+            const double dx = x - cx;
+            const double q = ixx * dx * dx + 2.0 * ixy * dx * dy + iyy * dy * dy;
+            if (q >= support * support)
+            {
+              continue;
+            }
+            const vtkIdType id = Wrap(x, X) + row;
+            if (label[id] != target.Chart)
+            {
+              continue;
+            }
+            const double w = mass * (sinc ? Lanczos(std::sqrt(q)) : std::exp(-0.5 * q));
+            if (first)
+            {
+              weight[id] += w;
+            }
+            double* sum = &sums[static_cast<std::size_t>(id) * K];
+            for (int k = 0; k < K; ++k)
+            {
+              sum[k] += w * g[k];
+            }
           }
         }
       }
     }
-  }
-  vtkIdType insideTexels = 0, covered = 0;
-  std::vector<double> chartWeight(charts, 0.0);
-  for (vtkIdType id = 0; id < texels; ++id)
+    return true;
+  };
+  auto normalize = [&](const std::vector<double>& coefficients, bool first)
   {
-    double* sum = &sums[static_cast<std::size_t>(id) * K];
-    if (weight[id] > EmptyWeight)
-    {
-      for (int k = 0; k < K; ++k)
-      {
-        sum[k] /= weight[id];
-      }
-      chartWeight[label[id]] += weight[id];
-    }
-    else
-    {
-      weight[id] = 0.0;
-    }
-    insideTexels += inside[id];
-    covered += inside[id] && weight[id] >= FullWeight;
-  }
-  this->UpdateProgress(0.7);
-
-  // Charts no splat reached: the G' of the vertex nearest their first triangle.
-  int emptyCharts = 0;
-  std::vector<char> present(charts, 0);
-  std::vector<std::size_t> firstTriangle(charts, 0);
-  for (std::size_t t = T; t-- > 0;)
-  {
-    present[chartOf[t]] = 1;
-    firstTriangle[chartOf[t]] = t;
-  }
-  vtkNew<vtkStaticPointLocator> locator;
-  for (int c = 0; c < charts; ++c)
-  {
-    if (!present[c] || chartWeight[c] > 0.0)
-    {
-      continue;
-    }
-    if (emptyCharts++ == 0)
-    {
-      locator->SetDataSet(retiled);
-      locator->BuildLocator();
-    }
-    const auto& centroid = CGAL::centroid(triangles.Triangles[firstTriangle[c]]);
-    const double x[3] = { centroid.x(), centroid.y(), centroid.z() };
-    gprime->GetTuple(locator->FindClosestPoint(x), g.data());
+    std::vector<double> chartWeight(first ? charts : 0, 0.0);
     for (vtkIdType id = 0; id < texels; ++id)
     {
-      if (label[id] == c)
+      double* sum = &sums[static_cast<std::size_t>(id) * K];
+      if (weight[id] > EmptyWeight)
       {
-        std::copy(g.begin(), g.end(), sums.begin() + static_cast<std::size_t>(id) * K);
-        weight[id] = 1.0;
+        for (int k = 0; k < K; ++k)
+        {
+          sum[k] /= weight[id];
+        }
+      }
+      else if (first)
+      {
+        weight[id] = 0.0;
+      }
+      if (first)
+      {
+        chartWeight[label[id]] += weight[id];
+        insideTexels += inside[id];
+        covered += inside[id] && weight[id] >= FullWeight;
       }
     }
-  }
+    if (first)
+    {
+      // Charts no splat reached: the value of the vertex nearest their first
+      // triangle's centroid.
+      std::vector<char> present(charts, 0);
+      std::vector<std::size_t> firstTriangle(charts, 0);
+      for (std::size_t t = T; t-- > 0;)
+      {
+        present[chartOf[t]] = 1;
+        firstTriangle[chartOf[t]] = t;
+      }
+      vtkNew<vtkStaticPointLocator> locator;
+      for (int c = 0; c < charts; ++c)
+      {
+        if (!present[c] || chartWeight[c] > 0.0)
+        {
+          continue;
+        }
+        if (emptyCharts++ == 0)
+        {
+          locator->SetDataSet(retiled);
+          locator->BuildLocator();
+        }
+        const auto& centroid = CGAL::centroid(triangles.Triangles[firstTriangle[c]]);
+        const double x[3] = { centroid.x(), centroid.y(), centroid.z() };
+        fillVertex[c] = locator->FindClosestPoint(x);
+      }
+    }
+    if (emptyCharts > 0)
+    {
+      for (vtkIdType id = 0; id < texels; ++id)
+      {
+        const vtkIdType v = fillVertex[label[id]];
+        if (v >= 0)
+        {
+          std::copy_n(coefficients.begin() + static_cast<std::size_t>(v) * K, K,
+            sums.begin() + static_cast<std::size_t>(id) * K);
+          weight[id] = 1.0;
+        }
+      }
+    }
+  };
 
   // Pull-push within each chart's bounding box.
   std::vector<std::array<int, 4>> box(charts, { X, Y, -1, -1 });
@@ -829,13 +869,8 @@ int vtkBTFSplatGeometryMaps::RequestData(
     const int x = static_cast<int>(id % X), y = static_cast<int>(id / X);
     b = { std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y) };
   }
-  for (int c = 0; c < charts; ++c)
+  auto pullPush = [&](int c)
   {
-    if (box[c][2] < 0)
-    {
-      continue;
-    }
-    this->UpdateProgress(0.7 + 0.2 * c / charts);
     const int bx = box[c][0], by = box[c][1];
     std::vector<Level> levels(1);
     Level& base = levels[0];
@@ -857,7 +892,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
     }
     if (complete)
     {
-      continue;
+      return;
     }
     auto value = [&](std::size_t level, int x, int y) -> double*
     {
@@ -969,6 +1004,113 @@ int vtkBTFSplatGeometryMaps::RequestData(
         }
       }
     }
+  };
+  auto reconstruct = [&](const std::vector<double>& coefficients, bool first) -> bool
+  {
+    if (!splat(coefficients, first))
+    {
+      return false;
+    }
+    normalize(coefficients, first);
+    for (int c = 0; c < charts; ++c)
+    {
+      if (box[c][2] >= 0)
+      {
+        pullPush(c);
+      }
+    }
+    return true;
+  };
+
+  // Splatting G', then the refinements: each splats the residual of the
+  // texture read back (bilinear) at the retiled vertices, so that the
+  // coefficients c converge to those whose reconstruction T c reads back as
+  // G' (the normalized kernel alone is a local mean, which blurs G' at the
+  // vertex spacing: Richardson's iteration c <- c + G' - B T c).
+  std::vector<double> target(static_cast<std::size_t>(V) * K);
+  for (vtkIdType v = 0; v < V; ++v)
+  {
+    gprime->GetTuple(v, &target[static_cast<std::size_t>(v) * K]);
+  }
+  std::vector<double> closestUV(2 * static_cast<std::size_t>(V));
+  for (vtkIdType v = 0; v < V; ++v)
+  {
+    const auto& ids = triangles.Ids[nearest[v]];
+    for (int k = 0; k < 3; ++k)
+    {
+      closestUV[2 * v] += closestWeights[3 * v + k] * tcoords->GetComponent(ids[k], 0);
+      closestUV[2 * v + 1] += closestWeights[3 * v + k] * tcoords->GetComponent(ids[k], 1);
+    }
+  }
+  std::vector<double> coefficients = target, previous, residual(target.size());
+  if (!reconstruct(coefficients, true))
+  {
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(0.7);
+  // The residual G' - B T c at the vertices, and its sum of squares.
+  auto residualSquares = [&]()
+  {
+    vtkSMPTools::For(0, V,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          vtkIdType ids[4];
+          double weights[4];
+          BilinearTexels(X, Y, closestUV[2 * v], closestUV[2 * v + 1], ids, weights);
+          double* r = &residual[static_cast<std::size_t>(v) * K];
+          const double* g = &target[static_cast<std::size_t>(v) * K];
+          std::copy_n(g, K, r);
+          for (int j = 0; j < 4; ++j)
+          {
+            const double* in = &sums[static_cast<std::size_t>(ids[j]) * K];
+            for (int k = 0; k < K; ++k)
+            {
+              r[k] -= weights[j] * in[k];
+            }
+          }
+        }
+      });
+    double squares = 0.0;
+    for (double r : residual)
+    {
+      squares += r * r;
+    }
+    return squares;
+  };
+  // Each pass adds the residual; a pass that makes the residual larger (the
+  // windowed sinc's negative lobes can make T's mean of the vertices
+  // amplify it) is undone and ends the refinements.
+  double squares = this->Refinements > 0 ? residualSquares() : 0.0;
+  int refinements = 0;
+  for (int pass = 0; pass < this->Refinements; ++pass)
+  {
+    previous = coefficients;
+    for (std::size_t i = 0; i < coefficients.size(); ++i)
+    {
+      coefficients[i] += residual[i];
+    }
+    if (!reconstruct(coefficients, false))
+    {
+      output->Initialize();
+      return 0;
+    }
+    const double next = residualSquares();
+    if (!(next < squares))
+    {
+      coefficients.swap(previous);
+      if (!reconstruct(coefficients, false))
+      {
+        output->Initialize();
+        return 0;
+      }
+      break;
+    }
+    squares = next;
+    ++refinements;
+    this->UpdateProgress(0.7 + 0.2 * (pass + 1) / this->Refinements);
   }
   this->UpdateProgress(0.9);
 
@@ -992,18 +1134,11 @@ int vtkBTFSplatGeometryMaps::RequestData(
   }
 
   // Measurements: readback at the retiled vertices, seams, interior neighbours.
-  std::vector<double> read(K);
+  std::vector<double> read(K), g(K);
   double errorSquares = 0.0, valueSquares = 0.0;
   for (vtkIdType v = 0; v < V; ++v)
   {
-    const auto& ids = triangles.Ids[nearest[v]];
-    double u = 0.0, w = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      u += closestWeights[3 * v + k] * tcoords->GetComponent(ids[k], 0);
-      w += closestWeights[3 * v + k] * tcoords->GetComponent(ids[k], 1);
-    }
-    ReadBack(output, Ng, u, w, read.data());
+    ReadBack(output, Ng, closestUV[2 * v], closestUV[2 * v + 1], read.data());
     gprime->GetTuple(v, g.data());
     for (int k = 0; k < K; ++k)
     {
@@ -1080,6 +1215,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
   addValue(INTERIOR_JUMP(), interiorPairs ? std::sqrt(interiorSquares / interiorPairs) : 0.0);
   addValue(COVERAGE(), insideTexels ? static_cast<double>(covered) / insideTexels : 0.0);
   addValue(EMPTY_CHARTS(), emptyCharts);
+  addValue(REFINEMENTS(), refinements);
   addValue(
     SECONDS(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   this->UpdateProgress(1.0);
@@ -1094,6 +1230,7 @@ void vtkBTFSplatGeometryMaps::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Kernel: " << (this->Kernel == WindowedSinc ? "WindowedSinc" : "Gaussian")
      << "\n";
   os << indent << "FootprintScale: " << this->FootprintScale << "\n";
+  os << indent << "Refinements: " << this->Refinements << "\n";
   os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
   os << indent << "GeometryMapsArrayName: "
      << (this->GeometryMapsArrayName ? this->GeometryMapsArrayName : "(none)") << "\n";

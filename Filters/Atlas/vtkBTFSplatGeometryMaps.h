@@ -140,6 +140,7 @@ public:
   static const char* INTERIOR_JUMP() { return "SplatInteriorJump"; }
   static const char* COVERAGE() { return "SplatCoverage"; }
   static const char* EMPTY_CHARTS() { return "SplatEmptyCharts"; }
+  static const char* REFINEMENTS() { return "SplatRefinements"; }
   static const char* SECONDS() { return "SplatSeconds"; }
   ///@}
 
@@ -191,6 +192,16 @@ public:
 
   ///@{
   /**
+   * The number of refinements, 0 to 100: each splats the residual of the
+   * texture read back at the retiled vertices (see the class description).
+   * Default 4.
+   */
+  vtkSetClampMacro(Refinements, int, 0, 100);
+  vtkGetMacro(Refinements, int);
+  ///@}
+
+  ///@{
+  /**
    * The largest distance of a retiled vertex from the atlas surface, as a
    * fraction of the atlas's bounding-box diagonal. Default 0.001.
    */
@@ -234,6 +245,7 @@ protected:
   int TextureSize[2] = { 1024, 1024 };
   int Kernel = Gaussian;
   double FootprintScale = 0.5;
+  int Refinements = 4;
   double MaximumDistance = 0.001;
   char* GeometryMapsArrayName = nullptr;
   char* ChartIdArrayName = nullptr;

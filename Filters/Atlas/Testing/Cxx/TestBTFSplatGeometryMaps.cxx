@@ -25,6 +25,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include "BTFAtlasTestUtilities.h"
 #include "BTFSourcesTestUtilities.h"
 #include "BTFSurfaceTestUtilities.h"
 
@@ -71,53 +72,15 @@ void TwoChartUV(double x, double y, int chart, double uv[2])
 // (n even), points along the cut duplicated, ChartId on the cells.
 vtkSmartPointer<vtkPolyData> TwoChartAtlas(int n, bool chartIds = true)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("TCoords");
-  tcoords->SetNumberOfComponents(2);
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIntArray> ids;
-  ids->SetName("ChartId");
-  const int half = n / 2;
-  for (int chart = 0; chart < 2; ++chart)
-  {
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (int j = 0; j <= n; ++j)
+  return btfatlastest::TwoChartGrid(
+    n, n,
+    [](double s, double t, double p[3])
     {
-      for (int i = 0; i <= half; ++i)
-      {
-        const double x = (chart * half + i) / static_cast<double>(n),
-                     y = j / static_cast<double>(n);
-        points->InsertNextPoint(x, y, 0.0);
-        double uv[2];
-        TwoChartUV(x, y, chart, uv);
-        tcoords->InsertNextTuple(uv);
-      }
-    }
-    auto id = [&](int i, int j) { return first + j * (half + 1) + i; };
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < half; ++i)
-      {
-        const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
-        const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
-        polys->InsertNextCell(3, a);
-        polys->InsertNextCell(3, b);
-        ids->InsertNextValue(chart);
-        ids->InsertNextValue(chart);
-      }
-    }
-  }
-  auto atlas = vtkSmartPointer<vtkPolyData>::New();
-  atlas->SetPoints(points);
-  atlas->SetPolys(polys);
-  atlas->GetPointData()->SetTCoords(tcoords);
-  if (chartIds)
-  {
-    atlas->GetCellData()->AddArray(ids);
-  }
-  return atlas;
+      p[0] = s;
+      p[1] = t;
+      p[2] = 0.0;
+    },
+    TwoChartUV, chartIds);
 }
 
 // An m x m grid over [x0, x0 + 1] x [0, 1] at height z, interior points
@@ -215,9 +178,10 @@ double FieldValue(vtkBTFModel* model, const char* name)
 }
 
 vtkSmartPointer<vtkBTFModel> Splat(vtkPolyData* retiled, vtkPolyData* atlas, vtkBTFModel* model,
-  int size, int kernel = vtkBTFSplatGeometryMaps::Gaussian)
+  int size, int kernel = vtkBTFSplatGeometryMaps::Gaussian, int refinements = 4)
 {
   vtkNew<vtkBTFSplatGeometryMaps> splat;
+  splat->SetRefinements(refinements);
   splat->SetInputData(retiled);
   splat->SetAtlasData(atlas);
   splat->SetModelData(model);
@@ -276,17 +240,29 @@ void TestAccuracy()
                 << FieldValue(out, vtkBTFSplatGeometryMaps::SEAM_JUMP()) << ", interior jump "
                 << FieldValue(out, vtkBTFSplatGeometryMaps::INTERIOR_JUMP()) << ", coverage "
                 << FieldValue(out, vtkBTFSplatGeometryMaps::COVERAGE()) << "\n";
-      Check(std::abs(mine - theirs) <= 0.05 * mine + 1e-6,
+      // The retiled vertices on the cut (y = 0 and 1) may be read in either
+      // chart, here and by the filter.
+      Check(std::abs(mine - theirs) <= 0.05 * mine + 2e-4,
         "readback error " + std::to_string(mine) + " here, " + std::to_string(theirs) +
           " by the filter");
       // The Gaussian's error falls with the texture size; the windowed
-      // sinc's levels off near 0.2 % (its lobes on the jittered vertices).
+      // sinc's rises again at 256 texels (its lobes on the jittered vertices
+      // stop the refinements early).
       if (kernel == vtkBTFSplatGeometryMaps::Gaussian)
       {
         Check(mine < previous, "the readback error did not fall at " + std::to_string(size));
+        // Without refinements the normalized Gaussian is a local mean of the
+        // vertices, which blurs G' at their spacing: the error levels off
+        // near 0.3 % instead of falling with the texture size.
+        auto plain = Splat(retiled, atlas, model, size, kernel, 0);
+        const double unrefined = plain ? ReadbackError(plain, retiled) : 0.0;
+        std::cout << "  without refinements: " << unrefined << "\n";
+        Check(size < 128 || mine <= 0.1 * unrefined,
+          "the refinements took the readback error only from " + std::to_string(unrefined) +
+            " to " + std::to_string(mine) + " at " + std::to_string(size));
       }
       previous = mine;
-      Check(mine <= (size >= 128 ? 0.005 : 0.02),
+      Check(mine <= (size >= 128 ? 0.0005 : 0.002),
         "readback error " + std::to_string(mine) + " at " + std::to_string(size));
       if (size == 128 && kernel == vtkBTFSplatGeometryMaps::Gaussian)
       {

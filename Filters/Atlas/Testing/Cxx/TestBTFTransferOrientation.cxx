@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataTangents.h"
 
+#include "BTFAtlasTestUtilities.h"
 #include "BTFSourcesTestUtilities.h"
 #include "BTFSurfaceTestUtilities.h"
 
@@ -33,37 +34,15 @@ namespace
 {
 using btftest::Check;
 
-constexpr double R = 1.0, r = 0.35;
-
-void TorusPoint(double u, double v, double p[3])
-{
-  p[0] = (R + r * std::cos(v)) * std::cos(u);
-  p[1] = (R + r * std::cos(v)) * std::sin(u);
-  p[2] = r * std::sin(v);
-}
-
+using btfatlastest::Degrees;
+using btfatlastest::TorusPoint;
 void Field(const double p[3], double t[3])
 {
-  const double u = std::atan2(p[1], p[0]);
-  t[0] = -std::sin(u);
-  t[1] = std::cos(u);
-  t[2] = 0.0;
+  btfatlastest::TorusField(p, t);
 }
-
 void Normal(const double p[3], double n[3])
 {
-  const double u = std::atan2(p[1], p[0]);
-  const double c[3] = { R * std::cos(u), R * std::sin(u), 0.0 };
-  for (int k = 0; k < 3; ++k)
-  {
-    n[k] = p[k] - c[k];
-  }
-  vtkMath::Normalize(n);
-}
-
-double Degrees(const double a[3], const double b[3])
-{
-  return vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, vtkMath::Dot(a, b)))));
+  btfatlastest::TorusNormal(p, n);
 }
 
 // The periodic torus of nu x nv quads carrying the field, its corner k
@@ -117,58 +96,11 @@ vtkSmartPointer<vtkPolyData> Source(int nu, int nv, int (*turns)(int, int))
   return mesh;
 }
 
-// A coarser torus cut into two charts, u in [0, pi] and [pi, 2 pi], each with
-// its own points (the seams at u = 0, pi and v = 0 duplicated), texture
-// coordinates (u, v) / 2 pi in the first chart and turned by 90 degrees in
-// the second.
+// A coarser torus cut into two charts, the second turned by 90 degrees in
+// the texture.
 vtkSmartPointer<vtkPolyData> Atlas(int nu, int nv, double scale = 1.0)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("TCoords");
-  tcoords->SetNumberOfComponents(2);
-  vtkNew<vtkCellArray> polys;
-  const int half = nu / 2;
-  for (int chart = 0; chart < 2; ++chart)
-  {
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (int j = 0; j <= nv; ++j)
-    {
-      for (int i = 0; i <= half; ++i)
-      {
-        const double s = static_cast<double>(chart * half + i) / nu,
-                     t = static_cast<double>(j) / nv;
-        double p[3];
-        TorusPoint(2 * vtkMath::Pi() * s, 2 * vtkMath::Pi() * t, p);
-        points->InsertNextPoint(scale * p[0], scale * p[1], scale * p[2]);
-        if (chart == 0)
-        {
-          tcoords->InsertNextTuple2(s, 0.5 * t);
-        }
-        else
-        {
-          tcoords->InsertNextTuple2(0.5 * t, 1.5 - s);
-        }
-      }
-    }
-    for (int j = 0; j < nv; ++j)
-    {
-      for (int i = 0; i < half; ++i)
-      {
-        const vtkIdType p = first + j * (half + 1) + i;
-        const vtkIdType t1[3] = { p, p + 1, p + half + 2 };
-        const vtkIdType t2[3] = { p, p + half + 2, p + half + 1 };
-        polys->InsertNextCell(3, t1);
-        polys->InsertNextCell(3, t2);
-      }
-    }
-  }
-  auto atlas = vtkSmartPointer<vtkPolyData>::New();
-  atlas->SetPoints(points);
-  atlas->SetPolys(polys);
-  atlas->GetPointData()->SetTCoords(tcoords);
-  return atlas;
+  return btfatlastest::TwoChartTorus(nu, nv, scale);
 }
 
 int NoTurn(int, int)
