@@ -1,3 +1,4 @@
 vtkbtf_add_python_tests(
   test_atlas.py
-  test_splat.py)
+  test_splat.py
+  test_weave_seams.py)
