@@ -22,8 +22,22 @@ vtkStandardNewMacro(vtkBTFOffscreenWindow);
 
 namespace
 {
-// Empty where the X display opens, else why VTK's X window cannot work.
-std::string XDisplayProblem()
+#ifdef VTKBTF_HAVE_X11
+// One X connection for every X window the factory makes, opened on first
+// use and kept: an X server resets when its last client disconnects (Xvfb
+// under xvfb-run does), so a connection opened to test the display and
+// closed again made the window's own connection fail at random ("bad X
+// server connection") while the server was resetting.
+Display* SharedXDisplay()
+{
+  static Display* display = XOpenDisplay(nullptr);
+  return display;
+}
+#endif
+
+// Empty where the X display opens (then window, when given, uses the shared
+// connection), else why VTK's X window cannot work.
+std::string XDisplayProblem(vtkRenderWindow* window)
 {
   const char* name = std::getenv("DISPLAY");
   if (!name || !*name)
@@ -31,13 +45,14 @@ std::string XDisplayProblem()
     return "VTK's X window has no X display (DISPLAY is not set)";
   }
 #ifdef VTKBTF_HAVE_X11
-  if (Display* display = XOpenDisplay(nullptr))
+  if (Display* display = SharedXDisplay())
   {
-    XCloseDisplay(display);
+    window->SetDisplayId(display);
     return std::string();
   }
   return std::string("VTK's X window has no X display (\"") + name + "\" does not open)";
 #else
+  (void)window;
   return std::string();
 #endif
 }
@@ -60,7 +75,7 @@ vtkRenderWindow* vtkBTFOffscreenWindow::NewRenderWindow()
   std::string x = window ? std::string() : "VTK's object factory makes no render window";
   if (window && window->IsA("vtkXOpenGLRenderWindow"))
   {
-    x = XDisplayProblem();
+    x = XDisplayProblem(window);
   }
   if (x.empty())
   {

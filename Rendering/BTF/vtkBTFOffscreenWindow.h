@@ -9,7 +9,8 @@
  * - else VTK's own window (vtkRenderWindow::New()) with OffScreenRendering
  *   on. Debian's VTK 9.1 makes a vtkXOpenGLRenderWindow, which needs an X
  *   server even offscreen (and crashes without one): it is returned only
- *   when the X display ($DISPLAY) opens;
+ *   when the X display ($DISPLAY) opens, and all such windows share one
+ *   X connection that the factory keeps open;
  * - else nullptr, with an error that says why.
  *
  * Tests, benchmarks and the Python package create their windows here, so

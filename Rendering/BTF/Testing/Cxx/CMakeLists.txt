@@ -33,7 +33,15 @@ if (TARGET OpenGL::EGL)
     set_property(TEST "${_vtk_build_test}Cxx-${name}" APPEND PROPERTY ENVIRONMENT "DISPLAY=")
   endforeach ()
 endif ()
-# The factory with EGL's vendors hidden from libglvnd (VTK's X window under
-# xvfb) aborted once in a CI-like run under xvfb-run: not registered until
-# that is understood; run it by hand with __EGL_VENDOR_LIBRARY_FILENAMES set
-# to a file naming no vendor.
+# The factory once more with EGL's vendors hidden from libglvnd (a vendor
+# file that does not exist): VTK's X window where DISPLAY opens, as under
+# xvfb-run, else its error.
+add_test(NAME "${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  COMMAND vtkBTFRenderingCxxTests TestBTFOffscreenWindow)
+set_property(TEST "${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  PROPERTY ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-egl-vendor.json")
+get_test_property("${_vtk_build_test}Cxx-TestBTFOffscreenWindow" FAIL_REGULAR_EXPRESSION fail)
+set_tests_properties("${_vtk_build_test}Cxx-TestBTFOffscreenWindowWithoutEGL"
+  PROPERTIES
+    LABELS "${_vtk_build_test_labels}"
+    FAIL_REGULAR_EXPRESSION "${fail}")
