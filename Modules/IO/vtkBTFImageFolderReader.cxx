@@ -172,6 +172,75 @@ std::string OpenChecked(const std::string& path, int width, int height, const st
   }
   return std::string();
 }
+
+// The files of folder dir named like images, in the output's order (sorted
+// by their angles), counting the others in ignored; "" or the problem.
+std::string ListImages(const std::string& dir, std::vector<Image>& images, int& ignored)
+{
+  images.clear();
+  ignored = 0;
+  if (dir.empty())
+  {
+    return "no DirectoryName is set";
+  }
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+  {
+    return fs::exists(dir, ec) ? "it is not a directory" : "the directory does not exist";
+  }
+
+  static const std::regex pattern("tl(-?[0-9]+(?:\\.[0-9]+)?)_pl(-?[0-9]+(?:\\.[0-9]+)?)"
+                                  "_tv(-?[0-9]+(?:\\.[0-9]+)?)_pv(-?[0-9]+(?:\\.[0-9]+)?)");
+  fs::directory_iterator it(dir, ec), end;
+  if (ec)
+  {
+    return "the directory cannot be listed (" + ec.message() + ")";
+  }
+  for (; it != end; it.increment(ec))
+  {
+    if (ec)
+    {
+      return "the directory cannot be listed (" + ec.message() + ")";
+    }
+    const fs::path& path = it->path();
+    const std::string fileName = path.filename().string();
+    const std::string stem = path.stem().string();
+    std::smatch match;
+    if (fileName.empty() || fileName[0] == '.' || !it->is_regular_file(ec) ||
+      !std::regex_search(stem, match, pattern))
+    {
+      ++ignored;
+      continue;
+    }
+    Image image;
+    image.Path = path.string();
+    // from_chars, unlike strtod, ignores the locale's decimal separator.
+    double* angles[4] = { &image.ThetaL, &image.PhiL, &image.ThetaV, &image.PhiV };
+    for (int a = 0; a < 4; ++a)
+    {
+      const std::string text = match[a + 1].str();
+      std::from_chars(text.data(), text.data() + text.size(), *angles[a]);
+    }
+    for (double theta : { image.ThetaL, image.ThetaV })
+    {
+      if (!(theta >= 0.0 && theta <= 90.0))
+      {
+        std::ostringstream msg;
+        msg << "image '" << image.Path << "' has the tilt theta = " << theta
+            << " degrees, outside [0, 90] (below the horizon)";
+        return msg.str();
+      }
+    }
+    images.push_back(image);
+  }
+  if (images.empty())
+  {
+    return "no file is named like tl<theta>_pl<phi>_tv<theta>_pv<phi> (angles in degrees)";
+  }
+  std::sort(
+    images.begin(), images.end(), [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
+  return std::string();
+}
 }
 
 class vtkBTFImageFolderReader::vtkInternals
@@ -213,6 +282,25 @@ const char* vtkBTFImageFolderReader::GetImageFileName(int k) const
 }
 
 //------------------------------------------------------------------------------
+int vtkBTFImageFolderReader::CanReadFile(const char* name)
+{
+  try
+  {
+    std::vector<Image> images;
+    int ignored = 0;
+    std::unique_ptr<OIIO::ImageInput> in;
+    return name && ListImages(name, images, ignored).empty() &&
+        OpenChecked(images[0].Path, 0, 0, std::string(), in).empty()
+      ? 1
+      : 0;
+  }
+  catch (...)
+  {
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkBTFImageFolderReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -226,66 +314,11 @@ int vtkBTFImageFolderReader::RequestInformation(
     this->Internals->Images.clear();
     return 0;
   };
-  if (dir.empty())
+  const std::string listed = ListImages(dir, images, this->NumberOfIgnoredFiles);
+  if (!listed.empty())
   {
-    return fail("no DirectoryName is set");
+    return fail(listed);
   }
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-  {
-    return fail(fs::exists(dir, ec) ? "it is not a directory" : "the directory does not exist");
-  }
-
-  static const std::regex pattern("tl(-?[0-9]+(?:\\.[0-9]+)?)_pl(-?[0-9]+(?:\\.[0-9]+)?)"
-                                  "_tv(-?[0-9]+(?:\\.[0-9]+)?)_pv(-?[0-9]+(?:\\.[0-9]+)?)");
-  fs::directory_iterator it(dir, ec), end;
-  if (ec)
-  {
-    return fail("the directory cannot be listed (" + ec.message() + ")");
-  }
-  for (; it != end; it.increment(ec))
-  {
-    if (ec)
-    {
-      return fail("the directory cannot be listed (" + ec.message() + ")");
-    }
-    const fs::path& path = it->path();
-    const std::string fileName = path.filename().string();
-    const std::string stem = path.stem().string();
-    std::smatch match;
-    if (fileName.empty() || fileName[0] == '.' || !it->is_regular_file(ec) ||
-      !std::regex_search(stem, match, pattern))
-    {
-      ++this->NumberOfIgnoredFiles;
-      continue;
-    }
-    Image image;
-    image.Path = path.string();
-    // from_chars, unlike strtod, ignores the locale's decimal separator.
-    double* angles[4] = { &image.ThetaL, &image.PhiL, &image.ThetaV, &image.PhiV };
-    for (int a = 0; a < 4; ++a)
-    {
-      const std::string text = match[a + 1].str();
-      std::from_chars(text.data(), text.data() + text.size(), *angles[a]);
-    }
-    for (double theta : { image.ThetaL, image.ThetaV })
-    {
-      if (!(theta >= 0.0 && theta <= 90.0))
-      {
-        std::ostringstream msg;
-        msg << "image '" << image.Path << "' has the tilt theta = " << theta
-            << " degrees, outside [0, 90] (below the horizon)";
-        return fail(msg.str());
-      }
-    }
-    images.push_back(image);
-  }
-  if (images.empty())
-  {
-    return fail("no file is named like tl<theta>_pl<phi>_tv<theta>_pv<phi> (angles in degrees)");
-  }
-  std::sort(
-    images.begin(), images.end(), [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
   for (size_t k = 1; k < images.size(); ++k)
   {
     if (images[k].Key() == images[k - 1].Key())

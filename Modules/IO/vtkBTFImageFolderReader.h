@@ -69,6 +69,28 @@ public:
   vtkGetFilePathMacro(DirectoryName);
   ///@}
 
+  /**
+   * 1 if name is a folder with at least one file named like an image of
+   * this reader (with no tilt outside [0, 90]) and the first of them in the
+   * output's order opens as the format its extension names, with a header
+   * its file can hold (the image's content: its signature and header, read
+   * by that format's decoder), 0 otherwise: a missing folder, a file, a
+   * folder with no such image, or whose first image is foreign, truncated
+   * before its header ends or damaged. The other images are not opened (an
+   * update checks every header). Never throws.
+   */
+  int CanReadFile(const char* name);
+
+  ///@{
+  /**
+   * The reader takes a folder, so no file extension is its own (""): the
+   * images may be of any format OpenImageIO reads. GetDescriptiveName
+   * follows vtkImageReader2's convention.
+   */
+  const char* GetFileExtensions() { return ""; }
+  const char* GetDescriptiveName() { return "vtkbtf BTF image folder (tl_pl_tv_pv images)"; }
+  ///@}
+
   ///@{
   /**
    * Factor applied to every linear value (a calibration of measured data).

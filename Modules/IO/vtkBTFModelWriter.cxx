@@ -2,17 +2,20 @@
 
 #include "vtkBTFAngularGrid.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFModelFileFormat.h"
 #include "vtkBTFOpenEXRHelpers.h"
 #include "vtkBTFSample.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -338,37 +341,55 @@ int vtkBTFModelWriter::Write()
   this->FileSize = 0;
   if (this->GetNumberOfInputConnections(0) < 1)
   {
+    this->SetErrorCode(vtkErrorCode::UnknownError);
     vtkErrorMacro(<< "Cannot write model file '" << (this->FileName ? this->FileName : "")
                   << "': the writer has no input");
     return 0;
   }
-  this->Succeeded = false;
-  this->Modified();
-  this->Update();
-  return this->Succeeded ? 1 : 0;
+  // WriteData sets the code; a pipeline that fails upstream never reaches it.
+  this->SetErrorCode(vtkErrorCode::UnknownError);
+  return this->Superclass::Write() && this->GetErrorCode() == vtkErrorCode::NoError ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
-int vtkBTFModelWriter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkBTFModelWriter::FillInputPortInformation(int, vtkInformation* info)
 {
-  this->Succeeded = false;
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkBTFModel");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkBTFModelWriter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // No terms request (vtkBTFModelAlgorithm::REQUESTED_TERMS): every term.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()) && inInfo)
+  {
+    inInfo->Remove(vtkBTFModelAlgorithm::REQUESTED_TERMS());
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+void vtkBTFModelWriter::WriteData()
+{
   this->FileSize = 0;
   const std::string name = this->FileName ? this->FileName : "";
-  auto fail = [&](const std::string& what)
+  auto fail = [&](unsigned long code, const std::string& what)
   {
+    this->SetErrorCode(code);
     vtkErrorMacro(<< "Cannot write model file '" << name << "': " << what);
-    return 0;
   };
   if (name.empty())
   {
-    return fail("no FileName is set");
+    return fail(vtkErrorCode::NoFileNameError, "no FileName is set");
   }
-  vtkBTFModel* model = vtkBTFModel::GetData(inputVector[0]);
+  vtkBTFModel* model = vtkBTFModel::SafeDownCast(this->GetInput());
   const std::string problem = CheckModel(model);
   if (!problem.empty())
   {
-    return fail(problem);
+    return fail(vtkErrorCode::UnknownError, problem);
   }
   const int w = model->GetWidth(), h = model->GetHeight(), n = model->GetNumberOfTerms();
   const int m = static_cast<int>(model->GetNumberOfImages());
@@ -464,7 +485,9 @@ int vtkBTFModelWriter::RequestData(
   pafs.Tuple = [pafWidth](int u, int r) { return Format::PAFTuple(pafWidth, u, r); };
   pafs.Describe = [](vtkIdType k) { return "image " + std::to_string(k); };
 
-  const std::string error = Exr::WriteAtomically(name,
+  unsigned long code = vtkErrorCode::NoError;
+  const std::string error = Exr::WriteAtomically(
+    name,
     [&](Imf::OStream& stream)
     {
       // Single-threaded: the bytes then depend only on the model.
@@ -481,16 +504,16 @@ int vtkBTFModelWriter::RequestData(
       {
         WriteParts<uint32_t>(file, quantization, geometry, pafs, n, this);
       }
-    });
+    },
+    code);
   if (!error.empty())
   {
-    return fail(error);
+    return fail(code, error);
   }
   std::error_code ec;
   const auto size = std::filesystem::file_size(name, ec);
   this->FileSize = ec ? 0 : static_cast<vtkTypeInt64>(size);
-  this->Succeeded = true;
-  return 1;
+  this->SetErrorCode(vtkErrorCode::NoError);
 }
 
 //------------------------------------------------------------------------------

@@ -36,6 +36,14 @@
  * makes no terms request (vtkBTFModelAlgorithm::REQUESTED_TERMS), so its
  * input gives every term, whatever another consumer asked for before.
  *
+ * As a vtkWriter, Write() returns 1 on success and 0 on failure, and
+ * GetErrorCode() tells the kind of failure: NoFileNameError (no FileName),
+ * FileNotFoundError (the folder does not exist), CannotOpenFileError (the
+ * destination is refused, or the folder is read-only), OutOfDiskSpaceError
+ * (a write failed: a full disk, a file-size limit), UnknownError (no input,
+ * or a model the file cannot hold: see above); vtkErrorCode::NoError after
+ * a success. Each failure also gives an error message naming the file.
+ *
  * @sa vtkBTFModelReader vtkBTFModel
  */
 
@@ -43,13 +51,15 @@
 #define vtkBTFModelWriter_h
 
 #include "vtkBTFIOModule.h" // For export macro
-#include "vtkBTFModelAlgorithm.h"
+#include "vtkWriter.h"
 
-class VTKBTFIO_EXPORT vtkBTFModelWriter : public vtkBTFModelAlgorithm
+class vtkBTFModel;
+
+class VTKBTFIO_EXPORT vtkBTFModelWriter : public vtkWriter
 {
 public:
   static vtkBTFModelWriter* New();
-  vtkTypeMacro(vtkBTFModelWriter, vtkBTFModelAlgorithm);
+  vtkTypeMacro(vtkBTFModelWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,9 +72,9 @@ public:
 
   /**
    * Write the input to FileName. Returns 1 on success, 0 on failure (with an
-   * error message, and no file left behind).
+   * error message, an ErrorCode, and no file left behind).
    */
-  virtual int Write();
+  int Write() override;
 
   /**
    * Size on disk in bytes of the file the last successful Write() produced;
@@ -82,12 +92,13 @@ protected:
   vtkBTFModelWriter();
   ~vtkBTFModelWriter() override;
 
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+  void WriteData() override;
 
   char* FileName = nullptr;
   vtkTypeInt64 FileSize = 0;
-  bool Succeeded = false;
 
 private:
   vtkBTFModelWriter(const vtkBTFModelWriter&) = delete;

@@ -1,6 +1,7 @@
 #include "vtkBTFOpenEXRHelpers.h"
 
 #include "vtkBTFSampleFileFormat.h"
+#include "vtkErrorCode.h"
 
 #include <Iex.h>
 
@@ -165,9 +166,10 @@ Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes)
 }
 
 //------------------------------------------------------------------------------
-std::string WriteAtomically(
-  const std::string& name, const std::function<void(Imf::OStream&)>& write)
+std::string WriteAtomically(const std::string& name,
+  const std::function<void(Imf::OStream&)>& write, unsigned long& errorCode)
 {
+  errorCode = vtkErrorCode::CannotOpenFileError;
   // rename() would replace a device node or FIFO and fail on a directory;
   // a symbolic link is replaced, not followed.
   struct stat existing;
@@ -182,6 +184,10 @@ std::string WriteAtomically(
   vtkBTFIOUtilities::FilePointer file = CreateTemporary(name, tmp);
   if (!file)
   {
+    const int reason = errno;
+    errorCode = reason == ENOENT || reason == ENOTDIR ? vtkErrorCode::FileNotFoundError
+      : reason == ENOSPC || reason == EDQUOT          ? vtkErrorCode::OutOfDiskSpaceError
+                                                      : vtkErrorCode::CannotOpenFileError;
     return "cannot create a temporary file '" + name + ".tmp-XXXXXX' (" + ErrnoText() + ")";
   }
   std::string error;
@@ -199,18 +205,25 @@ std::string WriteAtomically(
     {
       error = "unknown OpenEXR error";
     }
+    errorCode = stream.GetFailed() ? vtkErrorCode::OutOfDiskSpaceError : vtkErrorCode::UnknownError;
     if (!stream.Close() && error.empty())
     {
       error = "writing the file failed (" + ErrnoText() + ")";
+      errorCode = vtkErrorCode::OutOfDiskSpaceError;
     }
   }
   if (error.empty() && std::rename(tmp.c_str(), name.c_str()) != 0)
   {
     error = "cannot rename '" + tmp + "' to it (" + ErrnoText() + ")";
+    errorCode = vtkErrorCode::CannotOpenFileError;
   }
   if (!error.empty())
   {
     ::unlink(tmp.c_str());
+  }
+  else
+  {
+    errorCode = vtkErrorCode::NoError;
   }
   return error;
 }

@@ -55,6 +55,8 @@ public:
    * (errno tells why).
    */
   bool Close();
+  /** Whether a write, tell or seek on the file failed. */
+  bool GetFailed() const { return this->Failed; }
 
 private:
   void Check(bool ok);
@@ -76,9 +78,17 @@ Imf::OpaqueAttribute MakeOpaque(const char* type, const std::string& bytes);
  * refused before anything is written. Exceptions thrown by write are caught. On any failure
  * the temporary file is removed (an older file called name is left as it
  * was) and the problem is returned; on success an empty string.
+ *
+ * errorCode gets the vtkErrorCode of the result, for the writers'
+ * ErrorCode: NoError; FileNotFoundError when the folder does not exist;
+ * CannotOpenFileError when the destination is refused or the temporary
+ * file cannot be created or renamed (a read-only folder); OutOfDiskSpaceError
+ * when a write, flush or sync fails (a full disk, a file-size limit: VTK's
+ * writers give this code to any failed write); UnknownError when write
+ * itself throws (a value the file cannot hold).
  */
-std::string WriteAtomically(
-  const std::string& name, const std::function<void(Imf::OStream&)>& write);
+std::string WriteAtomically(const std::string& name,
+  const std::function<void(Imf::OStream&)>& write, unsigned long& errorCode);
 
 //------------------------------------------------------------------------------
 // Reading

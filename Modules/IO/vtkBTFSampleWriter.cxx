@@ -5,6 +5,7 @@
 #include "vtkBTFSample.h"
 #include "vtkBTFSampleFileFormat.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -124,50 +125,50 @@ int vtkBTFSampleWriter::Write()
 {
   if (this->GetNumberOfInputConnections(0) < 1)
   {
+    this->SetErrorCode(vtkErrorCode::UnknownError);
     vtkErrorMacro(<< "Cannot write sample file '" << (this->FileName ? this->FileName : "")
                   << "': the writer has no input");
     return 0;
   }
-  this->Succeeded = false;
-  this->Modified();
-  this->Update();
-  return this->Succeeded ? 1 : 0;
+  // WriteData sets the code; a pipeline that fails upstream never reaches it.
+  this->SetErrorCode(vtkErrorCode::UnknownError);
+  return this->Superclass::Write() && this->GetErrorCode() == vtkErrorCode::NoError ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
-int vtkBTFSampleWriter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+vtkTypeBool vtkBTFSampleWriter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The file holds the whole sample.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()) && inInfo &&
+    inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
       inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    return 1;
   }
-  return 1;
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
 //------------------------------------------------------------------------------
-int vtkBTFSampleWriter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+void vtkBTFSampleWriter::WriteData()
 {
-  this->Succeeded = false;
   const std::string name = this->FileName ? this->FileName : "";
-  auto fail = [&](const std::string& what)
+  auto fail = [&](unsigned long code, const std::string& what)
   {
+    this->SetErrorCode(code);
     vtkErrorMacro(<< "Cannot write sample file '" << name << "': " << what);
-    return 0;
   };
   if (name.empty())
   {
-    return fail("no FileName is set");
+    return fail(vtkErrorCode::NoFileNameError, "no FileName is set");
   }
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   const std::string problem = vtkBTFSample::Validate(input);
   if (!problem.empty())
   {
-    return fail("the input is not a valid BTF sample: " + problem);
+    return fail(vtkErrorCode::UnknownError, "the input is not a valid BTF sample: " + problem);
   }
   int dims[3];
   input->GetDimensions(dims);
@@ -179,7 +180,7 @@ int vtkBTFSampleWriter::RequestData(
     std::ostringstream msg;
     msg << "a sample of " << x << " x " << y << " x " << m
         << " does not fit one OpenEXR image (Y * M must stay below 2^31)";
-    return fail(msg.str());
+    return fail(vtkErrorCode::UnknownError, msg.str());
   }
 
   Imf::Header header(x, y * m);
@@ -205,7 +206,9 @@ int vtkBTFSampleWriter::RequestData(
       MakeOpaque(Format::Int32ArrayType, Format::EncodeInt32s({ n[0], n[1], n[2], n[3] })));
   }
 
-  const std::string error = vtkBTFOpenEXRHelpers::WriteAtomically(name,
+  unsigned long code = vtkErrorCode::NoError;
+  const std::string error = vtkBTFOpenEXRHelpers::WriteAtomically(
+    name,
     [&](Imf::OStream& stream)
     {
       // The offset table is written when the OutputFile goes out of scope.
@@ -219,13 +222,13 @@ int vtkBTFSampleWriter::RequestData(
       {
         WriteImages<float>(file, type, btf, x, y, m, this);
       }
-    });
+    },
+    code);
   if (!error.empty())
   {
-    return fail(error);
+    return fail(code, error);
   }
-  this->Succeeded = true;
-  return 1;
+  this->SetErrorCode(vtkErrorCode::NoError);
 }
 
 //------------------------------------------------------------------------------

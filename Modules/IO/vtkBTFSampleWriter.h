@@ -23,6 +23,15 @@
  * an older file of that name untouched. A FileName that exists and is not a
  * regular file (a FIFO, a device) is refused and left alone.
  *
+ * As a vtkWriter, Write() returns 1 on success and 0 on failure, and
+ * GetErrorCode() tells the kind of failure: NoFileNameError (no FileName),
+ * FileNotFoundError (the folder does not exist), CannotOpenFileError (the
+ * destination is refused, or the folder is read-only), OutOfDiskSpaceError
+ * (a write failed: a full disk, a file-size limit), UnknownError (no input,
+ * an input that is not a valid sample, or a value the pixel type cannot
+ * hold); vtkErrorCode::NoError after a success. Each failure also gives an
+ * error message naming the file.
+ *
  * @sa vtkBTFSampleReader
  */
 
@@ -30,13 +39,13 @@
 #define vtkBTFSampleWriter_h
 
 #include "vtkBTFIOModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkWriter.h"
 
-class VTKBTFIO_EXPORT vtkBTFSampleWriter : public vtkImageAlgorithm
+class VTKBTFIO_EXPORT vtkBTFSampleWriter : public vtkWriter
 {
 public:
   static vtkBTFSampleWriter* New();
-  vtkTypeMacro(vtkBTFSampleWriter, vtkImageAlgorithm);
+  vtkTypeMacro(vtkBTFSampleWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum PixelTypes
@@ -65,21 +74,21 @@ public:
 
   /**
    * Write the input to FileName. Returns 1 on success, 0 on failure (with an
-   * error message, and no file left behind).
+   * error message, an ErrorCode, and no file left behind).
    */
-  virtual int Write();
+  int Write() override;
 
 protected:
   vtkBTFSampleWriter();
   ~vtkBTFSampleWriter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  void WriteData() override;
 
   char* FileName = nullptr;
   int PixelType = FLOAT32;
-  bool Succeeded = false;
 
 private:
   vtkBTFSampleWriter(const vtkBTFSampleWriter&) = delete;

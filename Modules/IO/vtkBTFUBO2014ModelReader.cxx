@@ -59,6 +59,13 @@ vtkBTFUBO2014ModelReader::~vtkBTFUBO2014ModelReader()
 }
 
 //------------------------------------------------------------------------------
+int vtkBTFUBO2014ModelReader::CanReadFile(const char* name)
+{
+  vtkNew<vtkBTFUBO2014Reader> reader;
+  return reader->CanReadFile(name);
+}
+
+//------------------------------------------------------------------------------
 int vtkBTFUBO2014ModelReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {

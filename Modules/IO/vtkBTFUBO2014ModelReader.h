@@ -39,6 +39,21 @@ public:
   vtkGetFilePathMacro(FileName);
   ///@}
 
+  /**
+   * 1 if name's header reads as a supported UBO2014 file, 0 otherwise
+   * (vtkBTFUBO2014Reader::CanReadFile: the content, never only the name).
+   */
+  int CanReadFile(const char* name);
+
+  ///@{
+  /**
+   * The format's file extension and name (the conventions of
+   * vtkImageReader2).
+   */
+  const char* GetFileExtensions() { return ".btf"; }
+  const char* GetDescriptiveName() { return "UBO2014 BTF (University of Bonn .btf) as a model"; }
+  ///@}
+
 protected:
   vtkBTFUBO2014ModelReader();
   ~vtkBTFUBO2014ModelReader() override;

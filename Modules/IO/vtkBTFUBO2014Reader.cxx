@@ -713,7 +713,9 @@ vtkSmartPointer<vtkDataArray> ReadMatrix(Source& source, int scalarSize, uint64_
   return array;
 }
 
-Block ReadBlock(Source& source, const Header& header, const std::string& label, uint64_t rows)
+// One SVD block; with read false its values are skipped, not read.
+Block ReadBlock(
+  Source& source, const Header& header, const std::string& label, uint64_t rows, bool read)
 {
   Block block;
   block.ScalarSize = source.U8(label + ": the scalar size");
@@ -760,6 +762,11 @@ Block ReadBlock(Source& source, const Header& header, const std::string& label, 
     CheckedSum(block.Components, CheckedProduct(block.Rows, block.Components, what), what),
     CheckedProduct(block.Columns, block.Components, what), what);
   source.NeedCount(values, static_cast<uint64_t>(block.ScalarSize), what);
+  if (!read)
+  {
+    source.Skip(values * block.ScalarSize, what);
+    return block;
+  }
 
   block.SingularValues = ReadMatrix(
     source, block.ScalarSize, 1, block.Components, label, "singular values", header.Width);
@@ -778,6 +785,31 @@ std::string ChannelLabel(const Header& header, uint32_t c)
     label += " ('" + Printable(header.ChannelNames[c]) + "')";
   }
   return label;
+}
+
+// Every block after the header, and the end of the file right after the
+// last; with read false the values are skipped (the file's structure only).
+std::vector<Block> ReadBlocks(Source& source, const Header& header, bool read)
+{
+  std::vector<Block> blocks;
+  if (header.Kind == Format::DFMF)
+  {
+    for (uint32_t c = 0; c < header.Channels; ++c)
+    {
+      blocks.push_back(ReadBlock(source, header, ChannelLabel(header, c), header.Images, read));
+    }
+  }
+  else
+  {
+    blocks.push_back(ReadBlock(source, header, "the FMF block",
+      CheckedProduct(header.Images, header.Channels, "the FMF row count"), read));
+  }
+  if (source.Left() != 0)
+  {
+    Fail(std::to_string(source.Left()) + " trailing bytes after the last block (the file " +
+      "should end at offset " + std::to_string(source.Position) + ")");
+  }
+  return blocks;
 }
 
 // Reorders the stored rows of S*V^T (top row first) in place to VTK's
@@ -1097,6 +1129,28 @@ void vtkBTFUBO2014Reader::ResetHeaderInformation()
 }
 
 //------------------------------------------------------------------------------
+int vtkBTFUBO2014Reader::CanReadFile(const char* name)
+{
+  if (!name || !*name)
+  {
+    return 0;
+  }
+  try
+  {
+    Source source;
+    source.Open(name);
+    Header header;
+    ReadHeader(source, header, false);
+    ReadBlocks(source, header, false);
+    return 1;
+  }
+  catch (...)
+  {
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkTypeBool vtkBTFUBO2014Reader::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs)
 {
@@ -1186,24 +1240,7 @@ int vtkBTFUBO2014Reader::RequestData(
     source.Open(this->FileName);
     Header header;
     ReadHeader(source, header, true);
-    std::vector<Block> blocks;
-    if (header.Kind == Format::DFMF)
-    {
-      for (uint32_t c = 0; c < header.Channels; ++c)
-      {
-        blocks.push_back(ReadBlock(source, header, ChannelLabel(header, c), header.Images));
-      }
-    }
-    else
-    {
-      blocks.push_back(ReadBlock(source, header, "the FMF block",
-        CheckedProduct(header.Images, header.Channels, "the FMF row count")));
-    }
-    if (source.Left() != 0)
-    {
-      Fail(std::to_string(source.Left()) + " trailing bytes after the last block (the file " +
-        "should end at offset " + std::to_string(source.Position) + ")");
-    }
+    std::vector<Block> blocks = ReadBlocks(source, header, true);
     BuildFactors(header, blocks, factors);
     blocks.clear();
     if (!factorsOnly)

@@ -160,6 +160,26 @@ public:
   vtkGetFilePathMacro(FileName);
   ///@}
 
+  /**
+   * 1 if name is a regular file laid out as a supported UBO2014 file: the
+   * signature, every header field and each matrix block's sizes checked as
+   * an update checks them, the blocks' values skipped, not read, and the
+   * file ending right after the last block. 0 otherwise: a missing,
+   * truncated or foreign file, a directory, a FIFO or a device (refused
+   * without waiting). Never throws. A file it accepts may still fail to
+   * read on its values (NaN, a colour model port 0 cannot decode).
+   */
+  int CanReadFile(const char* name);
+
+  ///@{
+  /**
+   * The format's file extension and name (the conventions of
+   * vtkImageReader2).
+   */
+  const char* GetFileExtensions() { return ".btf"; }
+  const char* GetDescriptiveName() { return "UBO2014 BTF (University of Bonn .btf)"; }
+  ///@}
+
   ///@{
   /**
    * The largest decoded sample (output port 0) to allocate, in bytes; 0,

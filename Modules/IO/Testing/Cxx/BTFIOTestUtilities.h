@@ -5,6 +5,7 @@
 #define BTFIOTestUtilities_h
 
 #include "vtkCommand.h"
+#include "vtkErrorCode.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -165,25 +166,30 @@ inline int CountFiles(const std::filesystem::path& dir, const std::string& stem)
   return count;
 }
 
-// A writer, write(file, &message) giving its result, next to hostile files
-// in dir: a symbolic link planted at the old predictable temporary name
-// `<file>.tmp-<pid>` is not followed; a FIFO or (as root) a device node at
-// the destination is refused and left as it is; under a file-size limit (in
-// a child process) and, unless root, in a read-only folder the write fails
-// with the system's reason and leaves the older file as it was.
+// A writer, write(file, &message, &code) giving its result, its error
+// message and its ErrorCode, next to hostile files in dir: a symbolic link
+// planted at the old predictable temporary name `<file>.tmp-<pid>` is not
+// followed (and the write gives vtkErrorCode::NoError); a FIFO or (as root)
+// a device node at the destination is refused and left as it is
+// (CannotOpenFileError); under a file-size limit (in a child process:
+// OutOfDiskSpaceError) and, unless root, in a read-only folder
+// (CannotOpenFileError) the write fails with the system's reason and leaves
+// the older file as it was.
 inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
-  const std::function<int(const std::string&, std::string*)>& write)
+  const std::function<int(const std::string&, std::string*, unsigned long*)>& write)
 {
   namespace fs = std::filesystem;
   bool ok = true;
   std::string message;
+  unsigned long code = vtkErrorCode::UnknownError;
 
   const std::string victim = (dir / "victim.txt").string();
   Save(victim, "keep me");
   const std::string linked = (dir / "linked.exr").string();
   const std::string planted = linked + ".tmp-" + std::to_string(getpid());
   fs::create_symlink(victim, planted);
-  if (!write(linked, &message) || Bytes(victim) != "keep me" || !fs::is_symlink(planted) ||
+  if (!write(linked, &message, &code) || code != vtkErrorCode::NoError ||
+    Bytes(victim) != "keep me" || !fs::is_symlink(planted) ||
     !fs::is_regular_file(fs::symlink_status(linked)))
   {
     std::cerr << "a link at the old temporary name was followed or the write failed: '" << message
@@ -194,8 +200,8 @@ inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
 
   auto refused = [&](const std::string& file, const char* what, fs::file_type type)
   {
-    const bool failed = !write(file, &message);
-    if (!failed ||
+    const bool failed = !write(file, &message, &code);
+    if (!failed || code != vtkErrorCode::CannotOpenFileError ||
       message.find("the destination exists and is not a regular file") == std::string::npos ||
       fs::symlink_status(file).type() != type ||
       CountFiles(dir, fs::path(file).filename().string()) != 1)
@@ -223,7 +229,7 @@ inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
   }
 
   const std::string limited = (dir / "limited.exr").string();
-  if (!write(limited, &message))
+  if (!write(limited, &message, &code))
   {
     std::cerr << "cannot write " << limited << ": " << message << "\n";
     return false;
@@ -236,11 +242,12 @@ inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
     std::signal(SIGXFSZ, SIG_IGN);
     const rlim_t half = static_cast<rlim_t>(before.size() / 2);
     const struct rlimit limit = { half, half };
-    const bool failed = setrlimit(RLIMIT_FSIZE, &limit) == 0 && !write(limited, &message);
-    const bool said = message.find(std::strerror(EFBIG)) != std::string::npos;
+    const bool failed = setrlimit(RLIMIT_FSIZE, &limit) == 0 && !write(limited, &message, &code);
+    const bool said = message.find(std::strerror(EFBIG)) != std::string::npos &&
+      code == vtkErrorCode::OutOfDiskSpaceError;
     if (!failed || !said)
     {
-      std::cerr << "under a file-size limit: '" << message << "'\n";
+      std::cerr << "under a file-size limit: '" << message << "', ErrorCode " << code << "\n";
     }
     _exit(failed && said ? 0 : 1);
   }
@@ -258,7 +265,8 @@ inline bool WriterResistsHostileFiles(const std::filesystem::path& dir,
     fs::create_directories(readOnly);
     const std::string file = (readOnly / "file.exr").string();
     fs::permissions(readOnly, fs::perms::owner_read | fs::perms::owner_exec);
-    if (write(file, &message) || message.find(std::strerror(EACCES)) == std::string::npos ||
+    if (write(file, &message, &code) || code != vtkErrorCode::CannotOpenFileError ||
+      message.find(std::strerror(EACCES)) == std::string::npos ||
       CountFiles(readOnly, "file.exr") != 0)
     {
       std::cerr << "a read-only folder: '" << message << "'\n";

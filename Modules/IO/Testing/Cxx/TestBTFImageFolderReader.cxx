@@ -5,6 +5,7 @@
 #include "BTFIOTestUtilities.h"
 #include "vtkBTFImageFolderReader.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFSampleWriter.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -531,6 +532,79 @@ bool TestHostileImages()
   }
   return ok;
 }
+// CanReadFile looks at the folder and at its first image's content: a
+// folder of PNG images is accepted; a file, a missing or empty folder, one
+// with no image names, one whose first image is garbage or truncated in its
+// header, and one holding only a FIFO named like an image (without waiting)
+// are not, nor a vtkbtf sample file.
+bool TestCanReadFile()
+{
+  bool ok = true;
+  std::vector<uint8_t> grey(W * H, 128);
+  const std::string good = Folder("canread-good");
+  ok &= WriteImage(good + "/tl0_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  ok &= WriteImage(good + "/tl0_pl0_tv30_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  const std::string png = btfiotest::Bytes(good + "/tl0_pl0_tv0_pv0.png");
+
+  const std::string garbage = Folder("canread-garbage");
+  btfiotest::Save(garbage + "/tl0_pl0_tv0_pv0.png", std::string(100, 'x'));
+  // The first image in the output's order is the damaged one.
+  const std::string truncated = Folder("canread-truncated");
+  btfiotest::Save(truncated + "/tl0_pl0_tv0_pv0.png", png.substr(0, 30));
+  ok &=
+    WriteImage(truncated + "/tl0_pl0_tv30_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  const std::string unnamed = Folder("canread-unnamed");
+  btfiotest::Save(unnamed + "/picture.png", png);
+  const std::string fifo = Folder("canread-fifo");
+  if (mkfifo((fifo + "/tl0_pl0_tv0_pv0.png").c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO\n";
+    return false;
+  }
+  // A sample file (an OpenEXR image), as a file: the reader takes folders.
+  vtkNew<vtkBTFImageFolderReader> source;
+  source->SetDirectoryName(good.c_str());
+  const std::string sampleFile = (WorkDir / "canread-sample.exr").string();
+  vtkNew<vtkBTFSampleWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(sampleFile.c_str());
+  if (!writer->Write())
+  {
+    std::cerr << "cannot write a sample file of the good folder\n";
+    return false;
+  }
+
+  struct Case
+  {
+    std::string Name;
+    int Expected;
+    const char* What;
+  };
+  const Case cases[] = { { good, 1, "a folder of PNG images" },
+    { good + "/tl0_pl0_tv0_pv0.png", 0, "an image file" },
+    { (WorkDir / "canread-missing").string(), 0, "a missing folder" },
+    { Folder("canread-empty"), 0, "an empty folder" }, { garbage, 0, "a garbage image" },
+    { truncated, 0, "an image truncated in its header" },
+    { unnamed, 0, "a folder without image names" }, { fifo, 0, "a FIFO named like an image" },
+    { sampleFile, 0, "a vtkbtf sample file" }, { "", 0, "an empty name" } };
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkBTFImageFolderReader> reader;
+    if (reader->CanReadFile(c.Name.c_str()) != c.Expected)
+    {
+      std::cerr << "CanReadFile on " << c.What << " is not " << c.Expected << "\n";
+      ok = false;
+    }
+  }
+  vtkNew<vtkBTFImageFolderReader> reader;
+  if (reader->CanReadFile(nullptr) || std::string(reader->GetFileExtensions()) != "" ||
+    std::string(reader->GetDescriptiveName()).find("image folder") == std::string::npos)
+  {
+    std::cerr << "CanReadFile(nullptr), GetFileExtensions or GetDescriptiveName is wrong\n";
+    ok = false;
+  }
+  return ok;
+}
 }
 
 int TestBTFImageFolderReader(int, char*[])
@@ -544,6 +618,7 @@ int TestBTFImageFolderReader(int, char*[])
   ok &= TestEXRFolder();
   ok &= TestBadFolders();
   ok &= TestHostileImages();
+  ok &= TestCanReadFile();
   fs::remove_all(WorkDir);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

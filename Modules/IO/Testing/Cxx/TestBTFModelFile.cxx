@@ -191,8 +191,8 @@ bool ExpectFailure(const std::string& file, const std::string& fragment, const c
   return true;
 }
 
-int Write(
-  vtkBTFModel* model, const std::string& file, std::string* message, vtkTypeInt64* size = nullptr)
+int Write(vtkBTFModel* model, const std::string& file, std::string* message,
+  vtkTypeInt64* size = nullptr, unsigned long* code = nullptr)
 {
   vtkNew<vtkBTFModelWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
@@ -208,6 +208,10 @@ int Write(
   if (size)
   {
     *size = writer->GetFileSize();
+  }
+  if (code)
+  {
+    *code = writer->GetErrorCode();
   }
   if (ok)
   {
@@ -317,7 +321,8 @@ bool RoundTrip(vtkBTFModel* model, const std::string& name, const char* what)
   const std::string file = PathOf(name);
   std::string message;
   vtkTypeInt64 size = 0;
-  if (!Write(model, file, &message, &size))
+  unsigned long code = vtkErrorCode::UnknownError;
+  if (!Write(model, file, &message, &size, &code) || code != vtkErrorCode::NoError)
   {
     std::cerr << what << ": write failed: " << message << "\n";
     return false;
@@ -1233,7 +1238,8 @@ bool TestWriterFailures()
     [&](vtkBTFModel* model, const std::string& name, const std::string& fragment, const char* what)
   {
     vtkTypeInt64 size = -1;
-    if (Write(model, PathOf(name), &message, &size) ||
+    unsigned long code = vtkErrorCode::NoError;
+    if (Write(model, PathOf(name), &message, &size, &code) || code != vtkErrorCode::UnknownError ||
       message.find(fragment) == std::string::npos ||
       message.find("'" + PathOf(name) + "'") == std::string::npos || leftovers(name) != 0 ||
       size != 0)
@@ -1247,7 +1253,8 @@ bool TestWriterFailures()
 
   auto model = MakeModel(4, 3, 2, 2, 3, false, false, 11);
   const std::string noDir = PathOf("no-such-dir/model.exr");
-  if (Write(model, noDir, &message) ||
+  unsigned long code = vtkErrorCode::NoError;
+  if (Write(model, noDir, &message, nullptr, &code) || code != vtkErrorCode::FileNotFoundError ||
     message.find("cannot create a temporary file") == std::string::npos ||
     fs::exists(PathOf("no-such-dir")))
   {
@@ -1314,20 +1321,23 @@ bool TestWriterFailures()
 
   const fs::path hostile = WorkDir / "hostile";
   fs::create_directories(hostile);
-  ok &= btfiotest::WriterResistsHostileFiles(
-    hostile, [&](const std::string& file, std::string* what) { return Write(model, file, what); });
+  ok &= btfiotest::WriterResistsHostileFiles(hostile,
+    [&](const std::string& file, std::string* what, unsigned long* error)
+    { return Write(model, file, what, nullptr, error); });
 
   vtkNew<vtkBTFModelWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos)
+  if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos ||
+    writer->GetErrorCode() == vtkErrorCode::NoError)
   {
     std::cerr << "no input: '" << errors->GetErrorMessage() << "'\n";
     ok = false;
   }
   writer->SetInputData(model);
-  if (writer->Write() || errors->GetErrorMessage().find("no FileName") == std::string::npos)
+  if (writer->Write() || errors->GetErrorMessage().find("no FileName") == std::string::npos ||
+    writer->GetErrorCode() != vtkErrorCode::NoFileNameError)
   {
     std::cerr << "no file name: '" << errors->GetErrorMessage() << "'\n";
     ok = false;

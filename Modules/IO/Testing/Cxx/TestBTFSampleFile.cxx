@@ -112,7 +112,8 @@ bool ExpectFailure(const std::string& file, const std::string& fragment, const c
   return true;
 }
 
-int Write(vtkImageData* sample, const std::string& file, int pixelType, std::string* message)
+int Write(vtkImageData* sample, const std::string& file, int pixelType, std::string* message,
+  unsigned long* code = nullptr)
 {
   vtkNew<vtkBTFSampleWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
@@ -125,6 +126,10 @@ int Write(vtkImageData* sample, const std::string& file, int pixelType, std::str
   if (message)
   {
     *message = errors->GetErrorMessage();
+  }
+  if (code)
+  {
+    *code = writer->GetErrorCode();
   }
   if (ok)
   {
@@ -577,7 +582,8 @@ bool TestWriterFailures()
     vtkNew<vtkTest::ErrorObserver> errors;
     writer->AddObserver(vtkCommand::ErrorEvent, errors);
     writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-    if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos)
+    if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos ||
+      writer->GetErrorCode() == vtkErrorCode::NoError)
     {
       std::cerr << "no input: '" << errors->GetErrorMessage() << "'\n";
       ok = false;
@@ -585,10 +591,12 @@ bool TestWriterFailures()
   }
   auto sample = MakeSample(4, 3, true, false);
   std::string message;
+  unsigned long code = vtkErrorCode::NoError;
   auto leftovers = [](const std::string& stem) { return btfiotest::CountFiles(WorkDir, stem); };
 
   const std::string noDir = PathOf("no-such-dir/sample.exr");
-  if (Write(sample, noDir, vtkBTFSampleWriter::FLOAT32, &message) ||
+  if (Write(sample, noDir, vtkBTFSampleWriter::FLOAT32, &message, &code) ||
+    code != vtkErrorCode::FileNotFoundError ||
     message.find("cannot create a temporary file") == std::string::npos ||
     message.find(noDir) == std::string::npos || fs::exists(PathOf("no-such-dir")))
   {
@@ -598,7 +606,8 @@ bool TestWriterFailures()
 
   auto invalid = MakeSample(4, 3, true, false);
   invalid->GetFieldData()->RemoveArray(vtkBTFSample::LIGHT_DIRECTIONS());
-  if (Write(invalid, PathOf("invalid.exr"), vtkBTFSampleWriter::FLOAT32, &message) ||
+  if (Write(invalid, PathOf("invalid.exr"), vtkBTFSampleWriter::FLOAT32, &message, &code) ||
+    code != vtkErrorCode::UnknownError ||
     message.find("not a valid BTF sample") == std::string::npos || leftovers("invalid.exr") != 0)
   {
     std::cerr << "invalid input: '" << message << "'\n";
@@ -620,7 +629,8 @@ bool TestWriterFailures()
 
   auto big = MakeSample(4, 3, true, true);
   vtkBTFSample::GetBTFArray(big)->SetComponent(7, 2, 70000.0);
-  if (Write(big, PathOf("big.exr"), vtkBTFSampleWriter::HALF, &message) ||
+  if (Write(big, PathOf("big.exr"), vtkBTFSampleWriter::HALF, &message, &code) ||
+    code != vtkErrorCode::UnknownError ||
     message.find("image 0, texel (3, 1), channel 2 has the value 70000, which overflows a half") ==
       std::string::npos ||
     leftovers("big.exr") != 0)
@@ -629,7 +639,8 @@ bool TestWriterFailures()
     ok = false;
   }
   // The same sample is fine in float32.
-  if (!Write(big, PathOf("big.exr"), vtkBTFSampleWriter::FLOAT32, &message))
+  if (!Write(big, PathOf("big.exr"), vtkBTFSampleWriter::FLOAT32, &message, &code) ||
+    code != vtkErrorCode::NoError)
   {
     std::cerr << "float32 write of 70000 failed: " << message << "\n";
     ok = false;
@@ -647,15 +658,16 @@ bool TestWriterFailures()
   const fs::path hostile = WorkDir / "hostile";
   fs::create_directories(hostile);
   ok &= btfiotest::WriterResistsHostileFiles(hostile,
-    [&](const std::string& file, std::string* what)
-    { return Write(sample, file, vtkBTFSampleWriter::FLOAT32, what); });
+    [&](const std::string& file, std::string* what, unsigned long* error)
+    { return Write(sample, file, vtkBTFSampleWriter::FLOAT32, what, error); });
 
   vtkNew<vtkBTFSampleWriter> writer;
   vtkNew<vtkTest::ErrorObserver> errors;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   writer->SetInputData(sample);
-  if (writer->Write() || errors->GetErrorMessage().find("no FileName") == std::string::npos)
+  if (writer->Write() || errors->GetErrorMessage().find("no FileName") == std::string::npos ||
+    writer->GetErrorCode() != vtkErrorCode::NoFileNameError)
   {
     std::cerr << "no file name: '" << errors->GetErrorMessage() << "'\n";
     ok = false;

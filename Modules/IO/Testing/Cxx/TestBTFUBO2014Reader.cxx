@@ -3,8 +3,13 @@
 // y-flip, log-YUV and the cosine rule); port 1 gives the stored factors;
 // every truncation and each kind of corruption fails with a clear error.
 #include "BTFIOTestUtilities.h"
+#include "vtkBTFImageFolderReader.h"
 #include "vtkBTFModel.h"
+#include "vtkBTFModelReader.h"
+#include "vtkBTFModelWriter.h"
 #include "vtkBTFSample.h"
+#include "vtkBTFSampleReader.h"
+#include "vtkBTFSampleWriter.h"
 #include "vtkBTFUBO2014ModelReader.h"
 #include "vtkBTFUBO2014Reader.h"
 #include "vtkCommand.h"
@@ -29,6 +34,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -738,7 +744,8 @@ bool CheckValid(const std::string& what, const Spec& spec)
 }
 
 //------------------------------------------------------------------------------
-// Every prefix of a valid file fails with a "truncated" error.
+// Every prefix of a valid file fails with a "truncated" error, and
+// CanReadFile of both readers refuses it.
 bool CheckTruncations(const std::string& what, const std::string& data, int port)
 {
   const std::string path = PathOf("prefix");
@@ -746,8 +753,11 @@ bool CheckTruncations(const std::string& what, const std::string& data, int port
   {
     Save("prefix", data.substr(0, n));
     const Run run = Read(path, port);
+    vtkNew<vtkBTFUBO2014Reader> probe;
+    vtkNew<vtkBTFUBO2014ModelReader> modelProbe;
     if (run.Ok || !run.Failed || run.Message.find("UBO2014 file '") == std::string::npos ||
-      run.Message.find("truncated") == std::string::npos)
+      run.Message.find("truncated") == std::string::npos || probe->CanReadFile(path.c_str()) ||
+      modelProbe->CanReadFile(path.c_str()))
     {
       std::cerr << what << ": the prefix of " << n << " of " << data.size()
                 << " bytes gave ok=" << run.Ok << ", errors '" << run.Message << "'\n";
@@ -759,6 +769,110 @@ bool CheckTruncations(const std::string& what, const std::string& data, int port
   return true;
 }
 
+//------------------------------------------------------------------------------
+// CanReadFile of both UBO2014 readers looks at the content: a valid file is
+// accepted under any name; garbage, trailing bytes, a missing file, a
+// directory, a FIFO (without waiting) and the vtkbtf sample and model files
+// made from the same data are not. The other readers refuse the .btf file.
+bool CheckCanReadFile()
+{
+  bool ok = true;
+  const Spec spec = MakeSpec("!DFMF08FC", true, 4, { 4, 4, 4 }, { 2, 1, 3 });
+  const std::string data = Write(spec);
+  const std::string valid = Save("canread", data);
+  const std::string renamed = Folder + "/ubo2014_canread.dat";
+  btfiotest::Save(renamed, data);
+  const std::string garbage = Save("garbage", std::string(300, 'x'));
+  const std::string trailing = Save("trailing", data + "x");
+  const std::string fifo = PathOf("canread_fifo");
+  std::remove(fifo.c_str());
+  if (mkfifo(fifo.c_str(), 0600) != 0)
+  {
+    std::cerr << "cannot make a FIFO\n";
+    return false;
+  }
+
+  // The same data as a vtkbtf sample file and model file.
+  const std::string sampleFile = Folder + "/ubo2014_canread_sample.exr";
+  const std::string modelFile = Folder + "/ubo2014_canread_model.exr";
+  vtkNew<vtkBTFUBO2014Reader> sampleSource;
+  sampleSource->SetFileName(valid.c_str());
+  vtkNew<vtkBTFSampleWriter> sampleWriter;
+  sampleWriter->SetInputConnection(sampleSource->GetOutputPort(0));
+  sampleWriter->SetFileName(sampleFile.c_str());
+  vtkNew<vtkBTFUBO2014ModelReader> modelSource;
+  modelSource->SetFileName(valid.c_str());
+  vtkNew<vtkBTFModelWriter> modelWriter;
+  modelWriter->SetInputConnection(modelSource->GetOutputPort());
+  modelWriter->SetFileName(modelFile.c_str());
+  if (!sampleWriter->Write() || !modelWriter->Write())
+  {
+    std::cerr << "cannot write the sample and model files of the UBO2014 file\n";
+    return false;
+  }
+
+  auto expect = [&](const std::string& file, int expected, const char* what)
+  {
+    vtkNew<vtkBTFUBO2014Reader> reader;
+    vtkNew<vtkBTFUBO2014ModelReader> modelReader;
+    const int got = reader->CanReadFile(file.c_str());
+    const int gotModel = modelReader->CanReadFile(file.c_str());
+    if (got != expected || gotModel != expected)
+    {
+      std::cerr << "CanReadFile on " << what << ": " << got << " (model reader " << gotModel
+                << "), expected " << expected << "\n";
+      ok = false;
+    }
+  };
+  expect(valid, 1, "a valid file");
+  expect(renamed, 1, "a valid file named .dat");
+  expect(garbage, 0, "garbage");
+  expect(trailing, 0, "a valid file with a trailing byte");
+  expect(PathOf("no_such_file"), 0, "a missing file");
+  expect(Folder, 0, "a directory");
+  expect(fifo, 0, "a FIFO");
+  expect("", 0, "an empty name");
+  expect(sampleFile, 0, "a vtkbtf sample file");
+  expect(modelFile, 0, "a vtkbtf model file");
+  vtkNew<vtkBTFUBO2014Reader> reader;
+  vtkNew<vtkBTFUBO2014ModelReader> modelReader;
+  if (reader->CanReadFile(nullptr) || modelReader->CanReadFile(nullptr) ||
+    std::string(reader->GetFileExtensions()) != ".btf" ||
+    std::string(modelReader->GetFileExtensions()) != ".btf" ||
+    std::string(reader->GetDescriptiveName()).find("UBO2014") == std::string::npos ||
+    std::string(modelReader->GetDescriptiveName()).find("UBO2014") == std::string::npos)
+  {
+    std::cerr << "CanReadFile(nullptr), GetFileExtensions or GetDescriptiveName is wrong\n";
+    ok = false;
+  }
+
+  // The other readers: the .btf file is not theirs, their own files are.
+  vtkNew<vtkBTFSampleReader> sampleReader;
+  vtkNew<vtkBTFModelReader> modelFileReader;
+  vtkNew<vtkBTFImageFolderReader> folderReader;
+  const std::string folder = Folder + "/ubo2014_canread_folder";
+  std::filesystem::create_directories(folder);
+  btfiotest::Save(folder + "/tl0_pl0_tv0_pv0.png", data);
+  if (sampleReader->CanReadFile(valid.c_str()) || modelFileReader->CanReadFile(valid.c_str()) ||
+    folderReader->CanReadFile(valid.c_str()) || folderReader->CanReadFile(folder.c_str()) ||
+    !sampleReader->CanReadFile(sampleFile.c_str()) ||
+    !modelFileReader->CanReadFile(modelFile.c_str()) ||
+    sampleReader->CanReadFile(modelFile.c_str()) ||
+    modelFileReader->CanReadFile(sampleFile.c_str()))
+  {
+    std::cerr << "the sample, model or image folder reader is wrong on the .btf, sample or model "
+                 "file\n";
+    ok = false;
+  }
+  std::filesystem::remove_all(folder);
+  for (const std::string& file : { valid, renamed, garbage, trailing, fifo, sampleFile, modelFile })
+  {
+    std::remove(file.c_str());
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
 bool CheckLazyPorts()
 {
   bool ok = true;
@@ -1235,6 +1349,7 @@ int TestBTFUBO2014Reader(int argc, char* argv[])
   }
 
   ok &= CheckLazyPorts();
+  ok &= CheckCanReadFile();
   ok &= CheckCorruptions();
   ok &= CheckSampleSizeCap();
 
