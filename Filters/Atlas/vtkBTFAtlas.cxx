@@ -655,6 +655,86 @@ struct Flat
   bool Ok = false;
 };
 
+// The border edges of a patch (local vertex ids): edges of one triangle.
+std::vector<std::array<vtkIdType, 2>> BorderEdges(const Patch& patch)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  for (const auto& t : patch.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = t[k], b = t[(k + 1) % 3];
+      ++uses[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  std::vector<std::array<vtkIdType, 2>> border;
+  for (const auto& use : uses)
+  {
+    if (use.second == 1)
+    {
+      border.push_back({ use.first.first, use.first.second });
+    }
+  }
+  return border;
+}
+
+// Whether segments p1p2 and q1q2 cross or touch (collinear overlaps
+// included).
+bool SegmentsMeet(const UV& p1, const UV& p2, const UV& q1, const UV& q2)
+{
+  auto orient = [](const UV& a, const UV& b, const UV& c)
+  {
+    const double d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (d > 0.0) - (d < 0.0);
+  };
+  auto within = [](const UV& a, const UV& b, const UV& c)
+  {
+    return std::min(a[0], b[0]) <= c[0] && c[0] <= std::max(a[0], b[0]) &&
+      std::min(a[1], b[1]) <= c[1] && c[1] <= std::max(a[1], b[1]);
+  };
+  const int o1 = orient(p1, p2, q1), o2 = orient(p1, p2, q2), o3 = orient(q1, q2, p1),
+            o4 = orient(q1, q2, p2);
+  if (o1 != o2 && o3 != o4)
+  {
+    return true;
+  }
+  return (o1 == 0 && within(p1, p2, q1)) || (o2 == 0 && within(p1, p2, q2)) ||
+    (o3 == 0 && within(q1, q2, p1)) || (o4 == 0 && within(q1, q2, p2));
+}
+
+// Whether the flattened border of a disk patch meets itself, which no
+// flipped triangle reveals: a chart that winds over itself (a spiral ramp
+// flattened by LSCM). Border edges sorted by their smallest u; each is
+// tested against the later ones that reach its u range, except its
+// neighbours, which share a vertex.
+bool BorderOverlaps(const Patch& patch, const std::vector<UV>& uvs)
+{
+  auto border = BorderEdges(patch);
+  auto low = [&](const std::array<vtkIdType, 2>& e)
+  { return std::min(uvs[e[0]][0], uvs[e[1]][0]); };
+  std::sort(border.begin(), border.end(),
+    [&](const std::array<vtkIdType, 2>& a, const std::array<vtkIdType, 2>& b)
+    { return low(a) < low(b); });
+  for (std::size_t i = 0; i < border.size(); ++i)
+  {
+    const auto& e = border[i];
+    const double high = std::max(uvs[e[0]][0], uvs[e[1]][0]);
+    for (std::size_t j = i + 1; j < border.size() && low(border[j]) <= high; ++j)
+    {
+      const auto& f = border[j];
+      if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1])
+      {
+        continue;
+      }
+      if (SegmentsMeet(uvs[e[0]], uvs[e[1]], uvs[f[0]], uvs[f[1]]))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void Measure(const Surface& s, const Patch& patch, Flat& flat)
 {
   // Orient the chart counter-clockwise (a free-border method may mirror it).
@@ -681,7 +761,7 @@ void Measure(const Surface& s, const Patch& patch, Flat& flat)
   }
   flat.Ok = sum.Flipped == 0 && sum.A3 > 0.0;
   flat.L2 = flat.Ok ? sum.NormalizedL2() : std::numeric_limits<double>::infinity();
-  flat.Ok = flat.Ok && std::isfinite(flat.L2);
+  flat.Ok = flat.Ok && std::isfinite(flat.L2) && !BorderOverlaps(patch, flat.UVs);
 }
 
 // Flattens a disk patch with CGAL (method LSCM or ARAP).

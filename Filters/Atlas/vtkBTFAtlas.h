@@ -41,9 +41,11 @@
  * Surface_mesh_parameterization, by Method: LSCM (LSCM_parameterizer_3,
  * free border on two far vertices), ARAP (ARAP_parameterizer_3, lambda 1000,
  * 50 iterations) or BEST (default: both, keeping the one with the smaller
- * chart L2 stretch; a method that flips a triangle or fails loses). A chart
- * that neither method flattens without flipped triangles is split in two
- * (as above) and tried again (counted in AtlasSplitCharts).
+ * chart L2 stretch; a method that flips a triangle, whose flattened border
+ * meets itself (a chart winding over itself with no triangle flipped, as a
+ * spiral ramp does) or that fails loses). A chart that neither method
+ * flattens so is split in two (as above) and tried again (counted in
+ * AtlasSplitCharts).
  *
  * Packing: every chart is scaled so that its area in the plane equals its
  * 3D area (a uniform texel density) and rotated to its minimum-area bounding
@@ -118,7 +120,7 @@ public:
    *   (the same in every chart);
    * - LSCM_CHARTS, ARAP_CHARTS: charts flattened by each method;
    * - SPLIT_CHARTS: splits of charts that were not disks or could not be
-   *   flattened without flipped triangles;
+   *   flattened without flipped triangles or an overlapping border;
    * - FLIPPED_TRIANGLES: triangles of negative or zero area in texture
    *   space (0 unless a chart of one triangle degenerates);
    * - SECONDS: the wall-clock time of the whole filter.

@@ -65,6 +65,87 @@ vtkSmartPointer<vtkPolyData> CylinderPiece(double r, double angle, double height
   return surface;
 }
 
+// A narrow ramp winding `turns` times around the z axis between radii r0
+// and r1, rising `rise` per turn: nearly flat, so that one normal cone
+// holds all of it, and its flattening winds over itself.
+vtkSmartPointer<vtkPolyData> SpiralRamp(double r0, double r1, double turns, double rise, int nu)
+{
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i <= nu; ++i)
+  {
+    const double a = 2.0 * vtkMath::Pi() * turns * i / nu;
+    for (double r : { r0, r1 })
+    {
+      points->InsertNextPoint(r * std::cos(a), r * std::sin(a), rise * turns * i / nu);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType i = 0; i < nu; ++i)
+  {
+    const vtkIdType t1[3] = { 2 * i, 2 * i + 2, 2 * i + 3 },
+                    t2[3] = { 2 * i, 2 * i + 3, 2 * i + 1 };
+    polys->InsertNextCell(3, t1);
+    polys->InsertNextCell(3, t2);
+  }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(polys);
+  return surface;
+}
+
+// Pairs of output triangles whose interiors overlap in texture space (no
+// separating axis among the six edge normals, with a margin for rounding).
+int OverlappingTrianglePairs(vtkPolyData* out)
+{
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  const auto triangles = btftest::Triangles(out);
+  std::vector<std::array<double, 6>> uv(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      uv[t][2 * k] = tc->GetComponent(triangles[t][k], 0);
+      uv[t][2 * k + 1] = tc->GetComponent(triangles[t][k], 1);
+    }
+  }
+  auto separated = [](const std::array<double, 6>& a, const std::array<double, 6>& b)
+  {
+    for (const auto* t : { &a, &b })
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double nx = (*t)[2 * ((k + 1) % 3) + 1] - (*t)[2 * k + 1];
+        const double ny = (*t)[2 * k] - (*t)[2 * ((k + 1) % 3)];
+        double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
+        for (int m = 0; m < 3; ++m)
+        {
+          const double p = nx * a[2 * m] + ny * a[2 * m + 1];
+          const double q = nx * b[2 * m] + ny * b[2 * m + 1];
+          lo1 = std::min(lo1, p);
+          hi1 = std::max(hi1, p);
+          lo2 = std::min(lo2, q);
+          hi2 = std::max(hi2, q);
+        }
+        const double margin = 1e-9 * (std::abs(nx) + std::abs(ny));
+        if (hi1 <= lo2 + margin || hi2 <= lo1 + margin)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  int pairs = 0;
+  for (std::size_t a = 0; a < uv.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < uv.size(); ++b)
+    {
+      pairs += !separated(uv[a], uv[b]);
+    }
+  }
+  return pairs;
+}
+
 // Whether a triangle (texel coordinates) overlaps the open texel square
 // (i, i + 1) x (j, j + 1): no separating axis among x, y and the edge normals.
 bool Overlaps(const double t[3][2], int i, int j)
@@ -376,6 +457,28 @@ int TestBTFAtlas(int, char*[])
         name + ": stretch is not 1");
       Check(FieldValue(out, vtkBTFAtlas::CHARTS()) >= 2,
         name + ": 180 degrees of normals in one chart of a 75 degree cone");
+    }
+  }
+
+  // A ramp of 1.6 turns, charted whole (no compactness, no regrowth). LSCM
+  // flattens it winding over itself without a flipped triangle, so that
+  // chart is split until no two triangles overlap in texture space; ARAP
+  // unwinds it.
+  for (int method : { vtkBTFAtlas::LSCM, vtkBTFAtlas::ARAP })
+  {
+    vtkNew<vtkBTFAtlas> atlas;
+    atlas->SetTextureSize(256);
+    atlas->SetCompactness(0.0);
+    atlas->SetNumberOfLloydIterations(0);
+    atlas->SetMethod(method);
+    const std::string name = "spiral ramp, method " + std::to_string(method);
+    if (Run(atlas, SpiralRamp(1.0, 1.25, 1.6, 0.05, 160), name))
+    {
+      vtkPolyData* out = atlas->GetOutput();
+      const int overlaps = OverlappingTrianglePairs(out);
+      Check(overlaps == 0, name + ": " + Text(overlaps) + " triangle pairs overlap");
+      Check(method != vtkBTFAtlas::LSCM || FieldValue(out, vtkBTFAtlas::SPLIT_CHARTS()) >= 1,
+        name + ": the chart was not split");
     }
   }
 
