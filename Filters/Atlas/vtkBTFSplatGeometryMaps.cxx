@@ -687,10 +687,18 @@ int vtkBTFSplatGeometryMaps::RequestData(
       const vtkIdType id = queue.front();
       queue.pop_front();
       const int x = static_cast<int>(id % X), y = static_cast<int>(id / X);
-      const vtkIdType next[4] = { Wrap(x + 1, X) + static_cast<vtkIdType>(X) * y,
-        Wrap(x - 1, X) + static_cast<vtkIdType>(X) * y,
-        x + static_cast<vtkIdType>(X) * Wrap(y + 1, Y),
-        x + static_cast<vtkIdType>(X) * Wrap(y - 1, Y) };
+      // The 8 neighbours (Chebyshev distance): a bilinear read anywhere in a
+      // chart's texels reaches the texels around them, the diagonal one at a
+      // chart's corner included, which the 4 neighbours could give to the
+      // chart across the gutter.
+      vtkIdType next[8];
+      for (int k = 0, d = 0; d < 9; ++d)
+      {
+        if (d != 4)
+        {
+          next[k++] = Wrap(x + d % 3 - 1, X) + static_cast<vtkIdType>(X) * Wrap(y + d / 3 - 1, Y);
+        }
+      }
       for (vtkIdType n : next)
       {
         if (label[n] < 0)

@@ -30,8 +30,11 @@
  * square (so that every texel a chart touches, e.g. at a sharp corner, is
  * the chart's: with the atlas's gutter no other chart touches it); the
  * other texels (gutters, unused space) take the chart of the nearest such
- * texel (breadth-first over 4-neighbours, periodic, first come in texel
- * order). A splat only writes
+ * texel (breadth-first over 8-neighbours, periodic, first come in texel
+ * order: the Chebyshev distance, so that with a gutter of 2 texels or more
+ * every texel a bilinear read inside a chart reaches is the chart's, the
+ * one diagonally outside a chart's corner included; over 4-neighbours it
+ * could go to the chart across the gutter). A splat only writes
  * texels of its own chart, and the hole filling stays within a chart, so no
  * texel mixes values of two charts: the gutters between charts are filled
  * with each chart's own values up to the middle of the gutter, and a box

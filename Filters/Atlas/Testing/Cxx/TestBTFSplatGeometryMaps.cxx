@@ -342,18 +342,18 @@ void TestConstantAndSharing()
   }
 }
 
-// Two squares far apart, one chart each (no ChartId: connected components),
-// with constant G' a and b: every texel is a or b, and a chart's texels and
-// a gutter's half next to it hold its own constant.
-void TestChartsDoNotMix()
+// Two unit squares far apart, [0, 1]^2 and [2, 3] x [0, 1] at z = 0, n x n
+// cells each, as one atlas without ChartId (the charts are its connected
+// components), square k's texture coordinates at (s, t) in [0, 1]^2 by uv.
+using SquareMapping = std::function<void(int square, double s, double t, double uv[2])>;
+
+vtkSmartPointer<vtkPolyData> TwoSquaresAtlas(int n, const SquareMapping& uv)
 {
-  auto model = Model();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetNumberOfComponents(2);
   vtkNew<vtkCellArray> polys;
-  const int n = 8;
   for (int square = 0; square < 2; ++square)
   {
     const vtkIdType first = points->GetNumberOfPoints();
@@ -362,7 +362,9 @@ void TestChartsDoNotMix()
       for (int i = 0; i <= n; ++i)
       {
         points->InsertNextPoint(2.0 * square + i / double(n), j / double(n), 0.0);
-        tcoords->InsertNextTuple2(0.1 + 0.5 * square + 0.3 * i / n, 0.1 + 0.3 * j / n);
+        double texture[2];
+        uv(square, i / double(n), j / double(n), texture);
+        tcoords->InsertNextTuple(texture);
       }
     }
     for (int j = 0; j < n; ++j)
@@ -377,41 +379,61 @@ void TestChartsDoNotMix()
       }
     }
   }
-  vtkNew<vtkPolyData> atlas;
+  auto atlas = vtkSmartPointer<vtkPolyData>::New();
   atlas->SetPoints(points);
   atlas->SetPolys(polys);
   atlas->GetPointData()->SetTCoords(tcoords);
-  auto left = Retiled(24, [](double, double, int) { return 1.5; });
+  return atlas;
+}
+
+// Retiled grids over both squares, G' = a on the first and b on the second.
+vtkSmartPointer<vtkPolyData> TwoSquaresRetiled(double a, double b)
+{
+  auto left = Retiled(24, [a](double, double, int) { return a; });
   auto right = Retiled(
-    24, [](double, double, int) { return -4.0; }, 2.0);
-  vtkNew<vtkPolyData> both;
+    24, [b](double, double, int) { return b; }, 2.0);
+  auto both = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> g;
+  g->SetName("GeometryMaps");
+  g->SetNumberOfComponents(K);
+  vtkNew<vtkCellArray> cells;
+  for (vtkPolyData* part : { left.Get(), right.Get() })
   {
-    vtkNew<vtkPoints> p;
-    p->SetDataTypeToDouble();
-    vtkNew<vtkFloatArray> g;
-    g->SetName("GeometryMaps");
-    g->SetNumberOfComponents(K);
-    vtkNew<vtkCellArray> cells;
-    for (vtkPolyData* part : { left.Get(), right.Get() })
+    const vtkIdType offset = p->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < part->GetNumberOfPoints(); ++i)
     {
-      const vtkIdType offset = p->GetNumberOfPoints();
-      for (vtkIdType i = 0; i < part->GetNumberOfPoints(); ++i)
-      {
-        p->InsertNextPoint(part->GetPoint(i));
-        g->InsertNextTuple(part->GetPointData()->GetArray("GeometryMaps")->GetTuple(i));
-      }
-      const vtkIdType* ids;
-      vtkIdType count;
-      for (part->GetPolys()->InitTraversal(); part->GetPolys()->GetNextCell(count, ids);)
-      {
-        const vtkIdType shifted[3] = { ids[0] + offset, ids[1] + offset, ids[2] + offset };
-        cells->InsertNextCell(3, shifted);
-      }
+      p->InsertNextPoint(part->GetPoint(i));
+      g->InsertNextTuple(part->GetPointData()->GetArray("GeometryMaps")->GetTuple(i));
     }
-    both->SetPoints(p);
-    both->SetPolys(cells);
-    both->GetPointData()->AddArray(g);
+    const vtkIdType* ids;
+    vtkIdType count;
+    for (part->GetPolys()->InitTraversal(); part->GetPolys()->GetNextCell(count, ids);)
+    {
+      const vtkIdType shifted[3] = { ids[0] + offset, ids[1] + offset, ids[2] + offset };
+      cells->InsertNextCell(3, shifted);
+    }
   }
+  both->SetPoints(p);
+  both->SetPolys(cells);
+  both->GetPointData()->AddArray(g);
+  return both;
+}
+
+// Two squares far apart, one chart each, with constant G' a and b: every
+// texel is a or b, and a chart's texels and a gutter's half next to it hold
+// its own constant.
+void TestChartsDoNotMix()
+{
+  auto model = Model();
+  auto atlas = TwoSquaresAtlas(8,
+    [](int square, double s, double t, double uv[2])
+    {
+      uv[0] = 0.1 + 0.5 * square + 0.3 * s;
+      uv[1] = 0.1 + 0.3 * t;
+    });
+  auto both = TwoSquaresRetiled(1.5, -4.0);
   const int size = 64;
   auto out = Splat(both, atlas, model, size);
   Check(out != nullptr, "splatting two squares failed");
@@ -436,6 +458,52 @@ void TestChartsDoNotMix()
   }
   Check(mixed == 0, std::to_string(mixed) + " texels mix the two charts' values");
   Check(wrongSide == 0, std::to_string(wrongSide) + " texels near a chart hold the other's value");
+}
+
+// A chart's corner on a texel boundary (as vtkBTFAtlas packs them: 0.01
+// texel inside) with another chart across a gutter of 2 texels to its left,
+// reaching below the corner: a bilinear read at the corner reaches the
+// texel diagonally outside it, which breadth-first labelling over 4
+// neighbours gave to the other chart (equidistant, earlier in texel order):
+// the corner read 0.49^2 of the other chart's value. Every read of the
+// chart's own texture coordinates must give its own constant.
+void TestCornerTexels()
+{
+  auto model = Model();
+  const int size = 64;
+  auto atlas = TwoSquaresAtlas(8,
+    [](int square, double s, double t, double uv[2])
+    {
+      if (square == 0) // texels 20 to 39 in x and y, its corner at 20.01
+      {
+        uv[0] = (20.01 + 19.98 * s) / size;
+        uv[1] = (20.01 + 19.98 * t) / size;
+      }
+      else // texels 2 to 17 in x, 10 to 49 in y
+      {
+        uv[0] = (2.01 + 15.98 * s) / size;
+        uv[1] = (10.01 + 39.98 * t) / size;
+      }
+    });
+  auto both = TwoSquaresRetiled(1.5, -4.0);
+  auto out = Splat(both, atlas, model, size);
+  Check(out != nullptr, "splatting two squares failed");
+  if (!out)
+  {
+    return;
+  }
+  vtkDataArray* tcoords = atlas->GetPointData()->GetTCoords();
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < atlas->GetNumberOfPoints(); ++i)
+  {
+    const double expected = atlas->GetPoint(i)[0] < 1.5 ? 1.5 : -4.0;
+    worst = std::max(worst,
+      std::abs(Read(out, tcoords->GetComponent(i, 0), tcoords->GetComponent(i, 1), 0) - expected));
+  }
+  std::cout << "corner texels: worst read at the atlas points " << worst
+            << " from their chart's G'\n";
+  Check(worst <= 1e-6,
+    "a read at an atlas point is " + std::to_string(worst) + " from its chart's constant G'");
 }
 
 void TestRefusals()
@@ -490,6 +558,7 @@ int TestBTFSplatGeometryMaps(int, char*[])
   TestAccuracy();
   TestConstantAndSharing();
   TestChartsDoNotMix();
+  TestCornerTexels();
   TestRefusals();
   return btftest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
