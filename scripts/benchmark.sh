@@ -6,6 +6,8 @@
 #   synthesis      textons, retiling, synthesis search and per-stage costs (Python)
 #   splat          per-vertex G' splatted into atlas textures: error, seams, time (Python)
 #   atlas          the automatic atlas on three CGAL meshes against xatlas (Python)
+#   end-to-end     a pattern synthesized on the bunny through the atlas to the GPU mapper:
+#                  PSNR against the per-vertex shading, frame time against a plain mapper (Python)
 # Each writes its JSON (and plots) into build/benchmarks/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -38,6 +40,9 @@ case "$NAME" in
     /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_splat.py" --output "$BUILD/benchmarks" "$@" ;;
   atlas)
     /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_atlas.py" \
+      --output "$BUILD/benchmarks" "$@" ;;
+  end-to-end)
+    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_end_to_end.py" \
       --output "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2

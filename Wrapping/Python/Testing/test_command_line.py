@@ -68,10 +68,24 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     entry = synthesis["patterns"][0]
     assert entry["terms"] == 4
     assert set(entry["seconds"]) == {"factorize", "textons", "synthesis", "vertex_shading",
-                                     "texton_picture", "write"}
-    assert set(mesh["seconds"]) == {"read", "clean", "retile", "orientation_field"}
+                                     "texton_picture", "write", "splat", "mapper_rendering"}
+    assert set(mesh["seconds"]) == {"read", "atlas", "clean", "retile", "orientation_field",
+                                    "orientation_transfer", "write_atlas"}
     width, height = png_size(tmp_path / entry["vertex_lights"])
     assert (width, height) == (3 * 400 + 4 * 4, 400 + 8)
+    # Through the atlas (of the whole bunny, 1024 texels) and the GPU
+    # mapper: three lights and the N = 1, 2, 4, 4 strip (4 terms), the
+    # frame rate, the PSNR against the per-vertex pictures; no model file.
+    atlas = synthesis["atlas"]
+    assert atlas["file"] == "bunny00_atlas.vtp" and atlas["texture_size"] == 1024
+    assert atlas["AtlasCharts"] > 10 and (tmp_path / atlas["file"]).stat().st_size > 100000
+    assert png_size(tmp_path / entry["mapper_lights"]) == (3 * 400 + 4 * 4, 400 + 8)
+    assert png_size(tmp_path / entry["mapper_progressive"]) == (4 * 400 + 5 * 4, 400 + 8)
+    assert entry["mapper_progressive_terms"] == [1, 2, 4, 4]
+    assert entry["mapper_frame"]["frames_per_second"] > 0.0
+    assert len(entry["mapper_vs_vertex_psnr_db"]) == 3
+    assert min(entry["mapper_vs_vertex_psnr_db"]) > 15.0
+    assert "atlas_model" not in entry and not list(tmp_path.glob("*.exr"))
     assert (tmp_path / entry["textons_picture"]).stat().st_size > 1000
     assert (tmp_path / entry["synthesized_mesh"]).stat().st_size > 1000
     assert not (tmp_path / "data").exists()  # the bunny is not left behind

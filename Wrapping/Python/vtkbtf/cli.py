@@ -116,6 +116,20 @@ def non_negative_float(text):
     return value
 
 
+def int_in(low, high):
+    """An integer in [low, high] (e.g. vtkBTFAtlas's TextureSize and Gutter
+    ranges)."""
+
+    def check(text):
+        value = _int(text)
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"must be in [{low}, {high}], not {value}")
+        return value
+
+    check.__name__ = "integer"
+    return check
+
+
 def coordinate(text):
     return _float(text)
 
@@ -319,8 +333,13 @@ def build_parser(prog):
         "field (vtkBTFOrientationField), ray trace and factorize the pattern's sample, find "
         "its 3D textons (vtkBTFTextonAnalysis), synthesize the surface texton map and the "
         "per-vertex geometry maps (vtkBTFSurfaceSynthesis) and shade the vertices under "
-        "three lights (vtkBTFVertexShading). Writes PATTERN_vertex_lights.png, "
-        "PATTERN_textons.png, PATTERN_synthesized.vtp and report.json into --output.")
+        "three lights (vtkBTFVertexShading); then (paper section 4.4) make an atlas of the "
+        "mesh (vtkBTFAtlas), carry the orientation field to it (vtkBTFTransferOrientation), "
+        "splat the per-vertex geometry maps into 2D maps over it (vtkBTFSplatGeometryMaps) "
+        "and render it with the GPU mapper (vtkBTFPolyDataMapper) under the same camera and "
+        "lights. Writes MESH_atlas.vtp, PATTERN_vertex_lights.png, PATTERN_textons.png, "
+        "PATTERN_synthesized.vtp, PATTERN_mapper_lights.png, PATTERN_mapper_progressive.png, "
+        "PATTERN_atlas_model.exr and report.json into --output.")
     synthesize.add_argument("mesh", type=mesh_file,
                             help="the mesh (" + ", ".join(meshes.EXTENSIONS) + ")")
     synthesize.add_argument("--output", type=output_folder, required=True,
@@ -368,6 +387,12 @@ def build_parser(prog):
     synthesize.add_argument("--image-size", type=positive_int, nargs=2,
                             metavar=("WIDTH", "HEIGHT"), default=[400, 400],
                             help="size of each picture in pixels")
+    synthesize.add_argument("--atlas-size", type=int_in(1, 32768), default=synthesis.ATLAS_SIZE,
+                            help="texels per side of the atlas and of the splatted geometry "
+                            "maps (too small for the charts and the gutter: refused with the "
+                            "smallest that works)")
+    synthesize.add_argument("--atlas-gutter", type=int_in(0, 64), default=synthesis.ATLAS_GUTTER,
+                            help="texels kept free between the atlas's charts and at its border")
 
     main = commands_.add_parser(
         "main", parents=[common], formatter_class=Formatter,
@@ -447,6 +472,9 @@ def check(parser, args):
         if np.linalg.norm(np.cross(args.view, args.view_up)) < 1e-9 * np.linalg.norm(
                 args.view) * np.linalg.norm(args.view_up):
             fail("argument --view-up: parallel to --view")
+        if args.atlas_size <= 2 * args.atlas_gutter:
+            fail(f"argument --atlas-size: {args.atlas_size} texels leave no room inside a "
+                 f"gutter of {args.atlas_gutter} at the border")
     if args.command == "main":
         # The defaults name samples that may not be generated; a sample
         # named on the command line must be.

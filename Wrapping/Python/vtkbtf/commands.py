@@ -358,14 +358,18 @@ def synthesize(args, monitor):
     name = os.path.basename(args.mesh)
     mesh = synthesis.read_surface(args.mesh, monitor)
     timer.add("read", time.perf_counter() - start)
+    atlas = synthesis.atlas_of(mesh, name, args.atlas_size, args.atlas_gutter, monitor, timer)
     prepared, mesh_report = synthesis.prepare_mesh(
         mesh, name, args.vertices, args.edge_length, args.max_hausdorff, args.direction,
         monitor, timer)
     say(f"{args.mesh}: {mesh_report['input_vertices']} vertices; retiled and oriented: "
         f"{mesh_report['vertices']} vertices, mean edge {mesh_report['mean_edge_length']:.4g}")
+    atlas = synthesis.carry_orientation(
+        atlas, prepared, name, args.max_hausdorff, monitor, timer,
+        os.path.join(args.output, os.path.splitext(name)[0] + "_atlas.vtp"))
     report = synthesis.synthesize_pattern(args.pattern, prepared, mesh_report, args, args.output,
-                                          monitor, timer)
-    report = {"mesh": {"file": args.mesh, **mesh_report}, **report}
+                                          monitor, timer, atlas=atlas)
+    report = {"mesh": {"file": args.mesh, **mesh_report}, "atlas": atlas[1], **report}
     path = os.path.join(args.output, "report.json")
     with open(path, "w") as stream:
         json.dump(report, stream, indent=2)
@@ -374,7 +378,8 @@ def synthesize(args, monitor):
         f"{report['texels_per_edge']:.3g} texels per edge; neighbourhood error mean "
         f"{metrics[vtkbtf.vtkBTFSurfaceSynthesis.NEIGHBOURHOOD_ERROR_MEAN()]:.4g}, coherence "
         f"{metrics[vtkbtf.vtkBTFSurfaceSynthesis.COHERENCE()]:.3f}")
+    say(synthesis.mapper_summary(report, report["atlas"]))
     say("seconds: " + ", ".join(f"{k} {v:.1f}" for k, v in report["seconds"].items()))
-    for key in ("vertex_lights", "textons_picture", "synthesized_mesh"):
-        say(os.path.join(args.output, report[key]))
+    for file_name in synthesis.written_files(report):
+        say(os.path.join(args.output, file_name))
     say(path)

@@ -1,7 +1,8 @@
 """The main job (`vtkbtf main`): generate the built-in samples, their Fig.
 1-style sheets, Table 1 and the factorization figures of one sample, the
 real-time renderings of some, the synthesis of some on libcgal-demo's
-bunny, and report.json. Each sample is factorized once, with the most terms
+bunny (per vertex, and through an atlas and the GPU mapper), and
+report.json. Each sample is factorized once, with the most terms
 any figure needs; the figures that need fewer take the leading terms
 (evaluation.truncate)."""
 
@@ -151,7 +152,11 @@ def synthesis_options(args):
         size=args.size, grid=args.grid, rays=args.rays, seed=args.seed,
         terms=args.synthesis_terms, textons=args.synthesis_textons, scale=None, levels=None,
         exposure=3.0,
-        image_size=(400, 400), view=synthesis.VIEW_FROM, view_up=synthesis.VIEW_UP)
+        image_size=(400, 400), view=synthesis.VIEW_FROM, view_up=synthesis.VIEW_UP,
+        max_hausdorff=args.synthesis_hausdorff,
+        # The splatted models (150 MB each at 1024^2 texels and 12 terms)
+        # are not kept: the pictures, times and PSNR are the main job's.
+        write_model=False)
 
 
 def read_bunny(monitor):
@@ -168,17 +173,25 @@ def read_bunny(monitor):
 
 def synthesis_figures(models, factorize_seconds, args, monitor):
     """Each model synthesized on the bunny, retiled and oriented once for
-    all of them: the per-vertex pictures, texton maps, meshes and times."""
+    all of them, with one atlas of the bunny (synthesis.ATLAS_SIZE texels,
+    written as bunny00_atlas.vtp) carrying the orientation field: the
+    per-vertex pictures, texton maps, meshes, the GPU mapper's pictures,
+    progressive strip, frame rate and PSNR against the per-vertex pictures,
+    and the times of every stage."""
     timer = synthesis.Timer()
     start = time.perf_counter()
     bunny = read_bunny(monitor)
     timer.add("read", time.perf_counter() - start)
+    atlas = synthesis.atlas_of(bunny, "bunny00", synthesis.ATLAS_SIZE, synthesis.ATLAS_GUTTER,
+                               monitor, timer)
     mesh, mesh_report = synthesis.prepare_mesh(
         bunny, "bunny00", args.synthesis_vertices, None, args.synthesis_hausdorff,
         synthesis.VIEW_UP, monitor, timer)
+    atlas = synthesis.carry_orientation(atlas, mesh, "bunny00", args.synthesis_hausdorff, monitor,
+                                        timer, os.path.join(args.output, "bunny00_atlas.vtp"))
     mesh_report["seconds"] = dict(timer.seconds)
     say(f"bunny00: {mesh_report['input_vertices']} vertices, retiled to "
-        f"{mesh_report['vertices']} and oriented in "
+        f"{mesh_report['vertices']} and oriented, its atlas made in "
         + ", ".join(f"{k} {v:.1f} s" for k, v in timer.seconds.items()))
     options = synthesis_options(args)
     patterns = []
@@ -186,12 +199,13 @@ def synthesis_figures(models, factorize_seconds, args, monitor):
         pattern_timer = synthesis.Timer()
         pattern_timer.add("factorize", factorize_seconds[pattern])
         entry = synthesis.synthesize_pattern(pattern, mesh, mesh_report, options, args.output,
-                                             monitor, pattern_timer, (None, model))
-        say(f"{pattern} on bunny00: {entry['vertex_lights']}, {entry['textons_picture']}, "
-            f"{entry['synthesized_mesh']} in "
+                                             monitor, pattern_timer, (None, model), atlas)
+        say(f"{pattern} on bunny00: " + ", ".join(synthesis.written_files(entry)) + " in "
             + ", ".join(f"{k} {v:.1f} s" for k, v in entry["seconds"].items()))
+        say(f"{pattern} on bunny00: " + synthesis.mapper_summary(entry, atlas[1]))
         patterns.append(entry)
-    return {"mesh": {"file": f"{CGAL_DATA}:{BUNNY}", **mesh_report}, "patterns": patterns}
+    return {"mesh": {"file": f"{CGAL_DATA}:{BUNNY}", **mesh_report}, "atlas": atlas[1],
+            "patterns": patterns}
 
 
 def run(args, monitor):

@@ -5,7 +5,14 @@ built-in pattern's sample ray traced and factorized once (vtkBTFFactorize);
 its 3D textons on the geometry maps (vtkBTFTextonAnalysis); the surface
 texton map and the per-vertex geometry maps G' (vtkBTFSurfaceSynthesis);
 and the result shaded at its vertices under three lights
-(vtkBTFVertexShading) into pictures.
+(vtkBTFVertexShading) into pictures. Then the paper's section 4.4: an atlas
+of the original mesh (vtkBTFAtlas) with the orientation field carried to it
+as its Tangents (vtkBTFTransferOrientation), G' splatted into 2D geometry
+maps over the atlas (vtkBTFSplatGeometryMaps, a model that shares the
+pattern's PAFs), and the atlas mesh rendered by the GPU mapper
+(vtkBTFPolyDataMapper, rendering.MapperScene) under the same camera and
+lights: pictures, a progressive strip, the frame rate, and the PSNR of the
+mapper's pictures against the per-vertex ones.
 
 Every stage goes through a progress.Monitor (progress, errors as
 StageError) and its wall time is recorded in a `Timer`."""
@@ -25,7 +32,7 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
 
 import vtkbtf
-from vtkbtf import commands, evaluation, meshes, sheets
+from vtkbtf import commands, evaluation, meshes, rendering, sheets
 from vtkbtf.progress import StageError
 
 # Light directions of the pictures in the camera's frame (right, up, toward
@@ -37,6 +44,19 @@ CAMERA_LIGHTS = ((-0.6, 0.5, 1.0), (0.7, -0.6, 0.8), (1.0, 0.15, 0.3))
 # up, from this direction (toward the camera) in the mesh's frame.
 VIEW_FROM = (0.0, 0.0, 1.0)
 VIEW_UP = (0.0, 1.0, 0.0)
+
+# The atlas's texture size and gutter (texels): the gutter leaves each chart
+# two texels of its own values around it after the splatting's hole filling
+# (vtkBTFSplatGeometryMaps fills a gutter up to its middle), so that the
+# mapper's first two mipmap levels never mix charts.
+ATLAS_SIZE = 1024
+ATLAS_GUTTER = 4
+
+# The pictures' background (the GPU mapper's pictures have the same).
+BACKGROUND = (0.12, 0.12, 0.15)
+
+# Frames timed for the mapper's frame rate (after two warm-up frames).
+FRAMES = 15
 
 
 class Timer:
@@ -127,6 +147,112 @@ def mean_edge_length(surface):
     corners = points[triangles]
     lengths = np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)
     return float(lengths.mean())
+
+
+def atlas_of(mesh, name, texture_size, gutter, monitor, timer):
+    """The atlas of the original mesh (vtkBTFAtlas, which cleans it as
+    vtkBTFCleanSurface does): (the atlas mesh, its report). Made before the
+    retiling, so that a texture size too small for the charts is refused
+    (with the smallest that works) before the long stages."""
+    atlas = vtkbtf.vtkBTFAtlas()
+    atlas.SetInputData(mesh)
+    atlas.SetTextureSize(texture_size)
+    atlas.SetGutter(gutter)
+    charted = vtkPolyData()
+    charted.ShallowCopy(timer.update(monitor, atlas, "atlas", f"atlas of {name}",
+                                     f"{name}: atlas ({texture_size} texels)"))
+    return charted, {"texture_size": texture_size, "gutter": gutter, **fields(charted, [
+        atlas.CHARTS(), atlas.UTILIZATION(), atlas.STRETCH_L2(), atlas.STRETCH_LINF(),
+        atlas.TEXELS_PER_UNIT_LENGTH(), atlas.LSCM_CHARTS(), atlas.ARAP_CHARTS(),
+        atlas.SPLIT_CHARTS(), atlas.FLIPPED_TRIANGLES()])}
+
+
+def carry_orientation(atlas, oriented, name, max_hausdorff, monitor, timer, path=None):
+    """atlas_of's (atlas mesh, report) with the oriented retiled mesh's field
+    carried to its points as Tangents (vtkBTFTransferOrientation, with its
+    Normals and Bitangents): (the atlas mesh, the report with the
+    transfer's). The original points stand off the retiled surface by up to
+    the retiling's Hausdorff distance: the transfer's bound is the larger of
+    its default (1 % of the diagonal) and twice max_hausdorff. path: where
+    to write the atlas mesh (.vtp), when given."""
+    charted, report = atlas
+    transfer = vtkbtf.vtkBTFTransferOrientation()
+    transfer.SetInputData(charted)
+    transfer.SetSourceData(oriented)
+    transfer.SetMaximumDistance(max(transfer.GetMaximumDistance(), 2.0 * max_hausdorff))
+    framed = vtkPolyData()
+    framed.ShallowCopy(timer.update(monitor, transfer, "orientation_transfer",
+                                    f"{name}: carrying the orientation field to the atlas",
+                                    f"{name}: orientation transfer"))
+    report = {**report, "vertices": framed.GetNumberOfPoints(),
+              "triangles": framed.GetNumberOfPolys(),
+              **fields(framed, [transfer.MAXIMUM_DISTANCE(), transfer.DEGENERATE()])}
+    if path is not None:
+        start = time.perf_counter()
+        write_vtp(framed, path, monitor)
+        timer.add("write_atlas", time.perf_counter() - start)
+        report["file"] = os.path.basename(path)
+    return framed, report
+
+
+def splat(surface, atlas, model, size, max_hausdorff, monitor, timer, name):
+    """G' of the synthesized surface splatted into 2D geometry maps of size x
+    size texels (the atlas's) over the atlas (vtkBTFSplatGeometryMaps): a model
+    that shares `model`'s PAFs. The retiled vertices lie within the
+    retiling's Hausdorff distance of the original surface: the bound is
+    twice max_hausdorff (both are fractions of the diagonal)."""
+    splatting = vtkbtf.vtkBTFSplatGeometryMaps()
+    splatting.SetInputData(surface)
+    splatting.SetAtlasData(atlas)
+    splatting.SetModelData(model)
+    splatting.SetTextureSize(size, size)
+    splatting.SetMaximumDistance(2.0 * max_hausdorff)
+    maps = vtkbtf.vtkBTFModel()
+    maps.ShallowCopy(timer.update(monitor, splatting, "splat", f"{name}: splatting G' into the atlas",
+                                  f"{name}: splatting ({size} texels)"))
+    return maps
+
+
+def covered_psnr(reference, test, background):
+    """PSNR (dB) of `test` against `reference` (uint8 pictures of the same
+    view) over the pixels that both cover (not the background colour),
+    evaluation.psnr: the peak is the reference's brightest covered value.
+    (PSNR, the covered pixels)."""
+    colour = np.round(255.0 * np.asarray(background)).astype(np.int16)
+    covered = (np.any(reference.astype(np.int16) != colour, axis=-1)
+               & np.any(test.astype(np.int16) != colour, axis=-1))
+    return evaluation.psnr(reference.astype(float), test.astype(float), covered), int(covered.sum())
+
+
+def mapper_figures(maps, atlas, camera, light_directions, terms, size, exposure, frames):
+    """The atlas mesh with the splatted model through vtkBTFPolyDataMapper in
+    one window (rendering.MapperScene): a picture per light with `terms`
+    terms, the progressive strip (rendering.PROGRESSIVE_TERMS under the
+    first light, each panel labelled with the terms it sums) and the frame
+    times with all the lights and `terms` terms. Returns (the pictures,
+    the strip, the terms of each panel, the frame times in ms)."""
+    scene = rendering.MapperScene(maps, atlas, camera.GetPosition(), camera.GetFocalPoint(),
+                                  light_directions[:1], size, exposure,
+                                  view_up=camera.GetViewUp(), view_angle=camera.GetViewAngle(),
+                                  background=BACKGROUND)
+    try:
+        pictures = []
+        for direction in light_directions:
+            scene.set_lights([direction])
+            pictures.append(scene.frame(terms)[0])
+        scene.set_lights(light_directions[:1])
+        panels, counts = [], []
+        for n in rendering.PROGRESSIVE_TERMS:
+            image, rendered = scene.frame(min(n, terms))
+            panels.append(rendering.labelled(image, f"N = {rendered}"))
+            counts.append(rendered)
+        scene.set_lights(light_directions)
+        times = scene.frame_times(terms, frames)
+    except RuntimeError as error:
+        raise StageError(f"rendering with vtkBTFPolyDataMapper: {error}") from None
+    finally:
+        scene.close()
+    return pictures, sheets.strip(panels), counts, times
 
 
 def pattern_model(pattern, size, grid, rays, seed, terms, monitor, timer):
@@ -224,7 +350,7 @@ def camera_light(camera, direction):
     return light, world / np.linalg.norm(world)
 
 
-def draw(surface, camera, size, lighting=False, background=(0.12, 0.12, 0.15)):
+def draw(surface, camera, size, lighting=False, background=BACKGROUND):
     """The surface's point scalars (uint8 RGB) drawn by an ordinary
     vtkPolyDataMapper, lit by VTK (lighting) or as they are: (H, W, 3)
     uint8, row 0 at the bottom."""
@@ -312,7 +438,7 @@ def write_vtp(surface, path, monitor):
 
 
 def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, timer=None,
-                       sample_model=None):
+                       sample_model=None, atlas=None):
     """Synthesize one pattern on the prepared (oriented) mesh and write its
     files into `output`: <pattern>_vertex_lights.png (the per-vertex shading
     under the three lights), <pattern>_textons.png (the texton maps),
@@ -321,8 +447,16 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     levels_for the sample's width), exposure, image_size,
     view and view_up (the camera: from the mesh toward it, and its up).
     sample_model: an already factorized (sample, model) of the pattern with
-    at least options.terms terms. Returns the pattern's report (files,
-    metrics, per-stage seconds)."""
+    at least options.terms terms. atlas: (the atlas mesh, its report) from
+    carry_orientation; with it G' is splatted into the atlas (options.max_hausdorff:
+    the retiling's bound) and rendered by the GPU mapper:
+    <pattern>_mapper_lights.png (the same camera and lights as the
+    per-vertex pictures), <pattern>_mapper_progressive.png (N = 1, 2, 5, 10
+    under the first light) and, unless options.write_model is False,
+    <pattern>_atlas_model.exr (vtkBTFModelWriter); the report gains the
+    splatting's metrics, the mapper's frame times and the PSNR of each
+    mapper picture against the per-vertex one. Returns the pattern's report
+    (files, metrics, per-stage seconds)."""
     timer = timer or Timer()
     if sample_model is None:
         sample_model = pattern_model(pattern, options.size, options.grid, options.rays,
@@ -342,7 +476,7 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     result.ShallowCopy(surface)
     camera = camera_for(result, options.view, options.view_up)
     size = tuple(options.image_size)
-    pictures, light_directions = [], []
+    pictures, light_directions, worlds = [], [], []
     start = time.perf_counter()
     for number, direction in enumerate(CAMERA_LIGHTS, 1):
         light, world = camera_light(camera, direction)
@@ -350,6 +484,7 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
                        f"{pattern}: vertex shading, light {number}")
         pictures.append(draw(shaded, camera, size))
         light_directions.append([round(float(v), 6) for v in world])
+        worlds.append(world)
     timer.add("vertex_shading", time.perf_counter() - start)
     lights_path = os.path.join(output, f"{pattern}_vertex_lights.png")
     sheets.write_png(sheets.strip(pictures), lights_path)
@@ -361,6 +496,8 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     vtp_path = os.path.join(output, f"{pattern}_synthesized.vtp")
     write_vtp(result, vtp_path, monitor)
     timer.add("write", time.perf_counter() - start)
+    mapped = {} if atlas is None else mapper_stage(
+        pattern, result, model, atlas, camera, worlds, pictures, options, output, monitor, timer)
     analysis = vtkbtf.vtkBTFTextonAnalysis
     synthesis = vtkbtf.vtkBTFSurfaceSynthesis
     return {
@@ -385,8 +522,64 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
         "textons_picture": os.path.basename(textons_path),
         "textons_layout": "left: the sample's texton map t_in; right: the surface texton map",
         "synthesized_mesh": os.path.basename(vtp_path),
+        **mapped,
         "seconds": dict(timer.seconds),
     }
+
+
+def mapper_stage(pattern, surface, model, atlas, camera, light_directions, vertex_pictures,
+                 options, output, monitor, timer):
+    """synthesize_pattern's section 4.4 part (see there): the report's
+    entries."""
+    atlas_mesh, atlas_report = atlas
+    maps = splat(surface, atlas_mesh, model, atlas_report["texture_size"], options.max_hausdorff,
+                 monitor, timer, pattern)
+    size = tuple(options.image_size)
+    start = time.perf_counter()
+    with monitor.stage(f"{pattern}: GPU mapper"):
+        pictures, strip, counts, times = mapper_figures(
+            maps, atlas_mesh, camera, light_directions, options.terms, size, options.exposure,
+            FRAMES)
+    timer.add("mapper_rendering", time.perf_counter() - start)
+    lights_path = os.path.join(output, f"{pattern}_mapper_lights.png")
+    sheets.write_png(sheets.strip(pictures), lights_path)
+    strip_path = os.path.join(output, f"{pattern}_mapper_progressive.png")
+    sheets.write_png(strip, strip_path)
+    psnr, covered = zip(*(covered_psnr(reference, picture, BACKGROUND)
+                          for reference, picture in zip(vertex_pictures, pictures)))
+    median = float(np.median(times))
+    entry = {
+        "splat": {"texture_size": [maps.GetWidth(), maps.GetHeight()], **fields(maps, [
+            vtkbtf.vtkBTFSplatGeometryMaps.MAXIMUM_DISTANCE(),
+            vtkbtf.vtkBTFSplatGeometryMaps.READBACK_ERROR(),
+            vtkbtf.vtkBTFSplatGeometryMaps.SEAM_JUMP(),
+            vtkbtf.vtkBTFSplatGeometryMaps.INTERIOR_JUMP(),
+            vtkbtf.vtkBTFSplatGeometryMaps.COVERAGE(),
+            vtkbtf.vtkBTFSplatGeometryMaps.EMPTY_CHARTS(),
+            vtkbtf.vtkBTFSplatGeometryMaps.REFINEMENTS()])},
+        "mapper_lights": os.path.basename(lights_path),
+        "mapper_lights_layout": "columns: the lights of vertex_lights; vtkBTFPolyDataMapper on "
+        "the atlas mesh with the splatted geometry maps, " + f"{options.terms} terms",
+        "mapper_progressive": os.path.basename(strip_path),
+        "mapper_progressive_terms": counts,
+        "mapper_frame": {"milliseconds_median": round(median, 3),
+                         "frames_per_second": round(1000.0 / median, 2) if median > 0 else None,
+                         "milliseconds": [round(t, 3) for t in times],
+                         "terms": options.terms, "lights": len(light_directions),
+                         "size": list(size)},
+        "mapper_vs_vertex_psnr_db": [round(p, 2) for p in psnr],
+        "mapper_vs_vertex_covered_pixels": list(covered),
+    }
+    if getattr(options, "write_model", True):
+        start = time.perf_counter()
+        model_path = os.path.join(output, f"{pattern}_atlas_model.exr")
+        writer = vtkbtf.vtkBTFModelWriter()
+        writer.SetInputData(maps)
+        writer.SetFileName(model_path)
+        monitor.write(writer, f"writing {model_path}", f"writing {os.path.basename(model_path)}")
+        timer.add("write_model", time.perf_counter() - start)
+        entry["atlas_model"] = os.path.basename(model_path)
+    return entry
 
 
 def read_surface(path, monitor):
@@ -395,3 +588,25 @@ def read_surface(path, monitor):
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise StageError(f"{path}: the mesh has no polygons")
     return mesh
+
+
+def mapper_summary(report, atlas):
+    """One line on the atlas (carry_orientation's report), the splatting and the
+    GPU mapper of a pattern's report."""
+    frame = report["mapper_frame"]
+    return (f"atlas: {int(atlas['AtlasCharts'])} charts, {100.0 * atlas['AtlasUtilization']:.0f} % of "
+            f"{atlas['texture_size']}^2 texels; splat readback error "
+            f"{100.0 * report['splat']['SplatReadbackError']:.2f} %; GPU mapper "
+            f"{frame['frames_per_second']:.1f} frames per second (median of {len(frame['milliseconds'])}, "
+            f"N = {frame['terms']}, {frame['lights']} lights, {frame['size'][0]} x "
+            f"{frame['size'][1]}); PSNR against the per-vertex shading "
+            + ", ".join(f"{p:.1f}" for p in report["mapper_vs_vertex_psnr_db"]) + " dB")
+
+
+def written_files(report):
+    """The files a pattern's report names, in the order they were written
+    (the atlas mesh first when the report has one with a file)."""
+    names = [report["atlas"]["file"]] if "file" in report.get("atlas", {}) else []
+    return names + [report[key] for key in (
+        "vertex_lights", "textons_picture", "synthesized_mesh", "mapper_lights",
+        "mapper_progressive", "atlas_model") if key in report]
