@@ -19,9 +19,11 @@
 # The JSON has the inputs run, the crashes, OOMs, leaks and timeouts (each an
 # artifact under build-fuzz/artifacts/TARGET/, which libFuzzer can replay:
 # build-fuzz/bin/vtkbtf_fuzz_TARGET ARTIFACT) and the slowest input (seconds,
-# kept as build-fuzz/logs/TARGET.slowest.input). The exit status is 1 when
-# the run found anything, 0 when it found nothing. Needs clang and its
-# libFuzzer runtime (installed when missing) and scripts/setup.sh's packages.
+# kept as build-fuzz/logs/TARGET.slowest.input), by wall clock and by CPU
+# time (TARGET.slowest.cpu.input), and the two run again alone. The exit
+# status is 1 when the run found anything, 0 when it found nothing. Needs
+# clang and its libFuzzer runtime (installed when missing) and
+# scripts/setup.sh's packages.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 MAIN="${VTKBTF_BUILD_DIR:-$ROOT/build}"
@@ -102,7 +104,7 @@ LOGS="$FUZZ/logs"
 mkdir -p "$CORPUS" "$ARTIFACTS" "$LOGS" "$SEEDS/$TARGET" "$(dirname "$JSON")"
 LOG="$LOGS/$TARGET.log"
 SLOWEST="$LOGS/$TARGET.slowest"
-rm -f "$SLOWEST" "$SLOWEST.input"
+rm -f "$SLOWEST" "$SLOWEST.input" "$SLOWEST.cpu" "$SLOWEST.cpu.input"
 touch "$probe/start"
 
 # The inputs are written to files: a memory file system when there is one.
@@ -110,15 +112,12 @@ if [ -d /dev/shm ] && [ -w /dev/shm ]; then
   export TMPDIR=/dev/shm
 fi
 export VTKBTF_FUZZ_SLOWEST="$SLOWEST"
-ASAN_OPTIONS="detect_leaks=1"
-if [ "$TARGET" = image_folder ]; then
-  # Allocation stacks through the system's image libraries, which have no
-  # frame pointers: scripts/lsan.supp matches a frame of OpenImageIO, the
-  # fourth from the allocation (6 frames: a quarter of the speed; the
-  # default 30, a tenth).
-  ASAN_OPTIONS+=":fast_unwind_on_malloc=0:malloc_context_size=6"
-fi
-export ASAN_OPTIONS
+# Fast (frame-pointer) stacks for every target: the image folder reader
+# refuses a truncated PNG before libpng reads past its end, so OpenImageIO's
+# leaking read-error path (scripts/lsan.supp, whose frame only full stacks
+# show) is not reached; a leak there would be reported, not suppressed.
+# (Full stacks, fast_unwind_on_malloc=0, took half the image folder's time.)
+export ASAN_OPTIONS="detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 COMMAND=("$FUZZ/bin/vtkbtf_fuzz_$TARGET" "-max_total_time=$RUN_SECONDS" -max_len=65536
@@ -127,12 +126,25 @@ COMMAND=("$FUZZ/bin/vtkbtf_fuzz_$TARGET" "-max_total_time=$RUN_SECONDS" -max_len
 status=0
 nice -n 10 "${COMMAND[@]}" > "$LOG" 2>&1 || status=$?
 
+# The slowest inputs by wall clock and by CPU time, run again alone (twice,
+# the second counts: the first pays the process's one-time set-up): on a
+# shared machine the wall clock of the run counts other processes' time.
+replay=""
+for kind in "" .cpu; do
+  if [ -f "$SLOWEST$kind.input" ]; then
+    ms="$(nice -n 10 "$FUZZ/bin/vtkbtf_fuzz_$TARGET" "$SLOWEST$kind.input" \
+      "$SLOWEST$kind.input" 2>&1 |
+      sed -n 's/^Executed .* in \([0-9]*\) ms$/\1/p' | tail -1)"
+    replay+="${ms:-} "
+  fi
+done
+
 /usr/bin/python3 - "$TARGET" "$RUN_SECONDS" "$LOG" "$SLOWEST" "$ARTIFACTS" "$probe/start" \
-  "$CORPUS" "$SEEDS/$TARGET" "$JSON" "$status" "${COMMAND[*]}" <<'EOF'
+  "$CORPUS" "$SEEDS/$TARGET" "$JSON" "$status" "${COMMAND[*]}" "$replay" <<'EOF'
 import json, os, re, sys
 
 (target, seconds, log, slowest, artifacts, start, corpus, seeds, out, status,
- command) = sys.argv[1:]
+ command, replay) = sys.argv[1:]
 readers = {"ubo2014": "vtkBTFUBO2014Reader", "ubo2014_model": "vtkBTFUBO2014ModelReader",
            "sample": "vtkBTFSampleReader", "model": "vtkBTFModelReader",
            "image_folder": "vtkBTFImageFolderReader"}
@@ -146,7 +158,11 @@ found = sorted(os.path.join(artifacts, f) for f in os.listdir(artifacts)
                if os.path.getmtime(os.path.join(artifacts, f)) >= started)
 def count(kind):
     return sum(1 for f in found if os.path.basename(f).startswith(kind + "-"))
-slow = float(open(slowest).read()) if os.path.exists(slowest) else None
+def seconds_in(path):
+    return float(open(path).read()) if os.path.exists(path) else None
+slow = seconds_in(slowest)
+slow_cpu = seconds_in(slowest + ".cpu")
+replayed = [int(ms) / 1000.0 for ms in replay.split()]
 def figure(value, unit, goal=None):
     entry = {"value": value, "unit": unit}
     if goal is not None:
@@ -162,7 +178,11 @@ result = {
     "ooms": figure(count("oom"), "inputs", 0),
     "leaks": figure(count("leak"), "inputs", 0),
     "timeouts": figure(count("timeout"), "inputs over 10 s", 0),
-    "slowest_input": figure(slow, "s", "< 1"),
+    "slowest_input": figure(slow, "s (wall clock, during the run)", "< 1"),
+    "slowest_input_cpu": figure(slow_cpu, "s (this thread's CPU time, during the run)", "< 1"),
+    "slowest_inputs_replayed": figure(max(replayed) if replayed else None,
+                                      "s (the two slowest, wall clock, each run again alone)",
+                                      "< 1"),
     "peak_rss": figure(int(stats["peak_rss_mb"]) if "peak_rss_mb" in stats else None, "MB"),
     "corpus_inputs": figure(len(os.listdir(corpus)), "files"),
     "seed_inputs": figure(len(os.listdir(seeds)), "files"),
@@ -176,6 +196,8 @@ with open(out, "w") as f:
     f.write("\n")
 print(f"fuzz {target}: {inputs} inputs in {seconds} s, {count('crash')} crashes, "
       f"{count('oom')} OOMs, {count('leak')} leaks, {count('timeout')} timeouts, slowest "
-      f"{slow if slow is None else round(slow, 4)} s -> {out}")
+      f"{slow if slow is None else round(slow, 4)} s (CPU "
+      f"{slow_cpu if slow_cpu is None else round(slow_cpu, 4)} s, replayed "
+      f"{max(replayed) if replayed else None} s) -> {out}")
 sys.exit(1 if found or int(status) != 0 else 0)
 EOF

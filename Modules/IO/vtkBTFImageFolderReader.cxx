@@ -23,6 +23,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <new>
@@ -105,6 +107,52 @@ std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path, std::string
   return in;
 }
 
+// A PNG file's chunks, walked from the signature to IEND: each must fit in
+// the file. libpng reads them through OpenImageIO's read callback, whose
+// error path (a read past the end of the file) leaks its message in
+// OpenImageIO 2.4 (scripts/lsan.supp); a truncated PNG is refused here, so
+// libpng never reads past the end. "" or the problem.
+std::string CheckPNGChunks(const std::string& path)
+{
+  vtkBTFIOUtilities::FilePointer file;
+  uint64_t size = 0;
+  const std::string problem = vtkBTFIOUtilities::OpenRegularFile(path, file, size);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  static const unsigned char signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
+  unsigned char bytes[8];
+  if (std::fread(bytes, 1, 8, file.get()) != 8 || std::memcmp(bytes, signature, 8) != 0)
+  {
+    return "it does not start with the PNG signature";
+  }
+  for (uint64_t at = 8;;)
+  {
+    if (size - at < 12 || std::fread(bytes, 1, 8, file.get()) != 8)
+    {
+      return "truncated: the chunk at offset " + std::to_string(at) +
+        " does not fit in the file, which ends before its IEND chunk";
+    }
+    const uint64_t length = (uint64_t{ bytes[0] } << 24) | (uint64_t{ bytes[1] } << 16) |
+      (uint64_t{ bytes[2] } << 8) | uint64_t{ bytes[3] };
+    if (length > size - at - 12)
+    {
+      return "truncated: the chunk at offset " + std::to_string(at) + " claims " +
+        std::to_string(length) + " bytes, more than the file holds";
+    }
+    if (std::memcmp(bytes + 4, "IEND", 4) == 0)
+    {
+      return std::string();
+    }
+    at += 12 + length;
+    if (::fseeko(file.get(), static_cast<off_t>(at), SEEK_SET) != 0)
+    {
+      return "cannot seek to offset " + std::to_string(at);
+    }
+  }
+}
+
 // Open image path (a regular file: a FIFO swapped in would block OpenImageIO)
 // and check its header before any pixel is read: a 2D image of at least one
 // channel, of width x height pixels like image first (any size if width is
@@ -126,6 +174,10 @@ std::string OpenChecked(const std::string& path, int width, int height, const st
         : std::string();
     });
   const uint64_t fileSize = stream.Size();
+  if (problem.empty() && extension == ".png")
+  {
+    problem = CheckPNGChunks(path);
+  }
   if (!problem.empty())
   {
     return "image '" + path + "' cannot be read: " + problem;

@@ -1,6 +1,7 @@
-// libFuzzer target: vtkBTFImageFolderReader on a folder of one image, the
-// input, named with the extension its first bytes suggest (the reader uses
-// the extension's format only); TGA, which has no signature, otherwise.
+// libFuzzer target: vtkBTFImageFolderReader (CanReadFile, then an update) on
+// a folder of one image, the input, named with the extension its first
+// bytes suggest (the reader uses the extension's format only); TGA, which
+// has no signature, otherwise.
 #include "vtkBTFFuzzing.h"
 #include "vtkBTFImageFolderReader.h"
 #include "vtkNew.h"
@@ -56,6 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     [&]
     {
       vtkNew<vtkBTFImageFolderReader> reader;
+      reader->CanReadFile(vtkbtffuzz::Folder().c_str());
       reader->SetDirectoryName(vtkbtffuzz::Folder().c_str());
       reader->Update();
     });

@@ -30,10 +30,11 @@ const std::string& Folder();
 std::string Save(const uint8_t* data, size_t size, const std::string& name);
 
 /**
- * Run read on the input and time it. When it is the slowest so far and
- * VTKBTF_FUZZ_SLOWEST names a file, that file gets its seconds and
- * `<file>.input` the input, so that the figure survives however the run
- * ends.
+ * Run read on the input and time it, in wall-clock seconds and in this
+ * thread's CPU seconds. When it is the slowest so far in either and
+ * VTKBTF_FUZZ_SLOWEST names a file, that file (wall clock) or `<file>.cpu`
+ * (CPU time) gets its seconds and `<that file>.input` the input, so that
+ * the figures survive however the run ends.
  */
 void Timed(const uint8_t* data, size_t size, const std::function<void()>& read);
 

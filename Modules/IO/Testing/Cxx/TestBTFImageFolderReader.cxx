@@ -390,6 +390,17 @@ bool TestBadFolders()
   ok &=
     ExpectFailure(broken, "image '" + broken + "/tl0_pl0_tv0_pv0.png' cannot be read", "broken");
 
+  // A PNG cut inside its pixels is refused before libpng reads past its end
+  // (OpenImageIO's read callback leaks its message then), and one cut
+  // between chunks too: the walk needs IEND.
+  const std::string cut = Folder("cut");
+  ok &= WriteImage(cut + "/tl0_pl0_tv0_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  const std::string whole = btfiotest::Bytes(cut + "/tl0_pl0_tv0_pv0.png");
+  btfiotest::Save(cut + "/tl0_pl0_tv0_pv0.png", whole.substr(0, whole.size() - 20));
+  ok &= ExpectFailure(cut, "' cannot be read: truncated: the chunk at offset ", "cut PNG");
+  btfiotest::Save(cut + "/tl0_pl0_tv0_pv0.png", whole.substr(0, whole.size() - 12));
+  ok &= ExpectFailure(cut, "which ends before its IEND chunk", "PNG without IEND");
+
   const std::string nan = Folder("nan");
   std::vector<float> values(3 * W * H, 0.25f);
   values[3 * 1 + 2] = std::numeric_limits<float>::quiet_NaN(); // picture row 0, x 1, B
