@@ -3,8 +3,10 @@ set(classes
   vtkBTFParametricQuadricPatch
   vtkBTFSurfaceFrames)
 
+# Not wrapped: a C++ helper of the filters that need triangles.
 vtk_module_add_module(vtkbtf::Sources
-  CLASSES ${classes})
+  CLASSES ${classes}
+  NOWRAP_CLASSES vtkBTFTriangleSurface)
 
 # Embree for the exact mode's ray casting against the height field's
 # triangles (private: no public header includes it).

@@ -1035,16 +1035,18 @@ vtkDataArray* ImageValues(vtkImageData* image, const char* what, std::string& er
   return values;
 }
 
-// The unique directions of a list and, per entry, the index of its direction.
+// The unique directions of m entries (get(k, d) writes entry k) and, per
+// entry, the index of its direction.
+template <typename Get>
 void Unique(
-  vtkDataArray* array, std::vector<std::array<double, 3>>& unique, std::vector<int>& index)
+  vtkIdType m, Get&& get, std::vector<std::array<double, 3>>& unique, std::vector<int>& index)
 {
   std::map<std::array<double, 3>, int> seen;
-  index.resize(array->GetNumberOfTuples());
-  for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
+  index.resize(m);
+  for (vtkIdType k = 0; k < m; ++k)
   {
     std::array<double, 3> d;
-    array->GetTuple(k, d.data());
+    get(k, d.data());
     auto it = seen.find(d);
     if (it == seen.end())
     {
@@ -1054,6 +1056,214 @@ void Unique(
     index[k] = it->second;
   }
 }
+
+// The (view, light) pair of each image, by view: the unique views and
+// lights and, per view, the (image, light) pairs it is in.
+struct PairList
+{
+  vtkIdType Images = 0;
+  std::vector<std::array<double, 3>> Views, Lights;
+  std::vector<std::vector<std::pair<vtkIdType, int>>> ByView;
+
+  // get(k, v, l) writes the view and light of image k.
+  template <typename Get>
+  void Fill(vtkIdType m, Get&& get)
+  {
+    this->Images = m;
+    std::vector<int> viewIndex, lightIndex;
+    double other[3];
+    Unique(
+      m, [&](vtkIdType k, double* d) { get(k, d, other); }, this->Views, viewIndex);
+    Unique(
+      m, [&](vtkIdType k, double* d) { get(k, other, d); }, this->Lights, lightIndex);
+    this->ByView.assign(this->Views.size(), {});
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      this->ByView[viewIndex[k]].emplace_back(k, lightIndex[k]);
+    }
+  }
+};
+
+// The positions (x, y in [0, 1)) of the R rays of each of the texels, the
+// same for every view. Fixed (jitter off): ((r + 1/2) / R, the radical
+// inverse of r shifted by 1/(2R)), a Hammersley pattern. Jittered: in the
+// fast mode each ray uniformly at random from a hash of (seed, texel, ray);
+// in the exact mode the fixed pattern shifted, with wrap, by one random
+// offset per texel from a hash of (seed, texel), so that a texel's rays stay
+// stratified (one in each 1/R of x, and for R a power of 2 one in each
+// 1/R of y) while the texels' patterns differ.
+std::vector<double> PlaceRays(vtkIdType texels, int R, bool jitter, bool stratified, unsigned seed)
+{
+  std::vector<double> placement(2 * static_cast<size_t>(texels) * R);
+  for (vtkIdType t = 0; t < texels; ++t)
+  {
+    const uint64_t texelHash = Mix((static_cast<uint64_t>(seed) << 32) ^ t);
+    const double shift[2] = { (Mix(texelHash) >> 11) * 0x1.0p-53,
+      (Mix(Mix(texelHash)) >> 11) * 0x1.0p-53 };
+    for (int r = 0; r < R; ++r)
+    {
+      double* p = &placement[2 * (t * R + r)];
+      if (jitter && !stratified)
+      {
+        const uint64_t h = Mix(texelHash + r);
+        p[0] = (h >> 11) * 0x1.0p-53;
+        p[1] = (Mix(h) >> 11) * 0x1.0p-53;
+        continue;
+      }
+      p[0] = (r + 0.5) / R;
+      p[1] = Fract(RadicalInverse2(static_cast<uint32_t>(r)) + 0.5 / R);
+      if (jitter)
+      {
+        p[0] = Fract(p[0] + shift[0]);
+        p[1] = Fract(p[1] + shift[1]);
+      }
+    }
+  }
+  return placement;
+}
+
+// The shading of a sample, a row of texels at a time: the hits of the row's
+// rays toward a view, then for each light the hits' visibility and the
+// row's texels, the average of the rays' values.
+class RowShader
+{
+public:
+  const HeightField& Field;
+  // The exact mode's surface; null in the fast mode.
+  const ExactSurface* Surface;
+  bool FacetNormals;
+  int X, R;
+  // The reference plane's height.
+  double ZRef;
+  const std::vector<double>& Placement;
+  double SpecularNorm, Exponent;
+  // Below this n.h the lobe is under 1e-9 of its peak: the pow is skipped.
+  double LobeCutoff;
+
+  // The hits of row j's rays along -v.
+  void Trace(int j, const double v[3], Hit* hits) const
+  {
+    for (int i = 0; i < this->X; ++i)
+    {
+      const vtkIdType t = static_cast<vtkIdType>(j) * this->X + i;
+      for (int r = 0; r < this->R; ++r)
+      {
+        const double* p = &this->Placement[2 * (t * this->R + r)];
+        Hit& hit = hits[static_cast<size_t>(i) * this->R + r];
+        if (this->Surface)
+        {
+          TraceExact(this->Field, *this->Surface, this->FacetNormals, i + p[0], j + p[1],
+            this->ZRef, v, hit);
+        }
+        else
+        {
+          // Where the line through the reference plane's point crosses
+          // z = HMax.
+          const double up = (this->Field.HMax - this->ZRef) / v[2];
+          TracePrimary(this->Field, i + p[0] + up * v[0], j + p[1] + up * v[1], v, hit);
+        }
+      }
+    }
+  }
+
+  // The visibility toward l of the n hits: the exact mode's shadow rays, or
+  // the fast mode's visibility map of l.
+  void Light(const Hit* hits, size_t n, const double l[3], const float* map, double* lit,
+    ExactSurface::Stream& stream) const
+  {
+    if (this->Surface)
+    {
+      this->Surface->Visibility(hits, n, l, lit, stream);
+      return;
+    }
+    for (size_t k = 0; k < n; ++k)
+    {
+      lit[k] = NodeGrid::Interpolate(map, hits[k].Where);
+    }
+  }
+
+  // The row's X texels toward v under l from its hits and their visibility.
+  void Shade(
+    const Hit* hits, const double* lit, const double v[3], const double l[3], float* out) const
+  {
+    double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
+    const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    for (double& c : h)
+    {
+      c /= hn;
+    }
+    for (int i = 0; i < this->X; ++i)
+    {
+      double sum[3] = { 0.0, 0.0, 0.0 };
+      for (int r = 0; r < this->R; ++r)
+      {
+        const Hit& hit = hits[static_cast<size_t>(i) * this->R + r];
+        const double nl = hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2];
+        if (nl <= 0.0)
+        {
+          continue;
+        }
+        const double visible = lit[static_cast<size_t>(i) * this->R + r];
+        if (visible <= 0.0)
+        {
+          continue;
+        }
+        const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
+        const double specular = (this->SpecularNorm > 0.0 && nh > this->LobeCutoff)
+          ? this->SpecularNorm * std::pow(nh, this->Exponent)
+          : 0.0;
+        const double w = visible * nl;
+        for (int c = 0; c < 3; ++c)
+        {
+          sum[c] += w * (hit.A[c] + specular);
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        out[3 * i + c] = static_cast<float>(sum[c] / this->R);
+      }
+    }
+  }
+
+  // Rows [j0, j1) of the images of the pairs todo, all with the view v, into
+  // the sample btf of the given texels per image; maps holds the fast mode's
+  // visibility maps of lights l0 on, nodes floats each. False when the
+  // row's buffers cannot be allocated.
+  bool Rows(int j0, int j1, const double v[3], const std::vector<std::pair<vtkIdType, int>>& todo,
+    const std::vector<std::array<double, 3>>& lights, size_t l0, const float* maps, size_t nodes,
+    float* btf, vtkIdType texels) const
+  {
+    std::vector<Hit> hits;
+    std::vector<double> lit;
+    ExactSurface::Stream stream;
+    try
+    {
+      hits.resize(static_cast<size_t>(this->X) * this->R);
+      lit.resize(hits.size());
+    }
+    catch (const std::bad_alloc&)
+    {
+      return false;
+    }
+    for (int j = j0; j < j1; ++j)
+    {
+      this->Trace(j, v, hits.data());
+      for (const auto& pair : todo)
+      {
+        const double* l = lights[pair.second].data();
+        if (!(l[2] > 0.0))
+        {
+          continue;
+        }
+        const float* map = this->Surface ? nullptr : maps + (pair.second - l0) * nodes;
+        this->Light(hits.data(), hits.size(), l, map, lit.data(), stream);
+        this->Shade(hits.data(), lit.data(), v, l,
+          btf + 3 * (pair.first * texels + static_cast<vtkIdType>(j) * this->X));
+      }
+    }
+    return true;
+  }
+};
 }
 
 //------------------------------------------------------------------------------
@@ -1092,13 +1302,13 @@ public:
       }
       return true;
     }
-    nx = Mul(static_cast<uint64_t>(X), static_cast<uint64_t>(self->Oversampling));
-    ny = Mul(static_cast<uint64_t>(Y), static_cast<uint64_t>(self->Oversampling));
+    nx = Mul(static_cast<uint64_t>(X), static_cast<uint64_t>(self->GetEffectiveOversampling()));
+    ny = Mul(static_cast<uint64_t>(Y), static_cast<uint64_t>(self->GetEffectiveOversampling()));
     if (nx > VTK_INT_MAX || ny > VTK_INT_MAX)
     {
-      msg << "TextureSize " << X << " x " << Y << " with Oversampling " << self->Oversampling
-          << " makes a height grid of " << nx << " x " << ny << " nodes, more than " << VTK_INT_MAX
-          << " along a side";
+      msg << "TextureSize " << X << " x " << Y << " with Oversampling "
+          << self->GetEffectiveOversampling() << " makes a height grid of " << nx << " x " << ny
+          << " nodes, more than " << VTK_INT_MAX << " along a side";
       error = msg.str();
       return false;
     }
@@ -1119,7 +1329,7 @@ public:
     else
     {
       what << "TextureSize " << self->TextureSize[0] << " x " << self->TextureSize[1]
-           << ", Oversampling " << self->Oversampling;
+           << ", Oversampling " << self->GetEffectiveOversampling();
     }
     what << ")";
     budget.Add(Mul(Mul(nx, ny), 3 * sizeof(float)), what.str());
@@ -1185,6 +1395,24 @@ public:
     vtkBTFHeightFieldSource* self, vtkImageData* image, std::string& error);
   static bool Execute(vtkBTFHeightFieldSource* self, vtkImageData* output, std::string& error);
 
+  // Execute's steps. The parameters, then the (view, light) pairs (their
+  // count and its description in from), then the memory all of it needs;
+  // false with a message when one is invalid.
+  static bool CheckRun(
+    vtkBTFHeightFieldSource* self, uint64_t& nx, uint64_t& ny, std::string& error);
+  static bool CheckDirections(
+    vtkBTFHeightFieldSource* self, uint64_t& images, std::string& from, std::string& error);
+  static bool CheckMemory(vtkBTFHeightFieldSource* self, uint64_t nx, uint64_t ny, uint64_t images,
+    const std::string& from, std::string& error);
+  // The pairs of the explicit lists or of the Omega grid.
+  static void ListPairs(vtkBTFHeightFieldSource* self, PairList& pairs);
+  // The output sample of m images with its directions.
+  static bool AllocateOutput(
+    vtkBTFHeightFieldSource* self, vtkImageData* output, vtkIdType m, std::string& error);
+  // Every image of the pairs, with progress; an abort empties the output.
+  static bool Render(vtkBTFHeightFieldSource* self, const RowShader& shader, const PairList& pairs,
+    vtkImageData* output);
+
   // Build the height field for the current parameters; false with a message
   // on invalid input.
   static bool BuildField(vtkBTFHeightFieldSource* self, HeightField& f, std::string& error)
@@ -1202,8 +1430,8 @@ public:
     {
       f.User = false;
       f.Analytic.Initialize(self->Pattern, X, Y);
-      f.Grid.NX = X * self->Oversampling;
-      f.Grid.NY = Y * self->Oversampling;
+      f.Grid.NX = X * self->GetEffectiveOversampling();
+      f.Grid.NY = Y * self->GetEffectiveOversampling();
       f.Grid.DX = f.Grid.PX / f.Grid.NX;
       f.Grid.DY = f.Grid.PY / f.Grid.NY;
       f.H.resize(static_cast<size_t>(f.Grid.NX) * f.Grid.NY);
@@ -1424,6 +1652,16 @@ vtkImageData* vtkBTFHeightFieldSource::GetAlbedoImage()
 }
 
 //------------------------------------------------------------------------------
+int vtkBTFHeightFieldSource::GetEffectiveOversampling()
+{
+  if (this->Oversampling > 0)
+  {
+    return this->Oversampling;
+  }
+  return this->Mode == Exact ? 4 : 2;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkBTFHeightFieldSource::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
@@ -1560,27 +1798,61 @@ int vtkBTFHeightFieldSource::RequestData(
 bool vtkBTFHeightFieldSource::Internals::Execute(
   vtkBTFHeightFieldSource* self, vtkImageData* output, std::string& error)
 {
+  uint64_t nx = 0, ny = 0, images = 0;
+  std::string from;
+  if (!CheckRun(self, nx, ny, error) || !CheckDirections(self, images, from, error) ||
+    !CheckMemory(self, nx, ny, images, from, error))
+  {
+    return false;
+  }
+  PairList pairs;
+  ListPairs(self, pairs);
+  HeightField field;
+  if (!BuildField(self, field, error) || !AllocateOutput(self, output, pairs.Images, error))
+  {
+    return false;
+  }
+  const bool exact = self->Mode == Exact;
+  ExactSurface surface;
+  if (exact && !surface.Build(field, error))
+  {
+    return false;
+  }
   const int X = self->TextureSize[0], Y = self->TextureSize[1];
-  const int R = self->RaysPerTexel;
-  std::ostringstream msg;
-  uint64_t nx = 0, ny = 0;
+  const std::vector<double> placement =
+    PlaceRays(static_cast<vtkIdType>(X) * Y, self->RaysPerTexel, self->Jitter, exact, self->Seed);
+  const double ks = self->SpecularAlbedo, e = self->SpecularExponent;
+  const RowShader shader{ field, exact ? &surface : nullptr, self->ShadingNormals == Facet, X,
+    self->RaysPerTexel, ReferenceHeight(field, self->ReferencePlane), placement,
+    ks * (e + 8.0) / (8.0 * Pi), e, e > 0.0 ? std::pow(1e-9, 1.0 / e) : 0.0 };
+  return Render(self, shader, pairs, output);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::CheckRun(
+  vtkBTFHeightFieldSource* self, uint64_t& nx, uint64_t& ny, std::string& error)
+{
   if (!CheckField(self, nx, ny, error) || !CheckShading(self, error))
   {
     return false;
   }
-  if (R < 1)
+  if (self->RaysPerTexel < 1)
   {
-    msg << "RaysPerTexel is " << R << ", expected at least 1";
+    std::ostringstream msg;
+    msg << "RaysPerTexel is " << self->RaysPerTexel << ", expected at least 1";
     error = msg.str();
     return false;
   }
+  return true;
+}
 
-  // The (view, light) pair of each image, from the explicit lists or from
-  // the grid's directions (stored in `directions`, then in the output).
-  const bool explicitList = self->ViewDirections || self->LightDirections;
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::CheckDirections(
+  vtkBTFHeightFieldSource* self, uint64_t& images, std::string& from, std::string& error)
+{
+  std::ostringstream msg, source;
   const int* n = self->AngularResolution;
-  std::ostringstream from;
-  if (explicitList)
+  if (self->ViewDirections || self->LightDirections)
   {
     if (!self->ViewDirections || !self->LightDirections)
     {
@@ -1604,7 +1876,7 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
       error = msg.str();
       return false;
     }
-    from << "the direction lists";
+    source << "the direction lists";
   }
   else
   {
@@ -1615,107 +1887,115 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
       error = msg.str();
       return false;
     }
-    from << "AngularResolution " << n[0] << " x " << n[1] << " x " << n[2] << " x " << n[3];
+    source << "AngularResolution " << n[0] << " x " << n[1] << " x " << n[2] << " x " << n[3];
   }
-  const uint64_t images = CountImages(self);
+  from = source.str();
+  images = CountImages(self);
   if (images > VTK_INT_MAX)
   {
-    msg << from.str() << " gives " << std::setprecision(6) << static_cast<double>(images)
+    msg << from << " gives " << std::setprecision(6) << static_cast<double>(images)
         << (images == UINT64_MAX ? " or more" : "") << " images, more than the " << VTK_INT_MAX
         << " a sample holds";
     error = msg.str();
     return false;
   }
+  return true;
+}
 
-  // Everything below fits in memory, or nothing is allocated.
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::CheckMemory(vtkBTFHeightFieldSource* self, uint64_t nx,
+  uint64_t ny, uint64_t images, const std::string& from, std::string& error)
+{
+  const uint64_t X = self->TextureSize[0], Y = self->TextureSize[1];
+  const uint64_t R = self->RaysPerTexel;
+  const int* n = self->AngularResolution;
+  MemoryBudget budget;
+  std::ostringstream what;
+  what << "the sample of TextureSize " << X << " x " << Y << " with " << images
+       << " images (3 floats a texel)";
+  budget.Add(Mul(Mul(Mul(X, Y), images), 3 * sizeof(float)), what.str());
+  what.str("");
+  what << "the " << images << " (view, light) pairs of " << from;
+  // Directions (and their copy in the output), indices and pairings.
+  budget.Add(
+    Mul(images, 4 * 3 * sizeof(double) + 2 * sizeof(int) + sizeof(vtkIdType) + 8), what.str());
+  AddFieldMemory(self, nx, ny, budget);
+  what.str("");
+  if (self->Mode == Exact && Mul(Mul(nx, ny), 2) > UINT32_MAX)
   {
-    MemoryBudget budget;
-    std::ostringstream what;
-    what << "the sample of TextureSize " << X << " x " << Y << " with " << images
-         << " images (3 floats a texel)";
-    budget.Add(Mul(Mul(Mul(X, Y), images), 3 * sizeof(float)), what.str());
-    what.str("");
-    what << "the " << images << " (view, light) pairs of " << from.str();
-    // Directions (and their copy in the output), indices and pairings.
-    budget.Add(
-      Mul(images, 4 * 3 * sizeof(double) + 2 * sizeof(int) + sizeof(vtkIdType) + 8), what.str());
-    AddFieldMemory(self, nx, ny, budget);
-    what.str("");
-    if (self->Mode == Exact && Mul(Mul(nx, ny), 2) > UINT32_MAX)
-    {
-      msg << "the exact mode's 2 x " << nx << " x " << ny
-          << " triangles are more than Embree's 4294967295";
-      error = msg.str();
-      return false;
-    }
-    if (self->Mode == Exact)
-    {
-      // Embree's vertices, triangles and hierarchy, about 200 bytes a node.
-      what << "the exact mode's triangles of " << nx << " x " << ny << " nodes";
-      budget.Add(Mul(Mul(nx + 1, ny + 1), 200), what.str());
-    }
-    else
-    {
-      // At least one visibility map, at most the 256 MB batch or one map.
-      const uint64_t lightCount = explicitList ? images : Mul(n[2], n[3]);
-      const uint64_t map = Mul(Mul(nx, ny), sizeof(float));
-      what << "the visibility maps of " << nx << " x " << ny << " nodes";
-      budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
-    }
-    // The ray placements, and each thread's row of hits, their visibility
-    // and, in the exact mode, their shadow rays.
-    what.str("");
-    what << "RaysPerTexel " << R << " over TextureSize " << X << " x " << Y;
-    const uint64_t perRay = sizeof(Hit) + sizeof(double) +
-      (self->Mode == Exact ? sizeof(RTCRay) + 5 * sizeof(double) + sizeof(size_t) : 0);
-    budget.Add(Add(Mul(Mul(Mul(X, Y), R), 2 * sizeof(double)),
-                 Mul(Mul(Mul(X, R), perRay),
-                   static_cast<uint64_t>(vtkSMPTools::GetEstimatedNumberOfThreads()))),
-      what.str());
-    if (!budget.Check(error))
-    {
-      return false;
-    }
-  }
-
-  vtkNew<vtkBTFAngularGrid> grid;
-  vtkNew<vtkImageData> directions;
-  vtkDataArray* viewArray = self->ViewDirections;
-  vtkDataArray* lightArray = self->LightDirections;
-  if (!explicitList)
-  {
-    grid->SetResolution(self->AngularResolution);
-    grid->StoreIn(directions);
-    viewArray = directions->GetFieldData()->GetArray(vtkBTFSample::VIEW_DIRECTIONS());
-    lightArray = directions->GetFieldData()->GetArray(vtkBTFSample::LIGHT_DIRECTIONS());
-  }
-  // Unique views and lights, and per view the list of (image, light) it is
-  // paired with.
-  const vtkIdType m = viewArray->GetNumberOfTuples();
-  std::vector<std::array<double, 3>> views, lights;
-  std::vector<int> viewIndex, lightIndex;
-  Unique(viewArray, views, viewIndex);
-  Unique(lightArray, lights, lightIndex);
-  std::vector<std::vector<std::pair<vtkIdType, int>>> pairs(views.size());
-  for (vtkIdType k = 0; k < m; ++k)
-  {
-    pairs[viewIndex[k]].emplace_back(k, lightIndex[k]);
-  }
-
-  HeightField field;
-  if (!BuildField(self, field, error))
-  {
+    std::ostringstream msg;
+    msg << "the exact mode's 2 x " << nx << " x " << ny
+        << " triangles are more than Embree's 4294967295";
+    error = msg.str();
     return false;
   }
+  if (self->Mode == Exact)
+  {
+    // Embree's vertices, triangles and hierarchy, about 200 bytes a node.
+    what << "the exact mode's triangles of " << nx << " x " << ny << " nodes";
+    budget.Add(Mul(Mul(nx + 1, ny + 1), 200), what.str());
+  }
+  else
+  {
+    // At least one visibility map, at most the 256 MB batch or one map.
+    const bool explicitList = self->ViewDirections && self->LightDirections;
+    const uint64_t lightCount = explicitList ? images : Mul(n[2], n[3]);
+    const uint64_t map = Mul(Mul(nx, ny), sizeof(float));
+    what << "the visibility maps of " << nx << " x " << ny << " nodes";
+    budget.Add(std::min(Mul(map, lightCount), std::max(map, uint64_t(256) << 20)), what.str());
+  }
+  // The ray placements, and each thread's row of hits, their visibility
+  // and, in the exact mode, their shadow rays.
+  what.str("");
+  what << "RaysPerTexel " << R << " over TextureSize " << X << " x " << Y;
+  const uint64_t perRay = sizeof(Hit) + sizeof(double) +
+    (self->Mode == Exact ? sizeof(RTCRay) + 5 * sizeof(double) + sizeof(size_t) : 0);
+  budget.Add(Add(Mul(Mul(Mul(X, Y), R), 2 * sizeof(double)),
+               Mul(Mul(Mul(X, R), perRay),
+                 static_cast<uint64_t>(vtkSMPTools::GetEstimatedNumberOfThreads()))),
+    what.str());
+  return budget.Check(error);
+}
 
+//------------------------------------------------------------------------------
+void vtkBTFHeightFieldSource::Internals::ListPairs(vtkBTFHeightFieldSource* self, PairList& pairs)
+{
+  if (self->ViewDirections && self->LightDirections)
+  {
+    vtkDataArray* views = self->ViewDirections;
+    vtkDataArray* lights = self->LightDirections;
+    pairs.Fill(views->GetNumberOfTuples(),
+      [&](vtkIdType k, double* v, double* l)
+      {
+        views->GetTuple(k, v);
+        lights->GetTuple(k, l);
+      });
+    return;
+  }
+  vtkNew<vtkBTFAngularGrid> grid;
+  grid->SetResolution(self->AngularResolution);
+  pairs.Fill(grid->GetNumberOfImages(),
+    [&](vtkIdType k, double* v, double* l)
+    {
+      grid->GetViewDirection(k, v);
+      grid->GetLightDirection(k, l);
+    });
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::AllocateOutput(
+  vtkBTFHeightFieldSource* self, vtkImageData* output, vtkIdType m, std::string& error)
+{
+  const int X = self->TextureSize[0], Y = self->TextureSize[1];
   if (!vtkBTFSample::Allocate(output, X, Y, static_cast<int>(m)))
   {
+    std::ostringstream msg;
     msg << "cannot allocate a sample of " << X << " x " << Y << " x " << m << " texels";
     error = msg.str();
     return false;
   }
   output->GetPointData()->SetActiveScalars(vtkBTFSample::BTF_ARRAY());
-  if (explicitList)
+  if (self->ViewDirections && self->LightDirections)
   {
     vtkNew<vtkDoubleArray> v, l;
     v->DeepCopy(self->ViewDirections);
@@ -1727,40 +2007,24 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
   }
   else
   {
+    vtkNew<vtkBTFAngularGrid> grid;
+    grid->SetResolution(self->AngularResolution);
     grid->StoreIn(output);
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBTFHeightFieldSource::Internals::Render(vtkBTFHeightFieldSource* self,
+  const RowShader& shader, const PairList& pairs, vtkImageData* output)
+{
+  const HeightField& field = shader.Field;
+  const bool exact = shader.Surface != nullptr;
+  const int Y = self->TextureSize[1];
+  const int R = shader.R;
+  const std::vector<std::array<double, 3>>& lights = pairs.Lights;
   float* btf = vtkBTFSample::GetBTFArray(output)->GetPointer(0);
-
-  // Ray placement in each texel, the same for every view.
-  std::vector<double> jitter(2 * static_cast<size_t>(X) * Y * R);
-  for (vtkIdType t = 0; t < static_cast<vtkIdType>(X) * Y; ++t)
-  {
-    for (int r = 0; r < R; ++r)
-    {
-      double* p = &jitter[2 * (t * R + r)];
-      if (self->Jitter)
-      {
-        const uint64_t h = Mix(Mix((static_cast<uint64_t>(self->Seed) << 32) ^ t) + r);
-        p[0] = (h >> 11) * 0x1.0p-53;
-        p[1] = (Mix(h) >> 11) * 0x1.0p-53;
-      }
-      else
-      {
-        p[0] = (r + 0.5) / R;
-        p[1] = Fract(RadicalInverse2(static_cast<uint32_t>(r)) + 0.5 / R);
-      }
-    }
-  }
-
-  const bool exact = self->Mode == Exact;
-  const bool facetNormals = self->ShadingNormals == Facet;
-  ExactSurface surface;
-  if (exact && !surface.Build(field, error))
-  {
-    return false;
-  }
-  const double zRef = ReferenceHeight(field, self->ReferencePlane);
-
+  const vtkIdType texels = static_cast<vtkIdType>(shader.X) * Y;
   const size_t nodes = static_cast<size_t>(field.Grid.NX) * field.Grid.NY;
   // Visibility maps are made for batches of lights that fit in 256 MB; the
   // exact mode has none.
@@ -1768,15 +2032,22 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
     ? lights.size()
     : std::max<size_t>(1, std::min(lights.size(), (size_t(256) << 20) / (nodes * sizeof(float))));
   const size_t maps = exact ? 0 : lights.size();
-  const double ks = self->SpecularAlbedo, e = self->SpecularExponent;
-  const double specularNorm = ks * (e + 8.0) / (8.0 * Pi);
-  // Below this n.h the lobe is under 1e-9 of its peak: skip the pow.
-  const double lobeCutoff = e > 0.0 ? std::pow(1e-9, 1.0 / e) : 0.0;
-  const vtkIdType texels = static_cast<vtkIdType>(X) * Y;
 
   // Progress in units of work: a node per light map, a texel-ray per pair.
-  const double total = static_cast<double>(maps) * nodes + static_cast<double>(m) * texels * R;
+  const double total =
+    static_cast<double>(maps) * nodes + static_cast<double>(pairs.Images) * texels * R;
   double done = 0.0;
+  auto aborted = [&](double work)
+  {
+    done += work;
+    self->UpdateProgress(done / total);
+    if (self->GetAbortExecute())
+    {
+      output->Initialize();
+      return true;
+    }
+    return false;
+  };
   self->UpdateProgress(0.0);
 
   std::vector<float> visibility;
@@ -1790,20 +2061,17 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
       const double* l = lights[li].data();
       vtkSMPTools::For(
         0, field.Grid.NY, [&](int j0, int j1) { ComputeVisibility(field, l, j0, j1, vis); });
-      done += nodes;
-      self->UpdateProgress(done / total);
-      if (self->GetAbortExecute())
+      if (aborted(static_cast<double>(nodes)))
       {
-        output->Initialize();
         return true;
       }
     }
 
-    for (size_t vi = 0; vi < views.size(); ++vi)
+    for (size_t vi = 0; vi < pairs.Views.size(); ++vi)
     {
       // This view's pairs whose light is in the batch.
       std::vector<std::pair<vtkIdType, int>> todo;
-      for (const auto& p : pairs[vi])
+      for (const auto& p : pairs.ByView[vi])
       {
         if (p.second >= static_cast<int>(l0) && p.second < static_cast<int>(l1))
         {
@@ -1814,110 +2082,17 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
       {
         continue;
       }
-      const double* v = views[vi].data();
+      const double* v = pairs.Views[vi].data();
       if (v[2] > 0.0)
       {
-        // A thread that cannot allocate its hits says so after the loop.
+        // A thread that cannot allocate its rows says so after the loop.
         std::atomic<bool> outOfMemory(false);
         vtkSMPTools::For(0, Y,
           [&](int j0, int j1)
           {
-            // A row's hits, their visibility toward a light, and the exact
-            // mode's shadow rays.
-            std::vector<Hit> hits;
-            std::vector<double> lit;
-            ExactSurface::Stream stream;
-            try
-            {
-              hits.resize(static_cast<size_t>(X) * R);
-              lit.resize(hits.size());
-            }
-            catch (const std::bad_alloc&)
+            if (!shader.Rows(j0, j1, v, todo, lights, l0, visibility.data(), nodes, btf, texels))
             {
               outOfMemory = true;
-              return;
-            }
-            for (int j = j0; j < j1; ++j)
-            {
-              for (int i = 0; i < X; ++i)
-              {
-                const vtkIdType t = static_cast<vtkIdType>(j) * X + i;
-                for (int r = 0; r < R; ++r)
-                {
-                  const double* p = &jitter[2 * (t * R + r)];
-                  Hit& hit = hits[static_cast<size_t>(i) * R + r];
-                  if (exact)
-                  {
-                    TraceExact(field, surface, facetNormals, i + p[0], j + p[1], zRef, v, hit);
-                  }
-                  else
-                  {
-                    // Where the line through the reference plane's point
-                    // crosses z = HMax.
-                    const double up = (field.HMax - zRef) / v[2];
-                    TracePrimary(field, i + p[0] + up * v[0], j + p[1] + up * v[1], v, hit);
-                  }
-                }
-              }
-              for (const auto& pair : todo)
-              {
-                const double* l = lights[pair.second].data();
-                if (!(l[2] > 0.0))
-                {
-                  continue;
-                }
-                // The visibility of each ray's hit.
-                if (exact)
-                {
-                  surface.Visibility(hits.data(), hits.size(), l, lit.data(), stream);
-                }
-                else
-                {
-                  const float* vis = visibility.data() + (pair.second - l0) * nodes;
-                  for (size_t k = 0; k < hits.size(); ++k)
-                  {
-                    lit[k] = NodeGrid::Interpolate(vis, hits[k].Where);
-                  }
-                }
-                double h[3] = { v[0] + l[0], v[1] + l[1], v[2] + l[2] };
-                const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-                for (double& c : h)
-                {
-                  c /= hn;
-                }
-                float* out = btf + 3 * (pair.first * texels + static_cast<vtkIdType>(j) * X);
-                for (int i = 0; i < X; ++i)
-                {
-                  double sum[3] = { 0.0, 0.0, 0.0 };
-                  for (int r = 0; r < R; ++r)
-                  {
-                    const Hit& hit = hits[static_cast<size_t>(i) * R + r];
-                    const double nl = hit.N[0] * l[0] + hit.N[1] * l[1] + hit.N[2] * l[2];
-                    if (nl <= 0.0)
-                    {
-                      continue;
-                    }
-                    const double visible = lit[static_cast<size_t>(i) * R + r];
-                    if (visible <= 0.0)
-                    {
-                      continue;
-                    }
-                    const double nh = hit.N[0] * h[0] + hit.N[1] * h[1] + hit.N[2] * h[2];
-                    const double specular = (specularNorm > 0.0 && nh > lobeCutoff)
-                      ? specularNorm * std::pow(nh, e)
-                      : 0.0;
-                    const double w = visible * nl;
-                    for (int c = 0; c < 3; ++c)
-                    {
-                      sum[c] += w * (hit.A[c] + specular);
-                    }
-                  }
-                  for (int c = 0; c < 3; ++c)
-                  {
-                    out[3 * i + c] = static_cast<float>(sum[c] / R);
-                  }
-                }
-              }
             }
           });
         if (outOfMemory)
@@ -1925,16 +2100,13 @@ bool vtkBTFHeightFieldSource::Internals::Execute(
           throw std::bad_alloc();
         }
       }
-      done += static_cast<double>(todo.size()) * texels * R;
-      self->UpdateProgress(done / total);
-      if (self->GetAbortExecute())
+      if (aborted(static_cast<double>(todo.size()) * texels * R))
       {
-        output->Initialize();
         return true;
       }
     }
   }
-  self->NumberOfEvaluations = static_cast<double>(m) * texels * R;
+  self->NumberOfEvaluations = static_cast<double>(pairs.Images) * texels * R;
   self->UpdateProgress(1.0);
   return true;
 }
@@ -1958,7 +2130,12 @@ void vtkBTFHeightFieldSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpecularAlbedo: " << this->SpecularAlbedo << "\n";
   os << indent << "SpecularExponent: " << this->SpecularExponent << "\n";
   os << indent << "HeightScale: " << this->HeightScale << "\n";
-  os << indent << "Oversampling: " << this->Oversampling << "\n";
+  os << indent << "Oversampling: " << this->Oversampling;
+  if (this->Oversampling == 0)
+  {
+    os << " (the mode's: " << this->GetEffectiveOversampling() << ")";
+  }
+  os << "\n";
   os << indent << "Mode: " << (this->Mode == Exact ? "Exact" : "Fast") << "\n";
   os << indent << "ShadingNormals: " << (this->ShadingNormals == Facet ? "Facet" : "Interpolated")
      << "\n";

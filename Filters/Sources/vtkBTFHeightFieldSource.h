@@ -25,10 +25,11 @@
  *   pixel (p, q) of a W x H image is the node at ((p + 1/2) X / W,
  *   (q + 1/2) Y / H) in texel units.
  * Built-ins are sampled on a periodic node grid of Oversampling nodes per
- * texel; their albedo is evaluated analytically at the hit point (the
- * albedo image is for User only). All heights are multiplied by
- * HeightScale. The specular lobe (SpecularAlbedo 0.1, SpecularExponent 32
- * by default) is the same for every pattern.
+ * texel (by default 2 in the fast mode, 4 in the exact mode); their albedo
+ * is evaluated analytically at the hit point (the albedo image is for User
+ * only). All heights are multiplied by HeightScale. The specular lobe
+ * (SpecularAlbedo 0.1, SpecularExponent 32 by default) is the same for every
+ * pattern.
  *
  * **Geometry.** Texel (i, j) covers [i, i+1] x [j, j+1] in texel units, with
  * height in texel units along +z. The fast mode's surface is the bilinear
@@ -39,12 +40,15 @@
  * point of the texel on the reference plane z = z_ref: with ReferencePlane
  * Top (the default) the highest node height, so flat tops stay still and
  * lower parts show parallax; with Mean the mean node height (the mean of the
- * surface); with Base the lowest. Rays per texel are placed uniformly at
- * random in the texel (Jitter on) from a hash of (Seed, texel, ray), or on a
- * fixed Hammersley pattern (Jitter off; one ray sits at the texel centre).
- * The same placement serves every view, and every value depends only on its
- * own (texel, view, light), so the output is bit for bit the same for any
- * number of threads.
+ * surface); with Base the lowest. With Jitter off, a texel's rays are placed
+ * on a fixed Hammersley pattern (one ray sits at the texel centre). With
+ * Jitter on, the fast mode places each uniformly at random in the texel from
+ * a hash of (Seed, texel, ray); the exact mode shifts the fixed pattern, with
+ * wrap, by a random offset per texel from a hash of (Seed, texel), so that
+ * the rays stay stratified (on Hole at 4 rays, 1.6 dB closer to a converged
+ * reference than uniform rays). The same placement serves every view, and
+ * every value depends only on its own (texel, view, light), so the output is
+ * bit for bit the same for any number of threads.
  *
  * **Ray marching (Mode Fast, the default).** Primary rays march in steps of
  * half a node spacing (horizontally) from where they cross the highest node
@@ -79,7 +83,10 @@
  * light, ray) rather than one march per (node, light). The User pattern's
  * surface is the height image's own triangulation (it is not oversampled);
  * the built-ins' is that of their Oversampling nodes per texel, which
- * bounds how close either mode comes to the analytic pattern.
+ * bounds how close either mode comes to the analytic pattern: at 2 nodes
+ * per texel Hole's one-texel bevels keep the exact mode at 31.6 dB from a
+ * converged reference however many rays, hence the exact mode's 4 (38 dB
+ * with 64 rays), which costs about the same time as 2.
  *
  * **Shading.** A value is the radiance toward v under unit irradiance from
  * the direction l at normal incidence: for a hit with unit normal n and
@@ -271,11 +278,18 @@ public:
 
   ///@{
   /**
-   * Height-grid nodes per texel for the built-in patterns. Default 2.
+   * Height-grid nodes per texel for the built-in patterns, 1 to 16, or 0
+   * (the default) for the mode's own: 2 in the fast mode, 4 in the exact
+   * mode.
    */
-  vtkSetClampMacro(Oversampling, int, 1, 16);
+  vtkSetClampMacro(Oversampling, int, 0, 16);
   vtkGetMacro(Oversampling, int);
   ///@}
+
+  /**
+   * The nodes per texel a run uses: Oversampling, or for 0 the mode's own.
+   */
+  int GetEffectiveOversampling();
 
   enum ModeType
   {
@@ -366,7 +380,7 @@ protected:
   double SpecularAlbedo = 0.1;
   double SpecularExponent = 32.0;
   double HeightScale = 1.0;
-  int Oversampling = 2;
+  int Oversampling = 0;
   int Mode = Fast;
   int ShadingNormals = Facet;
   int ReferencePlane = Top;

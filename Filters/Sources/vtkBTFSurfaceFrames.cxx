@@ -1,5 +1,6 @@
 #include "vtkBTFSurfaceFrames.h"
 
+#include "vtkBTFTriangleSurface.h"
 #include "vtkBTFVocabulary.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -15,10 +16,11 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkPolyDataTangents.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkBTFSurfaceFrames);
@@ -75,153 +77,131 @@ void Perpendicular(const double n[3], double t[3])
   t[axis] = 1.0;
   Orthonormalize(n, t, 0.0);
 }
-}
 
-//------------------------------------------------------------------------------
-int vtkBTFSurfaceFrames::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// Progress by the points and triangles that each step goes through
+// (vtkPolyDataNormals when needed, vtkPolyDataTangents, then each sixteenth
+// of the loops); Report is false once AbortExecute is set.
+struct StepProgress
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->NumberOfDegenerateTriangles = 0;
-  this->NumberOfRepairedTangents = 0;
-  this->NumberOfFallbackTangents = 0;
+  vtkAlgorithm* Self;
+  double Total;
 
-  if (!std::isfinite(this->TilingFactor) || !(this->TilingFactor > 0.0))
+  bool Report(double done) const
   {
-    vtkErrorMacro("TilingFactor is " << this->TilingFactor << ", expected a positive number");
-    return 0;
+    this->Self->UpdateProgress(done / this->Total);
+    return !this->Self->GetAbortExecute();
+  }
+
+  // Whether the loop at item (0-based) reports after it, every sixteenth
+  // of n items.
+  static bool Due(vtkIdType item, vtkIdType n)
+  {
+    return item % std::max<vtkIdType>(1, n / 16) == 0;
+  }
+};
+
+// Why the input cannot have frames, or empty.
+std::string CheckInput(vtkPolyData* input, double tilingFactor)
+{
+  if (!std::isfinite(tilingFactor) || !(tilingFactor > 0.0))
+  {
+    std::ostringstream msg;
+    msg << "TilingFactor is " << tilingFactor << ", expected a positive number";
+    return msg.str();
   }
   if (!input || input->GetNumberOfPoints() < 1)
   {
-    vtkErrorMacro("the input has no points");
-    return 0;
+    return "the input has no points";
   }
-  vtkDataArray* inTCoords = input->GetPointData()->GetTCoords();
-  if (!inTCoords || inTCoords->GetNumberOfComponents() < 2)
+  vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
+  if (!tcoords || tcoords->GetNumberOfComponents() < 2)
   {
-    vtkErrorMacro("the input has no 2D texture coordinates (TCoords)");
-    return 0;
+    return "the input has no 2D texture coordinates (TCoords)";
   }
   if (input->GetNumberOfPolys() + input->GetNumberOfStrips() < 1)
   {
-    vtkErrorMacro("the input has no triangles");
-    return 0;
+    return "the input has no triangles";
   }
+  return std::string();
+}
 
-  // Triangles only: vtkPolyDataTangents accepts nothing else.
-  vtkSmartPointer<vtkPolyData> surface = input;
-  vtkCellArray* inPolys = input->GetPolys();
-  const bool onlyTriangles = input->GetNumberOfStrips() == 0 && input->GetNumberOfVerts() == 0 &&
-    input->GetNumberOfLines() == 0 && inPolys->GetMaxCellSize() == 3 &&
-    3 * input->GetNumberOfPolys() == inPolys->GetNumberOfConnectivityIds();
-  if (!onlyTriangles)
-  {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(input);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    surface = triangulate->GetOutput();
-    if (surface->GetNumberOfPolys() < 1 ||
-      surface->GetNumberOfPoints() != input->GetNumberOfPoints())
-    {
-      vtkErrorMacro("the input could not be triangulated");
-      return 0;
-    }
-  }
+// The surface's usable point normals, normalized, into normals; bad marks
+// the others. Returns how many are bad.
+vtkIdType CopyNormals(vtkPolyData* surface, vtkFloatArray* normals, std::vector<bool>& bad)
+{
   const vtkIdType np = surface->GetNumberOfPoints();
-  vtkPoints* points = surface->GetPoints();
-  vtkCellArray* triangles = surface->GetPolys();
-  vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
-
-  // Normals: the input's, normalized, where they are usable.
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName(vtkBTFVocabulary::NormalsArray);
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(np);
-  std::vector<bool> badNormal(np, true);
+  bad.assign(np, true);
   vtkDataArray* inNormals = surface->GetPointData()->GetNormals();
-  if (inNormals &&
-    (inNormals->GetNumberOfComponents() != 3 || inNormals->GetNumberOfTuples() != np))
+  if (!inNormals || inNormals->GetNumberOfComponents() != 3 || inNormals->GetNumberOfTuples() != np)
   {
-    inNormals = nullptr;
+    return np;
   }
-  vtkIdType bad = np;
-  if (inNormals)
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < np; ++i)
   {
-    bad = 0;
-    for (vtkIdType i = 0; i < np; ++i)
+    double n[3];
+    inNormals->GetTuple(i, n);
+    const double length = std::sqrt(Dot(n, n));
+    if (IsFinite(n) && length > 0.0 && std::isfinite(length))
     {
-      double n[3];
-      inNormals->GetTuple(i, n);
-      const double length = std::sqrt(Dot(n, n));
-      if (IsFinite(n) && length > 0.0 && std::isfinite(length))
-      {
-        normals->SetTuple3(i, n[0] / length, n[1] / length, n[2] / length);
-        badNormal[i] = false;
-      }
-      else
-      {
-        ++bad;
-      }
+      normals->SetTuple3(i, n[0] / length, n[1] / length, n[2] / length);
+      bad[i] = false;
+    }
+    else
+    {
+      ++count;
     }
   }
-  // Progress by the points and triangles that each step goes through
-  // (vtkPolyDataNormals when needed, vtkPolyDataTangents, then each
-  // sixteenth of the loops below); an abort leaves the output empty.
-  const vtkIdType nt = triangles->GetNumberOfCells();
-  const double normalsWork = bad > 0 ? static_cast<double>(np + nt) : 0.0;
-  const double total = normalsWork + (np + nt) + nt + 2.0 * np;
-  auto chunk = [](vtkIdType n) { return std::max<vtkIdType>(1, n / 16); };
-  auto report = [&](double done)
-  {
-    this->UpdateProgress(done / total);
-    return !this->GetAbortExecute();
-  };
-  if (bad > 0)
-  {
-    vtkNew<vtkPolyData> bare;
-    bare->SetPoints(points);
-    bare->SetPolys(triangles);
-    vtkNew<vtkPolyDataNormals> computeNormals;
-    computeNormals->SetInputData(bare);
-    computeNormals->SplittingOff();
-    computeNormals->ComputePointNormalsOn();
-    computeNormals->ComputeCellNormalsOff();
-    computeNormals->Update();
-    vtkDataArray* computed = computeNormals->GetOutput()->GetPointData()->GetNormals();
-    if (!computed || computed->GetNumberOfTuples() != np)
-    {
-      vtkErrorMacro("vtkPolyDataNormals did not give one normal per point");
-      return 0;
-    }
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      if (!badNormal[i])
-      {
-        continue;
-      }
-      double n[3];
-      computed->GetTuple(i, n);
-      const double length = std::sqrt(Dot(n, n));
-      if (IsFinite(n) && length > 0.0 && std::isfinite(length))
-      {
-        normals->SetTuple3(i, n[0] / length, n[1] / length, n[2] / length);
-      }
-      else
-      {
-        // A point on no triangle: any unit vector will do.
-        normals->SetTuple3(i, 0.0, 0.0, 1.0);
-      }
-    }
-    if (!report(normalsWork))
-    {
-      return 1;
-    }
-  }
+  return count;
+}
 
-  // Tangents of vtkPolyDataTangents.
+// The normals of vtkPolyDataNormals (splitting off) where bad; false when
+// it did not give one per point.
+bool FillNormals(
+  vtkPoints* points, vtkCellArray* triangles, const std::vector<bool>& bad, vtkFloatArray* normals)
+{
+  vtkNew<vtkPolyData> bare;
+  bare->SetPoints(points);
+  bare->SetPolys(triangles);
+  vtkNew<vtkPolyDataNormals> computeNormals;
+  computeNormals->SetInputData(bare);
+  computeNormals->SplittingOff();
+  computeNormals->ComputePointNormalsOn();
+  computeNormals->ComputeCellNormalsOff();
+  computeNormals->Update();
+  vtkDataArray* computed = computeNormals->GetOutput()->GetPointData()->GetNormals();
+  const vtkIdType np = points->GetNumberOfPoints();
+  if (!computed || computed->GetNumberOfTuples() != np)
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (!bad[i])
+    {
+      continue;
+    }
+    double n[3];
+    computed->GetTuple(i, n);
+    const double length = std::sqrt(Dot(n, n));
+    if (IsFinite(n) && length > 0.0 && std::isfinite(length))
+    {
+      normals->SetTuple3(i, n[0] / length, n[1] / length, n[2] / length);
+    }
+    else
+    {
+      // A point on no triangle: any unit vector will do.
+      normals->SetTuple3(i, 0.0, 0.0, 1.0);
+    }
+  }
+  return true;
+}
+
+// The point tangents of vtkPolyDataTangents, or nullptr when it did not
+// give one per point.
+vtkSmartPointer<vtkDataArray> TangentsOf(
+  vtkPoints* points, vtkCellArray* triangles, vtkDataArray* tcoords)
+{
   vtkNew<vtkPolyData> textured;
   textured->SetPoints(points);
   textured->SetPolys(triangles);
@@ -231,139 +211,146 @@ int vtkBTFSurfaceFrames::RequestData(
   computeTangents->ComputePointTangentsOn();
   computeTangents->ComputeCellTangentsOff();
   computeTangents->Update();
-  vtkDataArray* vtkTangents = computeTangents->GetOutput()->GetPointData()->GetTangents();
-  if (vtkTangents && vtkTangents->GetNumberOfTuples() != np)
+  vtkDataArray* tangents = computeTangents->GetOutput()->GetPointData()->GetTangents();
+  if (tangents && tangents->GetNumberOfTuples() != points->GetNumberOfPoints())
   {
-    vtkTangents = nullptr;
+    return nullptr;
   }
-  double done = normalsWork + (np + nt);
-  if (!report(done))
-  {
-    return 1;
-  }
+  return tangents;
+}
 
-  // The same tangents, skipping degenerate triangles, for the points where
-  // vtkPolyDataTangents fails.
-  // Also the sums of dP/dt, for the handedness of the bitangent.
-  std::vector<double> robust(3 * static_cast<size_t>(np), 0.0);
-  std::vector<double> alongT(3 * static_cast<size_t>(np), 0.0);
+// The same tangents, skipping degenerate triangles (counted in
+// degenerate), summed per point into robust, for the points where
+// vtkPolyDataTangents fails; also the sums of dP/dt into alongT, for the
+// handedness of the bitangent. False when aborted.
+bool SumTangents(vtkPoints* points, vtkCellArray* triangles, vtkDataArray* tcoords,
+  std::vector<double>& robust, std::vector<double>& alongT, vtkIdType& degenerate,
+  const StepProgress& progress, double done)
+{
+  const vtkIdType nt = triangles->GetNumberOfCells();
+  auto it = vtk::TakeSmartPointer(triangles->NewIterator());
+  vtkIdType cell = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
-    auto it = vtk::TakeSmartPointer(triangles->NewIterator());
-    vtkIdType cell = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    if (StepProgress::Due(++cell, nt) && !progress.Report(done + cell))
     {
-      if (++cell % chunk(nt) == 0 && !report(done + cell))
+      return false;
+    }
+    vtkIdType npts;
+    const vtkIdType* ids;
+    it->GetCurrentCell(npts, ids);
+    if (npts != 3)
+    {
+      continue;
+    }
+    double p[3][3], uv[3][2];
+    for (int k = 0; k < 3; ++k)
+    {
+      points->GetPoint(ids[k], p[k]);
+      uv[k][0] = tcoords->GetComponent(ids[k], 0);
+      uv[k][1] = tcoords->GetComponent(ids[k], 1);
+    }
+    double a[3], b[3], c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = p[2][k] - p[1][k];
+      b[k] = p[0][k] - p[1][k];
+    }
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+    const double du1 = uv[2][0] - uv[1][0], dv1 = uv[2][1] - uv[1][1];
+    const double du2 = uv[0][0] - uv[1][0], dv2 = uv[0][1] - uv[1][1];
+    const double det = du1 * dv2 - du2 * dv1;
+    const bool zeroArea = !(std::sqrt(Dot(c, c)) > 1e-12 * (Dot(a, a) + Dot(b, b)));
+    const bool zeroUV = !(std::abs(det) > 1e-12 * (du1 * du1 + dv1 * dv1 + du2 * du2 + dv2 * dv2));
+    if (zeroArea || zeroUV || !IsFinite(c) || !std::isfinite(det))
+    {
+      ++degenerate;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double t = (dv2 * a[k] - dv1 * b[k]) / det;
+      const double bt = (du1 * b[k] - du2 * a[k]) / det;
+      for (int corner = 0; corner < 3; ++corner)
       {
-        return 1;
-      }
-      vtkIdType npts;
-      const vtkIdType* ids;
-      it->GetCurrentCell(npts, ids);
-      if (npts != 3)
-      {
-        continue;
-      }
-      double p[3][3], uv[3][2];
-      for (int k = 0; k < 3; ++k)
-      {
-        points->GetPoint(ids[k], p[k]);
-        uv[k][0] = tcoords->GetComponent(ids[k], 0);
-        uv[k][1] = tcoords->GetComponent(ids[k], 1);
-      }
-      double a[3], b[3], c[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        a[k] = p[2][k] - p[1][k];
-        b[k] = p[0][k] - p[1][k];
-      }
-      c[0] = a[1] * b[2] - a[2] * b[1];
-      c[1] = a[2] * b[0] - a[0] * b[2];
-      c[2] = a[0] * b[1] - a[1] * b[0];
-      const double du1 = uv[2][0] - uv[1][0], dv1 = uv[2][1] - uv[1][1];
-      const double du2 = uv[0][0] - uv[1][0], dv2 = uv[0][1] - uv[1][1];
-      const double det = du1 * dv2 - du2 * dv1;
-      const bool zeroArea = !(std::sqrt(Dot(c, c)) > 1e-12 * (Dot(a, a) + Dot(b, b)));
-      const bool zeroUV =
-        !(std::abs(det) > 1e-12 * (du1 * du1 + dv1 * dv1 + du2 * du2 + dv2 * dv2));
-      if (zeroArea || zeroUV || !IsFinite(c) || !std::isfinite(det))
-      {
-        ++this->NumberOfDegenerateTriangles;
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        const double t = (dv2 * a[k] - dv1 * b[k]) / det;
-        const double bt = (du1 * b[k] - du2 * a[k]) / det;
-        for (int corner = 0; corner < 3; ++corner)
-        {
-          robust[3 * ids[corner] + k] += t;
-          alongT[3 * ids[corner] + k] += bt;
-        }
+        robust[3 * ids[corner] + k] += t;
+        alongT[3 * ids[corner] + k] += bt;
       }
     }
   }
+  return true;
+}
 
-  vtkNew<vtkFloatArray> tangents;
-  tangents->SetName(vtkBTFVocabulary::TangentsArray);
-  tangents->SetNumberOfComponents(3);
-  tangents->SetNumberOfTuples(np);
-  vtkNew<vtkFloatArray> bitangents;
-  bitangents->SetName(vtkBTFVocabulary::BitangentsArray);
-  bitangents->SetNumberOfComponents(3);
-  bitangents->SetNumberOfTuples(np);
-  done += nt;
-  for (vtkIdType i = 0; i < np; ++i)
+// Point i's frame: its tangent, orthonormalized against the normal n, from
+// vtkPolyDataTangents' t, else the robust sum r (repaired), else any
+// perpendicular (fallback); and the bitangent s N x T whose sign follows
+// alongT.
+void Frame(const double n[3], double t[3], const double r[3], const double alongT[3], double b[3],
+  vtkIdType& repaired, vtkIdType& fallback)
+{
+  // vtkPolyDataTangents returns unit sums: a good one keeps most of its
+  // length after the projection.
+  if (!Orthonormalize(n, t, 1e-3))
   {
-    if ((i + 1) % chunk(np) == 0 && !report(done + i + 1))
+    ++repaired;
+    const double length = std::sqrt(Dot(r, r));
+    t[0] = r[0];
+    t[1] = r[1];
+    t[2] = r[2];
+    if (!(length > 0.0) || !Orthonormalize(n, t, 1e-6 * length))
     {
-      return 1;
+      ++fallback;
+      Perpendicular(n, t);
     }
-    double n[3], t[3] = { 0.0, 0.0, 0.0 };
-    normals->GetTuple(i, n);
-    if (vtkTangents)
-    {
-      vtkTangents->GetTuple(i, t);
-    }
-    // vtkPolyDataTangents returns unit sums: a good one keeps most of its
-    // length after the projection.
-    if (!Orthonormalize(n, t, 1e-3))
-    {
-      ++this->NumberOfRepairedTangents;
-      double* r = &robust[3 * i];
-      const double length = std::sqrt(Dot(r, r));
-      t[0] = r[0];
-      t[1] = r[1];
-      t[2] = r[2];
-      if (!(length > 0.0) || !Orthonormalize(n, t, 1e-6 * length))
-      {
-        ++this->NumberOfFallbackTangents;
-        Perpendicular(n, t);
-      }
-    }
-    tangents->SetTuple(i, t);
-    const double b[3] = { n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
-      n[0] * t[1] - n[1] * t[0] };
-    const double sign = Dot(b, &alongT[3 * i]) < 0.0 ? -1.0 : 1.0;
-    bitangents->SetTuple3(i, sign * b[0], sign * b[1], sign * b[2]);
   }
+  const double c[3] = { n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+    n[0] * t[1] - n[1] * t[0] };
+  const double sign = Dot(c, alongT) < 0.0 ? -1.0 : 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    b[k] = sign * c[k];
+  }
+}
 
-  // Tiled texture coordinates, of the input's type and name.
+// The np texture coordinates times factor, of the input's type and name (or
+// the vocabulary's); nullptr when aborted.
+vtkSmartPointer<vtkDataArray> Tile(
+  vtkDataArray* tcoords, vtkIdType np, double factor, const StepProgress& progress, double done)
+{
   vtkSmartPointer<vtkDataArray> tiled = vtk::TakeSmartPointer(tcoords->NewInstance());
   tiled->DeepCopy(tcoords);
   tiled->SetName(tcoords->GetName() ? tcoords->GetName() : vtkBTFVocabulary::TCoordsArray);
-  done += np;
   for (vtkIdType i = 0; i < np; ++i)
   {
-    if ((i + 1) % chunk(np) == 0 && !report(done + i + 1))
+    if (StepProgress::Due(i + 1, np) && !progress.Report(done + i + 1))
     {
-      return 1;
+      return nullptr;
     }
     for (int k = 0; k < tiled->GetNumberOfComponents(); ++k)
     {
-      tiled->SetComponent(i, k, this->TilingFactor * tcoords->GetComponent(i, k));
+      tiled->SetComponent(i, k, factor * tcoords->GetComponent(i, k));
     }
   }
+  return tiled;
+}
 
+// A float array of 3 components per point, named.
+vtkSmartPointer<vtkFloatArray> Vectors(const char* name, vtkIdType np)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(np);
+  return array;
+}
+
+// The surface with its normals, tangents and texture coordinates replaced
+// by the frames' and the tiled ones.
+void Assemble(vtkPolyData* output, vtkPolyData* surface, vtkDataArray* normals,
+  vtkDataArray* tangents, vtkDataArray* bitangents, vtkDataArray* tcoords, vtkDataArray* tiled)
+{
   output->ShallowCopy(surface);
   vtkPointData* pd = output->GetPointData();
   for (const char* name : { vtkBTFVocabulary::NormalsArray, vtkBTFVocabulary::TangentsArray,
@@ -387,6 +374,100 @@ int vtkBTFSurfaceFrames::RequestData(
   pd->SetTangents(tangents);
   pd->AddArray(bitangents);
   pd->SetTCoords(tiled);
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkBTFSurfaceFrames::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->NumberOfDegenerateTriangles = 0;
+  this->NumberOfRepairedTangents = 0;
+  this->NumberOfFallbackTangents = 0;
+  const std::string problem = CheckInput(input, this->TilingFactor);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  // Triangles only: vtkPolyDataTangents accepts nothing else.
+  vtkSmartPointer<vtkPolyData> surface = vtkBTFTriangleSurface::Triangulate(input, false);
+  if (!surface || surface->GetNumberOfPolys() < 1)
+  {
+    vtkErrorMacro("the input could not be triangulated");
+    return 0;
+  }
+  const vtkIdType np = surface->GetNumberOfPoints();
+  vtkPoints* points = surface->GetPoints();
+  vtkCellArray* triangles = surface->GetPolys();
+  vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
+  const vtkIdType nt = triangles->GetNumberOfCells();
+
+  // Normals: the input's, normalized, where they are usable, else
+  // vtkPolyDataNormals'.
+  vtkSmartPointer<vtkFloatArray> normals = Vectors(vtkBTFVocabulary::NormalsArray, np);
+  std::vector<bool> badNormal;
+  const vtkIdType bad = CopyNormals(surface, normals, badNormal);
+  const double normalsWork = bad > 0 ? static_cast<double>(np + nt) : 0.0;
+  const StepProgress progress{ this, normalsWork + (np + nt) + nt + 2.0 * np };
+  if (bad > 0)
+  {
+    if (!FillNormals(points, triangles, badNormal, normals))
+    {
+      vtkErrorMacro("vtkPolyDataNormals did not give one normal per point");
+      return 0;
+    }
+    if (!progress.Report(normalsWork))
+    {
+      return 1;
+    }
+  }
+
+  // Tangents: vtkPolyDataTangents', and the robust sums where it fails.
+  vtkSmartPointer<vtkDataArray> vtkTangents = TangentsOf(points, triangles, tcoords);
+  double done = normalsWork + (np + nt);
+  if (!progress.Report(done))
+  {
+    return 1;
+  }
+  std::vector<double> robust(3 * static_cast<size_t>(np), 0.0);
+  std::vector<double> alongT(3 * static_cast<size_t>(np), 0.0);
+  if (!SumTangents(points, triangles, tcoords, robust, alongT, this->NumberOfDegenerateTriangles,
+        progress, done))
+  {
+    return 1;
+  }
+
+  // The frames.
+  vtkSmartPointer<vtkFloatArray> tangents = Vectors(vtkBTFVocabulary::TangentsArray, np);
+  vtkSmartPointer<vtkFloatArray> bitangents = Vectors(vtkBTFVocabulary::BitangentsArray, np);
+  done += nt;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (StepProgress::Due(i + 1, np) && !progress.Report(done + i + 1))
+    {
+      return 1;
+    }
+    double n[3], t[3] = { 0.0, 0.0, 0.0 }, b[3];
+    normals->GetTuple(i, n);
+    if (vtkTangents)
+    {
+      vtkTangents->GetTuple(i, t);
+    }
+    Frame(n, t, &robust[3 * i], &alongT[3 * i], b, this->NumberOfRepairedTangents,
+      this->NumberOfFallbackTangents);
+    tangents->SetTuple(i, t);
+    bitangents->SetTuple(i, b);
+  }
+
+  vtkSmartPointer<vtkDataArray> tiled = Tile(tcoords, np, this->TilingFactor, progress, done + np);
+  if (!tiled)
+  {
+    return 1;
+  }
+  Assemble(output, surface, normals, tangents, bitangents, tcoords, tiled);
   return 1;
 }
 

@@ -1,5 +1,6 @@
 #include "vtkBTFCleanSurface.h"
 
+#include "vtkBTFTriangleSurface.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkFieldData.h"
@@ -13,7 +14,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
-#include "vtkTriangleFilter.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -111,23 +111,11 @@ bool vtkBTFCleanSurface::CleanSurface(vtkPolyData* input, vtkPolyData* output)
   }
   this->NumberOfDroppedCells = input->GetNumberOfVerts() + input->GetNumberOfLines();
 
-  // 1. Triangles only.
-  vtkSmartPointer<vtkPolyData> surface = input;
-  vtkCellArray* inPolys = input->GetPolys();
-  const bool onlyTriangles = input->GetNumberOfStrips() == 0 && inPolys->GetMaxCellSize() == 3 &&
-    3 * input->GetNumberOfPolys() == inPolys->GetNumberOfConnectivityIds();
-  if (!onlyTriangles)
+  // 1. Triangles only (vertices and lines are not used).
+  vtkSmartPointer<vtkPolyData> surface = vtkBTFTriangleSurface::Triangulate(input, true);
+  if (!surface)
   {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(input);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    surface = triangulate->GetOutput();
-    if (surface->GetNumberOfPoints() != input->GetNumberOfPoints())
-    {
-      vtkBTFRefuse("the input's polygons could not be triangulated");
-    }
+    vtkBTFRefuse("the input's polygons could not be triangulated");
   }
   const vtkIdType np = input->GetNumberOfPoints();
   vtkPoints* inPoints = input->GetPoints();

@@ -1,10 +1,11 @@
 // Benchmark of vtkBTFHeightFieldSource, both modes.
 //
 // Cost: the default sample (128 x 128 texels, 8 x 8 x 8 x 8 = 4,096 images,
-// 4 rays per texel) for each built-in pattern in the fast mode, and for the
-// first pattern in the exact mode, against baselines measured in the same
-// process: the same sample at 1 ray per texel, and a reduced sample on one
-// thread versus all threads (best of three each). The machine's load
+// 4 rays per texel, each mode's own oversampling) for each built-in pattern
+// in the fast and in the exact mode, against baselines measured in the same
+// process: the same sample at 1 ray per texel, the first pattern in the
+// exact mode at oversampling 2 (the fast mode's grid), and a reduced sample
+// on one thread versus all threads (best of three each). The machine's load
 // average is recorded: other work on it lengthens the wall times, not the
 // CPU times.
 //
@@ -16,8 +17,9 @@
 // converged one at Oversampling 16 (the pattern itself), and the one on the
 // default height grid at Oversampling 2 (the renderer's own error on the
 // same heights). Measured: the fast and the exact mode (facet and
-// interpolated normals) at the defaults (Oversampling 2, 4 jittered rays),
-// the fast mode with 64 fixed rays (its error without ray noise), and both
+// interpolated normals) at the defaults (4 jittered rays, oversampling 2 in
+// the fast mode and 4 in the exact), the exact mode at oversampling 2, the
+// fast mode with 64 fixed rays (its error without ray noise), and both
 // modes at Oversampling 4 with 16 rays. The converged reference's own error
 // is bounded by an exact sample at Oversampling 8 with 64 jittered rays.
 //
@@ -72,7 +74,8 @@ struct Run
   int Size = 128, Grid = 8, Rays = 4, Threads = 0;
   int Mode = vtkBTFHeightFieldSource::Fast;
   int Normals = vtkBTFHeightFieldSource::Facet;
-  int Oversampling = 2;
+  // The parameter (0: the mode's own) and the nodes per texel it gave.
+  int Oversampling = 0, EffectiveOversampling = 0;
   bool Jitter = true;
   // On the accuracy sample's direction list (Grid unused), keeping Values.
   bool Accuracy = false;
@@ -182,6 +185,7 @@ void Generate(Run& run)
   vtkImageData* sample = source->GetOutput();
   run.Valid = vtkBTFSample::Validate(sample).empty();
   run.Evaluations = source->GetNumberOfEvaluations();
+  run.EffectiveOversampling = source->GetEffectiveOversampling();
   if (vtkFloatArray* btf = vtkBTFSample::GetBTFArray(sample))
   {
     const float* p = btf->GetPointer(0);
@@ -207,8 +211,8 @@ void Generate(Run& run)
     std::cout << run.Grid << "^4";
   }
   std::cout << ", " << (run.Mode == vtkBTFHeightFieldSource::Exact ? "exact" : "fast")
-            << ", oversampling " << run.Oversampling << ", " << run.Rays << " rays, " << run.Threads
-            << " threads: " << run.Seconds << " s (cpu " << run.CpuSeconds << " s), "
+            << ", oversampling " << run.EffectiveOversampling << ", " << run.Rays << " rays, "
+            << run.Threads << " threads: " << run.Seconds << " s (cpu " << run.CpuSeconds << " s), "
             << std::setprecision(3) << run.RaysPerSecond() / 1e6 << " M rays/s"
             << (run.Valid ? "" : "  INVALID SAMPLE") << std::endl;
 }
@@ -290,10 +294,12 @@ std::string RunJson(const Run& r)
     << Quote(r.Mode == vtkBTFHeightFieldSource::Fast
            ? "interpolated"
            : (r.Normals == vtkBTFHeightFieldSource::Facet ? "facet" : "interpolated"))
-    << ", \"oversampling\": " << r.Oversampling << ", \"jitter\": " << (r.Jitter ? "true" : "false")
-    << ", \"rays_per_texel\": " << r.Rays << ", \"threads\": " << r.Threads
-    << ", \"seconds\": " << r.Seconds << ", \"cpu_seconds\": " << r.CpuSeconds
-    << ", \"evaluations\": " << r.Evaluations << ", \"rays_per_second\": " << r.RaysPerSecond()
+    << ", \"oversampling\": " << r.EffectiveOversampling
+    << ", \"oversampling_parameter\": " << r.Oversampling
+    << ", \"jitter\": " << (r.Jitter ? "true" : "false") << ", \"rays_per_texel\": " << r.Rays
+    << ", \"threads\": " << r.Threads << ", \"seconds\": " << r.Seconds
+    << ", \"cpu_seconds\": " << r.CpuSeconds << ", \"evaluations\": " << r.Evaluations
+    << ", \"rays_per_second\": " << r.RaysPerSecond()
     << ", \"valid\": " << (r.Valid ? "true" : "false");
   for (const auto& named : { std::make_pair(&r.Converged, "converged_reference"),
          std::make_pair(&r.SameGrid, "same_grid_reference") })
@@ -361,11 +367,21 @@ int main(int argc, char* argv[])
     Generate(run);
     defaults.push_back(run);
   }
-  Run exactDefault;
-  exactDefault.Label = "default_exact";
-  exactDefault.Pattern = patterns.front();
-  exactDefault.Mode = vtkBTFHeightFieldSource::Exact;
-  Generate(exactDefault);
+  std::vector<Run> exactDefaults;
+  for (const std::string& pattern : patterns)
+  {
+    Run run;
+    run.Label = "default_exact";
+    run.Pattern = pattern;
+    run.Mode = vtkBTFHeightFieldSource::Exact;
+    Generate(run);
+    exactDefaults.push_back(run);
+  }
+  const Run& exactDefault = exactDefaults.front();
+  Run exactGrid2 = exactDefault;
+  exactGrid2.Label = "default_exact_oversampling_2";
+  exactGrid2.Oversampling = 2;
+  Generate(exactGrid2);
   Run oneRay;
   oneRay.Label = "one_ray";
   oneRay.Pattern = patterns.front();
@@ -413,11 +429,13 @@ int main(int argc, char* argv[])
     const char* Baseline;
   };
   const Setting settings[] = {
-    { "fast", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 2, 4, true,
+    { "fast", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 0, 4, true,
       "" },
-    { "exact", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet, 2, 4, true, "fast" },
+    { "exact", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet, 0, 4, true, "fast" },
     { "exact_interpolated", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Interpolated,
-      2, 4, true, "fast" },
+      0, 4, true, "fast" },
+    { "exact_os2", vtkBTFHeightFieldSource::Exact, vtkBTFHeightFieldSource::Facet, 2, 4, true,
+      "fast" },
     { "fast_64_rays", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 2, 64,
       false, "" },
     { "fast_os4_16_rays", vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Interpolated, 4,
@@ -463,7 +481,7 @@ int main(int argc, char* argv[])
       run.Jitter = setting.Jitter;
       Generate(run);
       run.Converged = Compare(run, reference, "the converged reference");
-      if (run.Oversampling == sameGrid.Oversampling)
+      if (run.EffectiveOversampling == sameGrid.EffectiveOversampling)
       {
         run.SameGrid = Compare(run, sameGrid, "the same-grid reference");
       }
@@ -499,18 +517,31 @@ int main(int argc, char* argv[])
     "seconds_one_thread_" + single.Pattern, single.Seconds,
     "64^2 x 8^4 x 4 rays, best of 3 each, on " + std::to_string(parallel.Threads) +
       " threads against 1 (the ratio is the inverse of the parallel speed-up)"));
-  valid &= exactDefault.Valid;
-  figures.push_back(Figure("seconds_default_exact_" + first.Pattern, exactDefault.Seconds, "s",
-    "seconds_default_" + first.Pattern, first.Seconds,
-    "the default sample in the exact mode (a shadow ray per evaluation) against the fast mode "
-    "(visibility maps shared by the views)"));
-  figures.push_back(Figure("cpu_seconds_default_exact_" + first.Pattern, exactDefault.CpuSeconds,
-    "s", "cpu_seconds_default_" + first.Pattern, first.CpuSeconds,
-    "CPU time of the default sample, exact against fast (less sensitive to other work on the "
-    "machine than the wall time)"));
-  figures.push_back(Figure("rays_per_second_default_exact_" + first.Pattern,
-    exactDefault.RaysPerSecond(), "evaluations/s", "rays_per_second_default_" + first.Pattern,
-    first.RaysPerSecond(), "evaluations per second of the default sample, exact against fast"));
+  for (size_t k = 0; k < exactDefaults.size(); ++k)
+  {
+    const Run& exact = exactDefaults[k];
+    const Run& fast = defaults[k];
+    valid &= exact.Valid;
+    figures.push_back(Figure("seconds_default_exact_" + exact.Pattern, exact.Seconds, "s",
+      "seconds_default_" + fast.Pattern, fast.Seconds,
+      "the default sample in the exact mode (oversampling " +
+        std::to_string(exact.EffectiveOversampling) +
+        ", a shadow ray per evaluation) against the fast mode (oversampling " +
+        std::to_string(fast.EffectiveOversampling) + ", visibility maps shared by the views)"));
+    figures.push_back(Figure("cpu_seconds_default_exact_" + exact.Pattern, exact.CpuSeconds, "s",
+      "cpu_seconds_default_" + fast.Pattern, fast.CpuSeconds,
+      "CPU time of the default sample, exact against fast (less sensitive to other work on the "
+      "machine than the wall time)"));
+    figures.push_back(Figure("rays_per_second_default_exact_" + exact.Pattern,
+      exact.RaysPerSecond(), "evaluations/s", "rays_per_second_default_" + fast.Pattern,
+      fast.RaysPerSecond(), "evaluations per second of the default sample, exact against fast"));
+  }
+  valid &= exactGrid2.Valid;
+  figures.push_back(
+    Figure("cpu_seconds_default_exact_own_oversampling_" + first.Pattern, exactDefault.CpuSeconds,
+      "s", "cpu_seconds_default_exact_oversampling_2_" + first.Pattern, exactGrid2.CpuSeconds,
+      "CPU time of the default sample in the exact mode at its own oversampling (" +
+        std::to_string(exactDefault.EffectiveOversampling) + ") against oversampling 2"));
   auto find = [&](const std::string& label, const std::string& pattern) -> const Run&
   {
     return *std::find_if(accuracy.begin(), accuracy.end(),
@@ -537,8 +568,8 @@ int main(int argc, char* argv[])
       const std::string what = std::string(setting.Label) + "_" + pattern;
       const std::string about =
         std::string(run.Mode == vtkBTFHeightFieldSource::Exact ? "exact mode" : "fast mode") +
-        ", oversampling " + std::to_string(run.Oversampling) + ", " + std::to_string(run.Rays) +
-        (run.Jitter ? " jittered" : " fixed") + " rays per texel";
+        ", oversampling " + std::to_string(run.EffectiveOversampling) + ", " +
+        std::to_string(run.Rays) + (run.Jitter ? " jittered" : " fixed") + " rays per texel";
       for (const auto& against : { std::make_tuple(&Run::Converged, "", "the converged reference"),
              std::make_tuple(&Run::SameGrid, "same_grid_", "the same-grid reference") })
       {
@@ -603,7 +634,11 @@ int main(int argc, char* argv[])
   {
     runs.push_back(&r);
   }
-  runs.push_back(&exactDefault);
+  for (const Run& r : exactDefaults)
+  {
+    runs.push_back(&r);
+  }
+  runs.push_back(&exactGrid2);
   runs.push_back(&oneRay);
   runs.push_back(&single);
   runs.push_back(&parallel);

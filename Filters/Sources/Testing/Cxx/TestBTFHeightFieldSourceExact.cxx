@@ -7,10 +7,13 @@
 //   unshadowed value of the facet it sees (the fast mode is darker);
 // - the reference plane: the floor point a texel sees from 45 deg moves by
 //   the plane's height times tan(45 deg), in both modes;
-// - a smooth field with shadows: exact and fast agree to 40 dB.
+// - a smooth field with shadows: exact and fast agree to 40 dB;
+// - 4 jittered rays in the exact mode are stratified, shifted per texel;
+// - the exact mode's own oversampling is 4, the fast mode's 2.
 #include "BTFSourcesTestUtilities.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFSample.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 
 #include <algorithm>
@@ -118,6 +121,94 @@ bool CheckStepShadow()
     {
       std::cerr << "  the exact shadow is not H tan(theta) - 1/4 within 1/16 texel\n";
       ok = false;
+    }
+  }
+  return ok;
+}
+
+// Jittered rays in the exact mode are stratified: with 4 rays the floor
+// texel that the 60 deg step shadow covers over 0.678 of its width (texel
+// 22, the shadow ending at 16 + H tan(60 deg) - 1/4 = 22.678) has 2 or 3 of
+// its rays in the shadow, never 0, 1 or 4 as uniform rays would on about a
+// third of the rows, and the per-texel shift gives both counts over the 32
+// rows (fixed rays would give one count on every row).
+bool CheckStratifiedRays()
+{
+  const double theta = Pi / 3;
+  const int texel = 22;
+  auto source = UserSource(X, 32, Step, { { { 0.0, 0.0, 1.0 }, Tilted(theta, -1) } });
+  source->SetRaysPerTexel(4);
+  source->JitterOn();
+  if (!btftest::Run(source))
+  {
+    std::cerr << "the jittered step-edge sample failed\n";
+    return false;
+  }
+  const double lit = Albedo * std::cos(theta) / Pi;
+  const double covered = X / 2 + H * std::tan(theta) - 0.25 - texel;
+  int counts[5] = { 0, 0, 0, 0, 0 };
+  double mean = 0.0;
+  bool ok = true;
+  for (int j = 0; j < 32; ++j)
+  {
+    const double dark = 1.0 - btftest::Value(source->GetOutput(), 0, texel, j, 0) / lit;
+    const int rays = static_cast<int>(std::lround(4.0 * dark));
+    if (std::abs(4.0 * dark - rays) > 1e-4 || rays < 0 || rays > 4)
+    {
+      std::cerr << "  row " << j << ": darkness " << dark << " is not a count of 4 rays\n";
+      ok = false;
+      continue;
+    }
+    ++counts[rays];
+    mean += dark / 32;
+  }
+  std::cout << "exact, 4 jittered rays: texel " << texel << " has 0..4 rays in the shadow on "
+            << counts[0] << ", " << counts[1] << ", " << counts[2] << ", " << counts[3] << ", "
+            << counts[4] << " of 32 rows; mean darkness " << mean << ", covered " << covered
+            << "\n";
+  if (counts[0] + counts[1] + counts[4] > 0 || counts[2] == 0 || counts[3] == 0)
+  {
+    std::cerr << "  the exact mode's jittered rays are not stratified and shifted per texel\n";
+    ok = false;
+  }
+  if (std::abs(mean - covered) > 0.1)
+  {
+    std::cerr << "  the mean darkness is not the covered fraction\n";
+    ok = false;
+  }
+  return ok;
+}
+
+// Oversampling 0 (the default) is the mode's own: 2 nodes per texel in the
+// fast mode, 4 in the exact mode, on the height grid too; a value set is
+// used in both.
+bool CheckOversampling()
+{
+  vtkNew<vtkBTFHeightFieldSource> source;
+  source->SetPatternToHole();
+  source->SetTextureSize(16, 8);
+  bool ok = source->GetOversampling() == 0;
+  vtkNew<vtkImageData> grid;
+  for (int set : { 0, 3 })
+  {
+    source->SetOversampling(set);
+    for (int mode : { vtkBTFHeightFieldSource::Fast, vtkBTFHeightFieldSource::Exact })
+    {
+      source->SetMode(mode);
+      const int expected = set > 0 ? set : (mode == vtkBTFHeightFieldSource::Exact ? 4 : 2);
+      int dims[3] = { 0, 0, 0 };
+      if (source->GenerateHeightField(grid))
+      {
+        grid->GetDimensions(dims);
+      }
+      if (source->GetEffectiveOversampling() != expected || dims[0] != 16 * expected ||
+        dims[1] != 8 * expected)
+      {
+        std::cerr << "  Oversampling " << set << " in mode " << mode << " gives "
+                  << source->GetEffectiveOversampling() << " nodes per texel and a grid of "
+                  << dims[0] << " x " << dims[1] << ", expected " << expected << "\n";
+        ok = false;
+      }
     }
   }
   return ok;
@@ -235,7 +326,9 @@ bool CheckReferencePlanes()
 // shadow under the 64 deg lights of the 4^4 grid: the two modes differ by
 // the fast mode's visibility interpolated from the nodes and by bilinear
 // against triangle geometry (46 dB measured; without shadows in the exact
-// mode, or with another surface, they differ by far more).
+// mode, or with another surface, they differ by far more). The rays are
+// fixed: jittered, the exact mode's are stratified and the fast mode's not,
+// and the ray noise would be compared too.
 bool CheckSmoothAgreement()
 {
   std::vector<vtkSmartPointer<vtkImageData>> samples;
@@ -254,6 +347,7 @@ bool CheckSmoothAgreement()
     source->SetAngularResolution(4, 4, 4, 4);
     source->SetMode(mode);
     source->SetShadingNormalsToInterpolated();
+    source->JitterOff();
     if (!btftest::Run(source))
     {
       std::cerr << "the smooth sample failed\n";
@@ -288,5 +382,7 @@ int TestBTFHeightFieldSourceExact(int, char*[])
   ok &= CheckGrazingNoShadow();
   ok &= CheckReferencePlanes();
   ok &= CheckSmoothAgreement();
+  ok &= CheckStratifiedRays();
+  ok &= CheckOversampling();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
