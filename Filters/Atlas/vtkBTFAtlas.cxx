@@ -1032,21 +1032,91 @@ struct Place
   int X = 0, Y = 0, Orientation = 0;
 };
 
+// The texels taken in each column of the texture: sorted, disjoint row
+// intervals (inclusive), the texture's bottom gutter included.
+class Occupancy
+{
+public:
+  Occupancy(int size, int gutter)
+    : Columns(size, { { std::numeric_limits<int>::min() / 2, gutter - 1 } })
+  {
+  }
+
+  // The lowest y' >= y at which rows y' + bottom to y' + top of column x are
+  // free.
+  int LowestFree(int x, int bottom, int top, int y) const
+  {
+    const auto& taken = this->Columns[x];
+    auto it = std::lower_bound(taken.begin(), taken.end(), y + bottom,
+      [](const std::pair<int, int>& interval, int row) { return interval.second < row; });
+    while (it != taken.end() && it->first <= y + top)
+    {
+      y = it->second + 1 - bottom;
+      ++it;
+    }
+    return y;
+  }
+
+  // Marks rows lo to hi of column x as taken.
+  void Take(int x, int lo, int hi)
+  {
+    auto& taken = this->Columns[x];
+    auto first = std::lower_bound(taken.begin(), taken.end(), lo - 1,
+      [](const std::pair<int, int>& interval, int row) { return interval.second < row; });
+    auto last = first;
+    while (last != taken.end() && last->first <= hi + 1)
+    {
+      lo = std::min(lo, last->first);
+      hi = std::max(hi, last->second);
+      ++last;
+    }
+    first = taken.erase(first, last);
+    taken.insert(first, { lo, hi });
+  }
+
+private:
+  std::vector<std::vector<std::pair<int, int>>> Columns;
+};
+
+// The lowest row offset at which a chart's profile fits at column x: every
+// column's rows free (each column's answer raises y until all agree); stops
+// once the chart's top would reach stop.
+int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int stop)
+{
+  const int width = static_cast<int>(profile.Bottom.size());
+  int y = 0;
+  for (bool moved = true; moved && y + profile.MaximumTop < stop;)
+  {
+    moved = false;
+    for (int j = 0; j < width && y + profile.MaximumTop < stop; ++j)
+    {
+      if (profile.Top[j] >= 0)
+      {
+        const int free = taken.LowestFree(x + j, profile.Bottom[j], profile.Top[j], y);
+        moved = moved || free != y;
+        y = free;
+      }
+    }
+  }
+  return y;
+}
+
 // Packs the charts at k texels per unit length into a size x size texture,
-// largest first, each where the top of its texels is lowest (then leftmost)
-// over a skyline of column heights, in the best of its four orientations:
-// texels under the skyline count as taken, so a chart's texels are at least
-// gutter + 1 texels (in x or y) from any other chart's and at least gutter
-// from the border. False when a chart does not fit.
+// largest first, each where the top of its texels is lowest (then leftmost),
+// holes under charts already placed included, in the best of its four
+// orientations. Each chart's texels, widened by gutter texels in x and y,
+// are taken, so a chart's texels are at least gutter + 1 texels (in x or y)
+// from any other chart's and at least gutter from the border. False when a
+// chart does not fit.
 bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& order, double k,
   int size, int gutter, std::vector<Place>& places)
 {
-  std::vector<int> height(size, gutter);
+  Occupancy taken(size, gutter);
   places.assign(charts.size(), Place());
   const int limit = size - gutter; // rows and columns from gutter to limit - 1
   for (std::size_t c : order)
   {
-    int bestTop = std::numeric_limits<int>::max(), bestX = -1, bestY = 0, bestO = 0;
+    int bestTop = limit, bestX = -1, bestY = 0, bestO = 0;
     Profile best;
     for (int o = 0; o < 4; ++o)
     {
@@ -1055,18 +1125,10 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
       bool better = false;
       for (int x = gutter; x + width <= limit; ++x)
       {
-        int y = 0;
-        for (int j = 0; j < width && y + profile.MaximumTop < bestTop; ++j)
+        const int y = LowestPlacement(taken, profile, x, bestTop);
+        if (y + profile.MaximumTop < bestTop)
         {
-          if (profile.Top[j] >= 0)
-          {
-            y = std::max(y, height[x + j] - profile.Bottom[j]);
-          }
-        }
-        const int top = y + profile.MaximumTop;
-        if (top < bestTop && top < limit)
-        {
-          bestTop = top;
+          bestTop = y + profile.MaximumTop;
           bestX = x;
           bestY = y;
           bestO = o;
@@ -1090,11 +1152,10 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
       {
         continue;
       }
-      const int top = bestY + best.Top[j] + 1 + gutter;
       for (int x = std::max(0, bestX + j - gutter); x <= std::min(size - 1, bestX + j + gutter);
            ++x)
       {
-        height[x] = std::max(height[x], top);
+        taken.Take(x, bestY + best.Bottom[j] - gutter, bestY + best.Top[j] + gutter);
       }
     }
   }

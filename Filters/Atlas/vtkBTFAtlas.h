@@ -50,12 +50,14 @@
  * Packing: every chart is scaled so that its area in the plane equals its
  * 3D area (a uniform texel density) and rotated to its minimum-area bounding
  * rectangle. The charts are placed largest first into a TextureSize x
- * TextureSize texture over a skyline of column heights: each chart, in the
- * best of its four 90-degree orientations, where the top of its texels
- * (rasterized conservatively as a column profile: the lowest and highest
- * texel it touches in each column) comes lowest, then leftmost; the texels
- * under the skyline count as taken, so charts nest into the hollows of the
- * ones below. The common scale is the largest that fits (bisection).
+ * TextureSize texture, each in the best of its four 90-degree orientations
+ * where the top of its texels (rasterized conservatively as a column
+ * profile: the lowest and highest texel it touches in each column) comes
+ * lowest, then leftmost, among the positions where its texels are free: the
+ * texture keeps the taken rows of each column as intervals, so a chart
+ * nests into the hollows of the ones below and drops into the holes under
+ * their overhangs and inside their bends. The common scale is the largest
+ * that fits (bisection).
  * Between the texels that two charts touch there are then at least Gutter
  * texels that no chart touches, and Gutter texels at the texture's border.
  *
