@@ -1082,6 +1082,20 @@ struct PairList
       this->ByView[viewIndex[k]].emplace_back(k, lightIndex[k]);
     }
   }
+
+  // View vi's pairs whose light is in [l0, l1).
+  std::vector<std::pair<vtkIdType, int>> InBatch(size_t vi, size_t l0, size_t l1) const
+  {
+    std::vector<std::pair<vtkIdType, int>> todo;
+    for (const auto& p : this->ByView[vi])
+    {
+      if (p.second >= static_cast<int>(l0) && p.second < static_cast<int>(l1))
+      {
+        todo.push_back(p);
+      }
+    }
+    return todo;
+  }
 };
 
 // The positions (x, y in [0, 1)) of the R rays of each of the texels, the
@@ -1262,6 +1276,33 @@ public:
       }
     }
     return true;
+  }
+
+  // Every row of the images of the pairs todo, all with the view v, on
+  // vtkSMPTools (nothing above the horizon): see Rows. Throws bad_alloc when
+  // a thread cannot allocate its rows.
+  void View(int Y, const double v[3], const std::vector<std::pair<vtkIdType, int>>& todo,
+    const std::vector<std::array<double, 3>>& lights, size_t l0, const float* maps, size_t nodes,
+    float* btf) const
+  {
+    if (!(v[2] > 0.0))
+    {
+      return;
+    }
+    const vtkIdType texels = static_cast<vtkIdType>(this->X) * Y;
+    std::atomic<bool> outOfMemory(false);
+    vtkSMPTools::For(0, Y,
+      [&](int j0, int j1)
+      {
+        if (!this->Rows(j0, j1, v, todo, lights, l0, maps, nodes, btf, texels))
+        {
+          outOfMemory = true;
+        }
+      });
+    if (outOfMemory)
+    {
+      throw std::bad_alloc();
+    }
   }
 };
 }
@@ -2069,37 +2110,12 @@ bool vtkBTFHeightFieldSource::Internals::Render(vtkBTFHeightFieldSource* self,
 
     for (size_t vi = 0; vi < pairs.Views.size(); ++vi)
     {
-      // This view's pairs whose light is in the batch.
-      std::vector<std::pair<vtkIdType, int>> todo;
-      for (const auto& p : pairs.ByView[vi])
-      {
-        if (p.second >= static_cast<int>(l0) && p.second < static_cast<int>(l1))
-        {
-          todo.push_back(p);
-        }
-      }
+      const std::vector<std::pair<vtkIdType, int>> todo = pairs.InBatch(vi, l0, l1);
       if (todo.empty())
       {
         continue;
       }
-      const double* v = pairs.Views[vi].data();
-      if (v[2] > 0.0)
-      {
-        // A thread that cannot allocate its rows says so after the loop.
-        std::atomic<bool> outOfMemory(false);
-        vtkSMPTools::For(0, Y,
-          [&](int j0, int j1)
-          {
-            if (!shader.Rows(j0, j1, v, todo, lights, l0, visibility.data(), nodes, btf, texels))
-            {
-              outOfMemory = true;
-            }
-          });
-        if (outOfMemory)
-        {
-          throw std::bad_alloc();
-        }
-      }
+      shader.View(Y, pairs.Views[vi].data(), todo, lights, l0, visibility.data(), nodes, btf);
       if (aborted(static_cast<double>(todo.size()) * texels * R))
       {
         return true;

@@ -314,6 +314,33 @@ void Frame(const double n[3], double t[3], const double r[3], const double along
   }
 }
 
+// Every point's frame (see Frame) into tangents and bitangents, from the
+// normals and vtkPolyDataTangents' tangents (may be null); false when
+// aborted.
+bool Frames(vtkDataArray* normals, vtkDataArray* vtkTangents, const std::vector<double>& robust,
+  const std::vector<double>& alongT, vtkDataArray* tangents, vtkDataArray* bitangents,
+  vtkIdType& repaired, vtkIdType& fallback, const StepProgress& progress, double done)
+{
+  const vtkIdType np = normals->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (StepProgress::Due(i + 1, np) && !progress.Report(done + i + 1))
+    {
+      return false;
+    }
+    double n[3], t[3] = { 0.0, 0.0, 0.0 }, b[3];
+    normals->GetTuple(i, n);
+    if (vtkTangents)
+    {
+      vtkTangents->GetTuple(i, t);
+    }
+    Frame(n, t, &robust[3 * i], &alongT[3 * i], b, repaired, fallback);
+    tangents->SetTuple(i, t);
+    bitangents->SetTuple(i, b);
+  }
+  return true;
+}
+
 // The np texture coordinates times factor, of the input's type and name (or
 // the vocabulary's); nullptr when aborted.
 vtkSmartPointer<vtkDataArray> Tile(
@@ -444,22 +471,10 @@ int vtkBTFSurfaceFrames::RequestData(
   vtkSmartPointer<vtkFloatArray> tangents = Vectors(vtkBTFVocabulary::TangentsArray, np);
   vtkSmartPointer<vtkFloatArray> bitangents = Vectors(vtkBTFVocabulary::BitangentsArray, np);
   done += nt;
-  for (vtkIdType i = 0; i < np; ++i)
+  if (!Frames(normals, vtkTangents, robust, alongT, tangents, bitangents,
+        this->NumberOfRepairedTangents, this->NumberOfFallbackTangents, progress, done))
   {
-    if (StepProgress::Due(i + 1, np) && !progress.Report(done + i + 1))
-    {
-      return 1;
-    }
-    double n[3], t[3] = { 0.0, 0.0, 0.0 }, b[3];
-    normals->GetTuple(i, n);
-    if (vtkTangents)
-    {
-      vtkTangents->GetTuple(i, t);
-    }
-    Frame(n, t, &robust[3 * i], &alongT[3 * i], b, this->NumberOfRepairedTangents,
-      this->NumberOfFallbackTangents);
-    tangents->SetTuple(i, t);
-    bitangents->SetTuple(i, b);
+    return 1;
   }
 
   vtkSmartPointer<vtkDataArray> tiled = Tile(tcoords, np, this->TilingFactor, progress, done + np);
