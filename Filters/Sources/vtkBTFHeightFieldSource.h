@@ -86,7 +86,7 @@
  * bounds how close either mode comes to the analytic pattern: at 2 nodes
  * per texel Hole's one-texel bevels keep the exact mode at 31.6 dB from a
  * converged reference however many rays, hence the exact mode's 4 (38 dB
- * with 64 rays), which costs about the same time as 2.
+ * with 64 rays), for 1.0 to 1.3 times the CPU time of 2 (Hole, Tube).
  *
  * **Shading.** A value is the radiance toward v under unit irradiance from
  * the direction l at normal incidence: for a hit with unit normal n and
