@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -1162,30 +1163,17 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
   return true;
 }
 
-// The packing of the charts into a texture of size texels: the largest
-// scale k (texels per unit length) that fits (bisection), or 0 when none
-// does.
-double PackScale(
-  const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
+// The largest scale k (texels per unit length) at which the charts, in
+// this order, fit a texture of size texels (bisection), with their places;
+// 0 when none does.
+double PackScaleInOrder(const std::vector<Chart>& charts, const std::vector<std::size_t>& order,
+  double area, int size, int gutter, std::vector<Place>& places)
 {
-  const int room = size - 2 * gutter;
-  if (room <= 0)
-  {
-    return 0.0;
-  }
-  std::vector<std::size_t> order(charts.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-    [&](std::size_t a, std::size_t b)
-    {
-      return std::max(charts[a].Width, charts[a].Height) >
-        std::max(charts[b].Width, charts[b].Height);
-    });
   if (!Pack(charts, order, 0.0, size, gutter, places))
   {
     return 0.0;
   }
-  double lo = 0.0, hi = room / std::sqrt(area);
+  double lo = 0.0, hi = (size - 2 * gutter) / std::sqrt(area);
   std::vector<Place> trial;
   for (int i = 0; i < 24 && hi - lo > 1e-4 * hi; ++i)
   {
@@ -1201,6 +1189,39 @@ double PackScale(
     }
   }
   return lo;
+}
+
+// The packing of the charts into a texture of size texels: the largest
+// scale over three orders of the charts (by the longer side of their
+// rectangles, by the rectangles' areas, by the shorter side, each
+// decreasing), or 0 when none fits.
+double PackScale(
+  const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
+{
+  if (size - 2 * gutter <= 0)
+  {
+    return 0.0;
+  }
+  using Key = std::function<double(const Chart&)>;
+  const Key keys[] = { [](const Chart& c) { return std::max(c.Width, c.Height); },
+    [](const Chart& c) { return c.Width * c.Height; },
+    [](const Chart& c) { return std::min(c.Width, c.Height); } };
+  double best = 0.0;
+  std::vector<Place> trial;
+  for (const Key& key : keys)
+  {
+    std::vector<std::size_t> order(charts.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return key(charts[a]) > key(charts[b]); });
+    const double k = PackScaleInOrder(charts, order, area, size, gutter, trial);
+    if (k > best)
+    {
+      best = k;
+      places = trial;
+    }
+  }
+  return best;
 }
 
 std::vector<double> ComponentAreas(const Surface& s, std::vector<vtkIdType>& componentFaces)
