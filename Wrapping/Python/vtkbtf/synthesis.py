@@ -569,6 +569,9 @@ def mapper_stage(pattern, surface, model, atlas, camera, light_directions, verte
                          "size": list(size)},
         "mapper_vs_vertex_psnr_db": [round(p, 2) for p in psnr],
         "mapper_vs_vertex_covered_pixels": list(covered),
+        "mapper_vs_vertex_note": "PSNR of each mapper picture against the per-vertex picture "
+        "of the same light, 8-bit sRGB, over the pixels both cover, the peak the per-vertex "
+        "picture's brightest covered value",
     }
     if getattr(options, "write_model", True):
         start = time.perf_counter()
