@@ -1,5 +1,6 @@
 #include "vtkBTFSurfaceSynthesis.h"
 
+#include "vtkBTFFlannL2.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFTextonAnalysis.h"
@@ -43,7 +44,7 @@ vtkStandardNewMacro(vtkBTFSurfaceSynthesis);
 
 namespace
 {
-using FlannIndex = flann::Index<flann::L2<float>>;
+using FlannIndex = flann::Index<vtkbtf::synthesis::VectorizedL2>;
 
 // A uniform double in [0, 1) from 53 bits of the generator.
 double Uniform(std::mt19937_64& rng)
@@ -90,6 +91,7 @@ struct Sample
   int EmbeddingSize = 0;
   std::vector<float> Embedding; // Textons x EmbeddingSize, rows of U L^(1/2)
   std::vector<float> MeanEmbedding;
+  double SearchAbove = 0.0; // the cost above which a vertex is searched for
 
   int Texel(double x, double y) const
   {
@@ -277,8 +279,16 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
   }
   flann::Matrix<float> dataset(level.Vectors.data(), texels, dim);
   flann::seed_random(seed);
+  // The k-means tree. Its branching b: a node of b or more texels is split
+  // into b, so with b^3 about the texels (b = 16 for 64 x 64) the leaves
+  // would hold one texel each and every check would cost a descent (about
+  // 3 b distances); b = (2 n)^(1/3) leaves about b / 2 texels in a leaf.
+  // 3 k-means iterations per node (FLANN's default 11 made the index cost
+  // more than the searches, for the same neighbourhood error).
+  const int branching = std::max(
+    8, std::min(64, static_cast<int>(std::cbrt(2.0 * static_cast<double>(texels)) + 1e-9)));
   level.Index.reset(
-    new FlannIndex(dataset, flann::KMeansIndexParams(16, 11, flann::FLANN_CENTERS_KMEANSPP)));
+    new FlannIndex(dataset, flann::KMeansIndexParams(branching, 3, flann::FLANN_CENTERS_KMEANSPP)));
   level.Index->buildIndex();
   if (linear)
   {
@@ -599,7 +609,25 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
       candidates.push_back(similar / width + (by - qy));
     }
   }
-  if (flannNeighbours > 0)
+  size_t chosen = 0;
+  double bestCost = Cost(level, sample, i, labels, candidates[0], candidates[1]);
+  auto choose = [&](size_t from)
+  {
+    for (size_t c = from; 2 * c < candidates.size() && bestCost > 0.0; ++c)
+    {
+      const double cost = Cost(level, sample, i, labels, candidates[2 * c], candidates[2 * c + 1]);
+      if (cost < bestCost)
+      {
+        bestCost = cost;
+        chosen = c;
+      }
+    }
+  };
+  choose(1);
+  // The search, unless a candidate already costs at most SearchAbove (0:
+  // unless one matches exactly, when the search's candidates, which come
+  // last, could only tie).
+  if (flannNeighbours > 0 && bestCost > sample.SearchAbove)
   {
     for (size_t g = 0; g < level.Grid.size(); ++g)
     {
@@ -623,22 +651,13 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
       std::copy(source, source + e, query.begin() + g * e);
     }
     const int got = Search(level, std::min(flannNeighbours, width * height), dim, params, scratch);
+    const size_t searched = candidates.size() / 2;
     for (int s = 0; s < got; ++s)
     {
       candidates.push_back(static_cast<double>(indices[s] % width));
       candidates.push_back(static_cast<double>(indices[s] / width));
     }
-  }
-  size_t chosen = 0;
-  double bestCost = Cost(level, sample, i, labels, candidates[0], candidates[1]);
-  for (size_t c = 1; 2 * c < candidates.size(); ++c)
-  {
-    const double cost = Cost(level, sample, i, labels, candidates[2 * c], candidates[2 * c + 1]);
-    if (cost < bestCost)
-    {
-      bestCost = cost;
-      chosen = c;
-    }
+    choose(searched);
   }
   coordinates[2 * i] = WrapCoordinate(candidates[2 * chosen], width);
   coordinates[2 * i + 1] = WrapCoordinate(candidates[2 * chosen + 1], height);
@@ -695,6 +714,18 @@ vtkBTFSurfaceSynthesis::vtkBTFSurfaceSynthesis()
 }
 
 //------------------------------------------------------------------------------
+int vtkBTFSurfaceSynthesis::LevelsForSample(int width, int height, double radius)
+{
+  if (width < 1 || height < 1 || !(radius >= 1.0 && radius <= 8.0))
+  {
+    return 0;
+  }
+  const double reach = std::max(width, height) / (4.0 * radius);
+  const int levels = 1 + static_cast<int>(std::ceil(std::log2(std::max(1.0, reach))));
+  return std::min(12, std::max(3, levels));
+}
+
+//------------------------------------------------------------------------------
 void vtkBTFSurfaceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -705,6 +736,8 @@ void vtkBTFSurfaceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KCoherence: " << this->KCoherence << "\n";
   os << indent << "Checks: " << this->Checks << "\n";
   os << indent << "FLANNNeighbours: " << this->FLANNNeighbours << "\n";
+  os << indent << "EmbeddingEnergy: " << this->EmbeddingEnergy << "\n";
+  os << indent << "SearchThreshold: " << this->SearchThreshold << "\n";
   os << indent << "NumberOfTerms: " << this->NumberOfTerms << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "CandidateMode: "
@@ -792,14 +825,25 @@ int vtkBTFSurfaceSynthesis::RequestData(
                   << " must be from 1 to 8 texels");
     return 0;
   }
-  if (this->NumberOfLevels < 3 || this->NumberOfLevels > 12)
+  if (this->NumberOfLevels != 0 && (this->NumberOfLevels < 3 || this->NumberOfLevels > 12))
   {
-    vtkErrorMacro(<< "NumberOfLevels " << this->NumberOfLevels << " must be from 3 to 12");
+    vtkErrorMacro(<< "NumberOfLevels " << this->NumberOfLevels
+                  << " must be from 3 to 12, or 0 for the sample's own");
     return 0;
   }
   if (this->NumberOfPasses < 2 || this->NumberOfPasses > 64)
   {
     vtkErrorMacro(<< "NumberOfPasses " << this->NumberOfPasses << " must be from 2 to 64");
+    return 0;
+  }
+  if (!(this->SearchThreshold >= 0.0 && this->SearchThreshold <= 1.0))
+  {
+    vtkErrorMacro(<< "SearchThreshold " << this->SearchThreshold << " must be from 0 to 1");
+    return 0;
+  }
+  if (!(this->EmbeddingEnergy > 0.0 && this->EmbeddingEnergy <= 1.0))
+  {
+    vtkErrorMacro(<< "EmbeddingEnergy " << this->EmbeddingEnergy << " must be in (0, 1]");
     return 0;
   }
   if (this->KCoherence < 0 || this->KCoherence > 64 || this->FLANNNeighbours < 0 ||
@@ -891,27 +935,59 @@ int vtkBTFSurfaceSynthesis::RequestData(
     }
   }
   {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(m);
+    // The principal components of the sample's texels in texton space, from
+    // M alone: with w the sample's texton histogram and Mc = (I - 1 w^T) M
+    // (I - w 1^T) the dot products of the textons less their weighted mean,
+    // W^(1/2) Mc W^(1/2) = V L V^T, and texton a's coordinate on component j
+    // is (Mc W^(1/2) v_j)_a / sqrt(l_j). The leading components holding
+    // EmbeddingEnergy of the variance are kept.
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(nt);
+    for (int q = 0; q < width * height; ++q)
+    {
+      w(sample.Labels[q]) += 1.0;
+    }
+    w /= static_cast<double>(width * height);
+    const Eigen::MatrixXd centring =
+      Eigen::MatrixXd::Identity(nt, nt) - Eigen::VectorXd::Ones(nt) * w.transpose();
+    const Eigen::MatrixXd mc = centring * m * centring.transpose();
+    const Eigen::VectorXd root = w.cwiseSqrt();
+    const Eigen::MatrixXd weighted = root.asDiagonal() * mc * root.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (weighted + weighted.transpose()));
     const Eigen::VectorXd values = eigen.eigenvalues().cwiseMax(0.0);
     const double largest = values.maxCoeff();
+    const double total = values.sum();
     std::vector<int> kept;
-    for (int j = nt - 1; j >= 0; --j)
+    double energy = 0.0;
+    for (int j = nt - 1; j >= 0 && largest > 0.0; --j)
     {
-      if (values(j) > 1e-12 * largest && largest > 0.0)
+      if (values(j) > 1e-12 * largest && energy < this->EmbeddingEnergy * total)
       {
         kept.push_back(j);
+        energy += values(j);
       }
     }
     sample.EmbeddingSize = std::max(1, static_cast<int>(kept.size()));
     sample.Embedding.assign(static_cast<size_t>(nt) * sample.EmbeddingSize, 0.0f);
-    for (int a = 0; a < nt; ++a)
+    for (size_t d = 0; d < kept.size(); ++d)
     {
-      for (size_t d = 0; d < kept.size(); ++d)
+      const Eigen::VectorXd coordinates =
+        mc * root.asDiagonal() * eigen.eigenvectors().col(kept[d]) / std::sqrt(values(kept[d]));
+      for (int a = 0; a < nt; ++a)
       {
-        sample.Embedding[a * sample.EmbeddingSize + d] =
-          static_cast<float>(eigen.eigenvectors()(a, kept[d]) * std::sqrt(values(kept[d])));
+        sample.Embedding[a * sample.EmbeddingSize + d] = static_cast<float>(coordinates(a));
       }
     }
+    // Searches where the best k-coherence candidate costs more than
+    // SearchThreshold times the mean distance of two random texels.
+    double randomCost = 0.0;
+    for (int a = 0; a < nt; ++a)
+    {
+      for (int b = 0; b < nt; ++b)
+      {
+        randomCost += w(a) * w(b) * sample.Dist(a, b);
+      }
+    }
+    sample.SearchAbove = this->SearchThreshold * randomCost;
     sample.MeanEmbedding.assign(sample.EmbeddingSize, 0.0f);
     std::vector<double> mean(sample.EmbeddingSize, 0.0);
     for (int q = 0; q < width * height; ++q)
@@ -1000,7 +1076,9 @@ int vtkBTFSurfaceSynthesis::RequestData(
   }
 
   // The hierarchy, coarse (0) to fine (L - 1).
-  const int nl = this->NumberOfLevels;
+  const int nl = this->NumberOfLevels > 0
+    ? this->NumberOfLevels
+    : LevelsForSample(width, height, this->NeighbourhoodRadius);
   std::mt19937_64 rng(this->Seed);
   std::vector<Level> levels(nl);
   levels[nl - 1].Vertices.resize(nv);
@@ -1282,11 +1360,12 @@ int vtkBTFSurfaceSynthesis::RequestData(
     sizes->SetComponent(0, l, static_cast<double>(levels[l].Vertices.size()));
   }
   output->GetFieldData()->AddArray(sizes);
-  for (const char* name : { LEVELS(), PASSES() })
+  for (const char* name : { LEVELS(), PASSES(), EMBEDDING_SIZE() })
   {
     vtkNew<vtkIntArray> array;
     array->SetName(name);
-    array->InsertNextValue(name == LEVELS() ? nl : this->NumberOfPasses);
+    array->InsertNextValue(
+      name == LEVELS() ? nl : (name == PASSES() ? this->NumberOfPasses : sample.EmbeddingSize));
     output->GetFieldData()->AddArray(array);
   }
   addValue(MEASURE_SECONDS(), measureSeconds);

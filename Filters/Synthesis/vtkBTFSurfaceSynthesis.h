@@ -26,9 +26,9 @@
  *
  * **Texton distance.** dist(a, b) = M_aa + M_bb - 2 M_ab = |t_a - t_b|^2,
  * from M alone (no appearance vectors). For the approximate search, the
- * textons are embedded as the rows of U L^(1/2), with M = U L U^T (negative
- * eigenvalues, from rounding, taken as 0), whose Euclidean distances are
- * exactly these.
+ * textons are embedded by their coordinates on the leading principal
+ * components of the sample's texels (see EmbeddingEnergy), whose Euclidean
+ * distances approximate these (exactly, with all components).
  *
  * **Flattened neighbourhoods.** The neighbours of a vertex v are the
  * vertices of its level within a 3D distance of R / Scale (R the radius in
@@ -38,7 +38,8 @@
  * of dist(t_in(s_n), t_in(p + o_n)), s_n being the neighbour's current
  * sample coordinate.
  *
- * **Hierarchy.** Level NumberOfLevels - 1 (the finest) holds all vertices;
+ * **Hierarchy.** Of the L levels (NumberOfLevels, or the sample's own
+ * with 0), level L - 1 (the finest) holds all vertices;
  * each coarser level is a Poisson-disk subset of the next finer one with
  * radius h 2^k (h the mean edge length, k levels above the finest), chosen
  * greedily in a seeded order. At k levels above the finest the
@@ -65,7 +66,9 @@
  *   k-means tree, Checks leaves visited, FLANNNeighbours results) to the
  *   vertex's neighbourhood resampled on that grid (at each grid offset the
  *   texton of the neighbour nearest to it, within 0.75 2^k texels, else
- *   the mean embedding of the sample's textons).
+ *   the mean embedding of the sample's textons); the search is made only
+ *   where the best candidate above costs more than a threshold (see
+ *   SearchThreshold).
  * Ties keep the first candidate in this order. With CandidateMode
  * Exhaustive, the candidates are instead the current coordinate and every
  * texel of the sample (Wei and Levoy 2001's exhaustive search, the
@@ -125,6 +128,8 @@
  *   texel (periodic);
  * - `SynthesisLevelSizes` (vtkIdType, one component per level, coarse to
  *   fine): the vertices of each level;
+ * - `SynthesisEmbeddingSize` (int): the principal components kept for the
+ *   searches (see EmbeddingEnergy);
  * - `SynthesisLevels`, `SynthesisPasses` (int), `SynthesisSeconds`.
  */
 
@@ -173,6 +178,7 @@ public:
   static const char* SEARCH_EQUAL_DISTANCE_SHARE() { return "SynthesisSearchEqualDistanceShare"; }
   static const char* MEASURE_SECONDS() { return "SynthesisMeasureSeconds"; }
   static const char* SAMPLE_SECONDS() { return "SynthesisSampleSeconds"; }
+  static const char* EMBEDDING_SIZE() { return "SynthesisEmbeddingSize"; }
   ///@}
 
   ///@{
@@ -207,11 +213,27 @@ public:
 
   ///@{
   /**
-   * Levels of the mesh hierarchy, from 3 to 12. Default 3.
+   * Levels of the mesh hierarchy, from 3 to 12, or 0 (the default) for the
+   * levels the sample needs: the fewest, at least 3 and at most 12, whose
+   * coarsest neighbourhood, of radius NeighbourhoodRadius 2^(L - 1) texels,
+   * reaches a quarter of the sample's larger side s:
+   * L = 1 + ceil(log2(s / (4 NeighbourhoodRadius))). The neighbourhoods are
+   * measured in texels, so L does not depend on Scale. With fewer, the
+   * coarse levels see less than a feature of the sample and the synthesis
+   * can settle on one texton everywhere (3 levels collapse a 128 x 128
+   * `hole` sample to its flat part). The levels used are in the output's
+   * field array SynthesisLevels.
    */
   vtkSetMacro(NumberOfLevels, int);
   vtkGetMacro(NumberOfLevels, int);
   ///@}
+
+  /**
+   * The levels that NumberOfLevels 0 takes for a width x height sample and
+   * a NeighbourhoodRadius (see NumberOfLevels); 0 if the sizes are not
+   * positive or the radius is not from 1 to 8.
+   */
+  static int LevelsForSample(int width, int height, double radius);
 
   ///@{
   /**
@@ -272,6 +294,40 @@ public:
 
   ///@{
   /**
+   * The share of the sample's texton variance that the FLANN searches'
+   * embedding keeps, in (0, 1]. Default 0.9.
+   *
+   * The searches compare the textons through a Euclidean embedding of M:
+   * the principal components of the sample's texels in texton space (from
+   * M and the sample's texton histogram alone), of which the leading ones
+   * holding this share of the variance are kept. Each search vector has
+   * that many values per grid offset, so fewer components make the index
+   * and every search proportionally cheaper; the candidates found are
+   * still judged by their exact cost through M. With 1, distances in the
+   * embedding are the texton distances exactly.
+   */
+  vtkSetClampMacro(EmbeddingEnergy, double, 1e-6, 1.0);
+  vtkGetMacro(EmbeddingEnergy, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where the FLANN search is made, from 0 to 1. Default 0.1.
+   *
+   * A vertex is searched for only where the best of its k-coherence
+   * candidates (and its current coordinate) costs more than SearchThreshold
+   * times the mean texton distance of two random texels of the sample (the
+   * expected cost of a random assignment, sum_ab g_a g_b dist(a, b), g the
+   * sample's texton histogram): k-coherence first, and FLANN where it
+   * fails. With 0, every vertex is searched for unless a candidate matches
+   * exactly (cost 0), where the search's candidates could only tie.
+   */
+  vtkSetMacro(SearchThreshold, double);
+  vtkGetMacro(SearchThreshold, double);
+  ///@}
+
+  ///@{
+  /**
    * Terms N of every channel in G'; 0 takes all of the model's. Default 0.
    */
   vtkSetMacro(NumberOfTerms, int);
@@ -298,11 +354,13 @@ protected:
 
   double Scale = 1.0;
   double NeighbourhoodRadius = 2.0;
-  int NumberOfLevels = 3;
+  int NumberOfLevels = 0;
   int NumberOfPasses = 2;
   int KCoherence = 4;
   int Checks = 32;
   int FLANNNeighbours = 2;
+  double EmbeddingEnergy = 0.9;
+  double SearchThreshold = 0.1;
   int NumberOfTerms = 0;
   unsigned int Seed = 1;
   int CandidateMode = KCoherenceAndFLANN;

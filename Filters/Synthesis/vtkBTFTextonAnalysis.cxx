@@ -1,6 +1,7 @@
 #include "vtkBTFTextonAnalysis.h"
 
 #include "vtkBTFFilterBank.h"
+#include "vtkBTFFlannL2.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFSample.h"
@@ -31,48 +32,8 @@ vtkStandardNewMacro(vtkBTFTextonAnalysis);
 
 namespace
 {
-// Squared Euclidean distance in a fixed order: the squares summed in 8 float
-// lanes (which the compiler vectorizes) over blocks of 256 values, the
-// block sums in double. Differences are taken in the wider of the two types.
-template <typename A, typename B>
-double SquaredDistance(const A* a, const B* b, size_t dim)
-{
-  using Wide = decltype(A() - B());
-  double total = 0.0;
-  size_t d = 0;
-  while (d < dim)
-  {
-    const size_t end = std::min(dim, d + 256);
-    float lanes[8] = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f };
-    for (; d + 8 <= end; d += 8)
-    {
-      for (int j = 0; j < 8; ++j)
-      {
-        const float t =
-          static_cast<float>(static_cast<Wide>(a[d + j]) - static_cast<Wide>(b[d + j]));
-        lanes[j] += t * t;
-      }
-    }
-    for (; d < end; ++d)
-    {
-      const float t = static_cast<float>(static_cast<Wide>(a[d]) - static_cast<Wide>(b[d]));
-      lanes[0] += t * t;
-    }
-    total += ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
-      ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
-  }
-  return total;
-}
-
-// FLANN's L2 with the distance above (FLANN's own is a scalar loop).
-struct VectorizedL2 : public flann::L2<float>
-{
-  template <typename Iterator1, typename Iterator2>
-  ResultType operator()(Iterator1 a, Iterator2 b, size_t size, ResultType = -1) const
-  {
-    return static_cast<ResultType>(SquaredDistance(&a[0], &b[0], size));
-  }
-};
+using vtkbtf::synthesis::SquaredDistance;
+using vtkbtf::synthesis::VectorizedL2;
 using FlannIndex = flann::Index<VectorizedL2>;
 
 // A uniform double in [0, 1) from 53 bits of the generator.

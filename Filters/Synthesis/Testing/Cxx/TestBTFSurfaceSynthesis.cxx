@@ -9,7 +9,8 @@
 // scan here), the random assignment's error against its expectation from
 // the sample's histogram, the texton histograms' chi-squared; the
 // exhaustive candidate mode; the search comparison (exact with enough
-// checks, results unchanged).
+// checks, results unchanged); the default levels from the sample's size;
+// the search threshold and embedding size.
 #include "vtkBTFFactorize.h"
 #include "vtkBTFHeightFieldSource.h"
 #include "vtkBTFModel.h"
@@ -587,6 +588,120 @@ bool TestModes(Fixture& fixture)
   return ok;
 }
 
+// NumberOfLevels 0 (the default) takes the sample's levels: 3 for the 32 x
+// 32 fixture, 4 for a 64 x 64 sample (the old default, 3, was too few for
+// samples of 64 texels and more), from LevelsForSample.
+bool TestLevels(Fixture& fixture)
+{
+  bool ok = true;
+  struct Case
+  {
+    int Width, Height;
+    double Radius;
+    int Levels;
+  };
+  const Case expected[] = { { 32, 32, 2, 3 }, { 64, 64, 2, 4 }, { 128, 128, 2, 5 },
+    { 128, 64, 2, 5 }, { 128, 128, 4, 4 }, { 1024, 1024, 1, 9 }, { 1 << 20, 8, 1, 12 },
+    { 0, 32, 2, 0 }, { 32, 32, 0.5, 0 } };
+  for (const auto& e : expected)
+  {
+    const int got = vtkBTFSurfaceSynthesis::LevelsForSample(e.Width, e.Height, e.Radius);
+    if (got != e.Levels)
+    {
+      std::cerr << "LevelsForSample(" << e.Width << ", " << e.Height << ", " << e.Radius << ") is "
+                << got << ", not " << e.Levels << "\n";
+      ok = false;
+    }
+  }
+  vtkNew<vtkBTFHeightFieldSource> source;
+  source->SetPatternToHole();
+  source->SetTextureSize(2 * Size, 2 * Size);
+  source->SetAngularResolution(2, 4, 2, 4);
+  source->SetRaysPerTexel(1);
+  vtkNew<vtkBTFFactorize> factorize;
+  factorize->SetInputConnection(source->GetOutputPort());
+  factorize->SetMethod(vtkBTFFactorize::Exact);
+  factorize->SetNumberOfTerms(2);
+  vtkNew<vtkBTFTextonAnalysis> analysis;
+  analysis->SetInputConnection(factorize->GetOutputPort());
+  analysis->SetNumberOfTextons(8);
+  analysis->Update();
+  vtkNew<vtkBTFSurfaceSynthesis> synthesis;
+  synthesis->SetInputData(Fixture::Plane(26));
+  synthesis->SetInputData(1, analysis->GetOutput());
+  synthesis->SetInputData(2, factorize->GetOutput());
+  synthesis->Update();
+  vtkPolyData* output = synthesis->GetOutput();
+  auto* sizes = vtkIdTypeArray::SafeDownCast(
+    output->GetFieldData()->GetArray(vtkBTFSurfaceSynthesis::LEVEL_SIZES()));
+  std::cout << "default levels: " << Field(output, vtkBTFSurfaceSynthesis::LEVELS())
+            << " for a 64 x 64 sample\n";
+  if (synthesis->GetNumberOfLevels() != 0 || Field(output, vtkBTFSurfaceSynthesis::LEVELS()) != 4 ||
+    !sizes || sizes->GetNumberOfComponents() != 4 ||
+    sizes->GetValue(3) != output->GetNumberOfPoints())
+  {
+    std::cerr << "the default levels are not the 64 x 64 sample's 4\n";
+    ok = false;
+  }
+  auto small = fixture.Synthesis();
+  small->Update();
+  if (Field(small->GetOutput(), vtkBTFSurfaceSynthesis::LEVELS()) != 3)
+  {
+    std::cerr << "the default levels are not the 32 x 32 sample's 3\n";
+    ok = false;
+  }
+  return ok;
+}
+
+// The search's threshold and embedding: SearchThreshold 0 searches at least
+// as often as the default and at most once per vertex and pass; with
+// EmbeddingEnergy 1 every principal component is kept (at most the textons
+// less one, the embedding being centred), the default keeps fewer.
+bool TestSearchSettings(Fixture& fixture)
+{
+  vtkSmartPointer<vtkPolyData> small = Fixture::Plane(26);
+  auto run = [&](double threshold, double energy)
+  {
+    auto synthesis = fixture.Synthesis(small);
+    synthesis->SetSearchThreshold(threshold);
+    synthesis->SetEmbeddingEnergy(energy);
+    synthesis->Update();
+    vtkSmartPointer<vtkPolyData> output = synthesis->GetOutput();
+    return output;
+  };
+  vtkSmartPointer<vtkPolyData> standard = run(0.1, 0.9);
+  vtkSmartPointer<vtkPolyData> everywhere = run(0.0, 0.9);
+  vtkSmartPointer<vtkPolyData> full = run(0.1, 1.0);
+  const double searches = Field(standard, vtkBTFSurfaceSynthesis::SEARCHES());
+  const double all = Field(everywhere, vtkBTFSurfaceSynthesis::SEARCHES());
+  auto* sizes = vtkIdTypeArray::SafeDownCast(
+    standard->GetFieldData()->GetArray(vtkBTFSurfaceSynthesis::LEVEL_SIZES()));
+  vtkIdType visits = 0;
+  for (int l = 0; sizes && l < sizes->GetNumberOfComponents(); ++l)
+  {
+    visits += 2 * sizes->GetValue(l);
+  }
+  const double kept = Field(standard, vtkBTFSurfaceSynthesis::EMBEDDING_SIZE());
+  const double allKept = Field(full, vtkBTFSurfaceSynthesis::EMBEDDING_SIZE());
+  std::cout << "searches " << searches << " (threshold 0: " << all << ", of " << visits
+            << " visits), errors "
+            << Field(standard, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_MEAN()) << " and "
+            << Field(everywhere, vtkBTFSurfaceSynthesis::NEIGHBOURHOOD_ERROR_MEAN())
+            << "; embedding " << kept << " of " << allKept << " components\n";
+  bool ok = true;
+  if (!(searches > 0 && searches < all && all <= visits))
+  {
+    std::cerr << "SearchThreshold does not make fewer searches\n";
+    ok = false;
+  }
+  if (!(kept >= 1 && kept < allKept && allKept <= 12 - 1))
+  {
+    std::cerr << "EmbeddingEnergy does not keep fewer components\n";
+    ok = false;
+  }
+  return ok;
+}
+
 bool TestBadInput(Fixture& fixture)
 {
   bool ok = true;
@@ -624,6 +739,8 @@ int TestBTFSurfaceSynthesis(int, char*[])
   ok = TestDeterminism(fixture) && ok;
   ok = TestTerms(fixture) && ok;
   ok = TestModes(fixture) && ok;
+  ok = TestLevels(fixture) && ok;
+  ok = TestSearchSettings(fixture) && ok;
   ok = TestBadInput(fixture) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
