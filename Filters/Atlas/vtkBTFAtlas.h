@@ -49,7 +49,9 @@
  *
  * Packing: every chart is scaled so that its area in the plane equals its
  * 3D area (a uniform texel density) and rotated to its minimum-area bounding
- * rectangle. The charts are placed largest first into a TextureSize x
+ * rectangle. The charts are placed largest first (by the longer side of
+ * their rectangles, by the rectangles' areas or by the shorter side: the
+ * order that gives the largest scale is kept) into a TextureSize x
  * TextureSize texture, each in the best of its four 90-degree orientations
  * where the top of its texels (rasterized conservatively as a column
  * profile: the lowest and highest texel it touches in each column) comes
