@@ -64,6 +64,8 @@ struct ModelHeader
   std::vector<double> Views, Lights;
   int PAFWidth = 0, PAFHeight = 0;
   int PartIndex[2] = { -1, -1 }; // geometry, pafs
+  // The offset tables (CheckChunks).
+  uint64_t TablesStart = 0, FileSize = 0, Chunks = 0;
 };
 
 const char* const PartNames[2] = { Format::GeometryPart, Format::PAFPart };
@@ -178,7 +180,7 @@ std::string ReadCounts(const Exr::PartHeader& part, ModelHeader& header)
 
 // Both parts' type, data window, compression, chunks and channels, and
 // their pixels against the file's length.
-std::string CheckPixelParts(const Exr::ScannedHeader& scanned, const ModelHeader& header)
+std::string CheckPixelParts(const Exr::ScannedHeader& scanned, ModelHeader& header)
 {
   const int n = header.Terms, channels = header.Channels;
   const int sizes[2][2] = { { header.Width, header.Height },
@@ -264,6 +266,9 @@ std::string CheckPixelParts(const Exr::ScannedHeader& scanned, const ModelHeader
   }
   msg << "a model of " << header.Width << " x " << header.Height << " texels, " << header.Images
       << " images and " << n << " terms";
+  header.TablesStart = scanned.HeaderEnd;
+  header.FileSize = scanned.FileSize;
+  header.Chunks = chunks;
   return Exr::CheckPixelData(scanned, chunks, minimumPayload, msg.str());
 }
 
@@ -578,7 +583,14 @@ int vtkBTFModelReader::CanReadFile(const char* name)
   }
   Exr::InputStream stream(name);
   ModelHeader header;
-  return Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); }).empty() ? 1 : 0;
+  auto parse = [&]
+  {
+    const std::string problem = ParseHeader(stream, header);
+    return problem.empty()
+      ? Exr::CheckChunks(stream, header.TablesStart, header.FileSize, header.Chunks, true)
+      : problem;
+  };
+  return Exr::OpenAndParse(stream, parse).empty() ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------

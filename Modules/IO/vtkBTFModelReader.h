@@ -57,8 +57,11 @@ public:
   ///@}
 
   /**
-   * 1 if name's header is that of a readable vtkbtf model file, else 0 (no
-   * error message).
+   * 1 if name's header is that of a readable vtkbtf model file, checked as
+   * an update checks it, and its offset tables point to chunks that lie
+   * within the file (a file cut anywhere is refused; the pixels are not
+   * decoded), else 0 (no error message). A missing file, a directory or a
+   * FIFO (refused without waiting) is 0. Never throws.
    */
   int CanReadFile(const char* name);
 

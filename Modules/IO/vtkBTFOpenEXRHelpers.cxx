@@ -922,6 +922,54 @@ std::string CheckPixelData(
 }
 
 //------------------------------------------------------------------------------
+std::string CheckChunks(
+  InputStream& stream, uint64_t tablesStart, uint64_t fileSize, uint64_t chunks, bool multiPart)
+{
+  const uint64_t tablesEnd = tablesStart + 8 * chunks;
+  const uint64_t prefix = multiPart ? 12 : 8;
+  std::ostringstream msg;
+  if (chunks > fileSize / 8 || tablesEnd > fileSize)
+  {
+    msg << "the file is truncated: it ends inside its offset tables";
+    return msg.str();
+  }
+  try
+  {
+    std::vector<char> table(static_cast<size_t>(8 * chunks));
+    stream.seekg(tablesStart);
+    if (!table.empty())
+    {
+      stream.read(table.data(), static_cast<int>(table.size()));
+    }
+    for (uint64_t k = 0; k < chunks; ++k)
+    {
+      const uint64_t offset = vtkBTFIOUtilities::FromLittleEndian<uint64_t>(&table[8 * k]);
+      if (offset < tablesEnd || offset > fileSize || fileSize - offset < prefix)
+      {
+        msg << "the file is truncated or damaged: chunk " << k << " at offset " << offset
+            << " is not within its " << fileSize << " bytes after the offset tables";
+        return msg.str();
+      }
+      char bytes[4];
+      stream.seekg(offset + prefix - 4);
+      stream.read(bytes, 4);
+      const int32_t size = vtkBTFIOUtilities::FromLittleEndian<int32_t>(bytes);
+      if (size < 0 || static_cast<uint64_t>(size) > fileSize - offset - prefix)
+      {
+        msg << "the file is truncated or damaged: chunk " << k << " at offset " << offset
+            << " holds " << size << " bytes, more than the file's " << fileSize << " bytes";
+        return msg.str();
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("the offset tables cannot be read (") + e.what() + ")";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 std::string CheckForeignHeader(InputStream& stream, double maxRatio)
 {
   ScannedHeader header;

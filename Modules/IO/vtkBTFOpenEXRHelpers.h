@@ -255,6 +255,18 @@ std::string CheckPixelData(
   const ScannedHeader& header, uint64_t chunks, double pixelBytes, const std::string& claim);
 
 /**
+ * The offset tables of a scanline file open in stream, chunks entries from
+ * tablesStart (ScannedHeader::HeaderEnd), and the chunks they point to:
+ * each chunk's own header (part number in a multi-part file, first
+ * scanline, byte count) and its bytes must lie after the tables and within
+ * the file's fileSize bytes. A file cut anywhere after its header fails
+ * here (its pixels are not decoded). Returns an empty string or the
+ * problem; never throws.
+ */
+std::string CheckChunks(
+  InputStream& stream, uint64_t tablesStart, uint64_t fileSize, uint64_t chunks, bool multiPart);
+
+/**
  * For an OpenEXR file that another library (OpenImageIO) is to read, of any
  * kind (tiled, deep, multi-part): walk its headers as ScanHeader does, every
  * attribute size checked against the file's length, then check each part's

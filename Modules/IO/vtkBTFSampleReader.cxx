@@ -46,6 +46,8 @@ struct SampleHeader
   bool HasGrid = false;
   int Grid[4] = { 0, 0, 0, 0 };
   std::vector<double> Views, Lights;
+  // The offset tables (CheckChunks).
+  uint64_t TablesStart = 0, FileSize = 0, Chunks = 0;
 };
 
 // Check the header against the format (vtkBTFSampleFileFormat.h) and the
@@ -138,6 +140,9 @@ std::string ParseHeader(Exr::InputStream& stream, SampleHeader& header)
   {
     return problem;
   }
+  header.TablesStart = scanned.HeaderEnd;
+  header.FileSize = scanned.FileSize;
+  header.Chunks = blocks;
   const std::string perImage = "3 doubles for each of the " + std::to_string(header.M) + " images";
   if (!(problem = part.Doubles(Format::ViewDirectionsAttribute, Format::DoubleArrayType,
           3 * static_cast<int64_t>(header.M), false, header.Views, perImage))
@@ -174,7 +179,14 @@ int vtkBTFSampleReader::CanReadFile(const char* name)
   }
   Exr::InputStream stream(name);
   SampleHeader header;
-  return Exr::OpenAndParse(stream, [&] { return ParseHeader(stream, header); }).empty() ? 1 : 0;
+  auto parse = [&]
+  {
+    const std::string problem = ParseHeader(stream, header);
+    return problem.empty()
+      ? Exr::CheckChunks(stream, header.TablesStart, header.FileSize, header.Chunks, false)
+      : problem;
+  };
+  return Exr::OpenAndParse(stream, parse).empty() ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------

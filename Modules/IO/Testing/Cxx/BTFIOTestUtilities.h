@@ -88,9 +88,9 @@ inline size_t ValueOffset(
 
 // Every prefix of a file's bytes (lengths 0, stride, 2 stride, ...), saved
 // as `prefix`, must fail with an error naming it and leave an empty output
-// (isEmpty(output)). Prints how often each kind of message came (the text
-// after the file name, up to a digit, quote or parenthesis), to show that
-// each stage of the file is hit.
+// (isEmpty(output)), and ReaderT::CanReadFile must refuse it. Prints how often each kind of message
+// came (the text after the file name, up to a digit, quote or parenthesis), to show that each stage
+// of the file is hit.
 template <typename ReaderT, typename OutputT, typename IsEmpty>
 bool EveryTruncationFails(const std::string& bytes, const std::string& prefix, size_t stride,
   const std::string& name, IsEmpty isEmpty)
@@ -100,8 +100,10 @@ bool EveryTruncationFails(const std::string& bytes, const std::string& prefix, s
   {
     Save(prefix, bytes.substr(0, length));
     const Result<OutputT> result = Read<ReaderT, OutputT>(prefix);
+    vtkNew<ReaderT> probe;
     if (!result.Failed || !isEmpty(result.Output.Get()) ||
-      result.Message.find("'" + prefix + "'") == std::string::npos)
+      result.Message.find("'" + prefix + "'") == std::string::npos ||
+      probe->CanReadFile(prefix.c_str()))
     {
       std::cerr << name << " truncated to " << length << " of " << bytes.size()
                 << " bytes: no clean failure (" << result.Message << ")\n";
