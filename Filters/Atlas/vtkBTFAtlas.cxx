@@ -371,11 +371,21 @@ struct Charting
         }
         for (int k = 0; k < 3; ++k)
         {
-          const vtkIdType g = this->S.Across[f][k];
-          if (g >= 0 && this->Chart[g] != c)
+          const vtkIdType g = this->S.Neighbor[f][k];
+          if (g >= 0 && this->Chart[g] == c)
           {
-            const Vec3 e = Sub(this->S.P[this->S.T[f][(k + 1) % 3]], this->S.P[this->S.T[f][k]]);
-            shared[c][this->Chart[g]] += std::sqrt(Dot(e, e));
+            continue;
+          }
+          const Vec3 e = Sub(this->S.P[this->S.T[f][(k + 1) % 3]], this->S.P[this->S.T[f][k]]);
+          const double length = std::sqrt(Dot(e, e));
+          perimeters[c] += length;
+          if (g >= 0)
+          {
+            touching[c][this->Chart[g]] += length;
+            if (this->S.Across[f][k] >= 0)
+            {
+              shared[c][this->Chart[g]] += length;
+            }
           }
         }
       }
