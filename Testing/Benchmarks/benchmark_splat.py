@@ -92,20 +92,12 @@ def smooth_field(points, diagonal):
 
 
 def texture_field(points, model, texels_per_unit):
-    """The model's geometry maps projected along z, bilinear and periodic."""
-    w, h = model.GetWidth(), model.GetHeight()
+    """The model's geometry maps projected along z, bilinear and periodic
+    (texel centres at whole multiples of 1 / texels_per_unit)."""
     x = points[:, 0] * texels_per_unit
     y = points[:, 1] * texels_per_unit + 0.37 * points[:, 2] * texels_per_unit
-    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
-    ax, ay = (x - x0)[:, None], (y - y0)[:, None]
-    columns = []
-    for c in range(model.GetNumberOfChannels()):
-        maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(c)).reshape(h, w, -1)
-        def at(i, j):
-            return maps[j % h, i % w]
-        columns.append((1 - ax) * (1 - ay) * at(x0, y0) + ax * (1 - ay) * at(x0 + 1, y0)
-                       + (1 - ax) * ay * at(x0, y0 + 1) + ax * ay * at(x0 + 1, y0 + 1))
-    return np.hstack(columns)
+    uv = np.stack([(x + 0.5) / model.GetWidth(), (y + 0.5) / model.GetHeight()], axis=1)
+    return read_maps(model, uv, model.GetNumberOfTerms())
 
 
 def centroids(retiled, count, seed=3):

@@ -24,15 +24,17 @@ def g_prime(points):
     return 1.0 + 0.2 * k + 0.4 * np.sin(1.3 * points[:, [0]] + k) * np.cos(0.9 * points[:, [1]] - k)
 
 
-def read(model, uv):
-    """Bilinear, repeated, of every channel's first TERMS terms."""
+def read(model, uv, terms=TERMS):
+    """Bilinear, repeated, of every channel's first `terms` terms (the
+    mapper's and vtkBTFSplatGeometryMaps's read: texel centres at
+    (i + 1/2) / width)."""
     w, h, n = model.GetWidth(), model.GetHeight(), model.GetNumberOfTerms()
     x, y = uv[:, 0] * w - 0.5, uv[:, 1] * h - 0.5
     x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
     ax, ay = (x - x0)[:, None], (y - y0)[:, None]
     columns = []
-    for c in range(CHANNELS):
-        maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(c)).reshape(h, w, n)[..., :TERMS]
+    for c in range(model.GetNumberOfChannels()):
+        maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(c)).reshape(h, w, n)[..., :terms]
         def at(i, j):
             return maps[j % h, i % w]
         columns.append((1 - ax) * (1 - ay) * at(x0, y0) + ax * (1 - ay) * at(x0 + 1, y0)

@@ -41,6 +41,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
 import vtkbtf
 from vtkbtf import rendering
 from btftesting import small_factorization
+from test_splat import read  # beside this test
 
 RING, TUBE = 1.0, 0.4
 TILES = (8, 3)          # weave tiles around the ring and the tube
@@ -83,19 +84,8 @@ def geometry_maps_at(model, points):
     """The model's geometry maps at the torus's (u, v) (TILES tiles),
     bilinear and periodic, as the mapper reads its texture: C x N values."""
     u, v = angles(points)
-    w, h, n = model.GetWidth(), model.GetHeight(), model.GetNumberOfTerms()
-    x = u / (2 * np.pi) * TILES[0] * w - 0.5
-    y = v / (2 * np.pi) * TILES[1] * h - 0.5
-    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
-    ax, ay = (x - x0)[:, None], (y - y0)[:, None]
-    columns = []
-    for c in range(model.GetNumberOfChannels()):
-        maps = numpy_support.vtk_to_numpy(model.GetGeometryMaps(c)).reshape(h, w, n)
-        def at(i, j):
-            return maps[j % h, i % w]
-        columns.append((1 - ax) * (1 - ay) * at(x0, y0) + ax * (1 - ay) * at(x0 + 1, y0)
-                       + (1 - ax) * ay * at(x0, y0 + 1) + ax * ay * at(x0 + 1, y0 + 1))
-    return np.hstack(columns)
+    uv = np.stack([u / (2 * np.pi) * TILES[0], v / (2 * np.pi) * TILES[1]], axis=1)
+    return read(model, uv, model.GetNumberOfTerms())
 
 
 def point_array(name, values):
@@ -257,8 +247,8 @@ def test_weave_follows_the_field_across_seams():
           f"{covered.sum()}, band {band.sum()}, interior {interior.sum()} pixels; PSNR (all, "
           f"seam band, interior) carried {figures['carried']}, from TCoords "
           f"{figures['tcoords']}")
-    # Measured: carried 31.5 / 31.2 / 31.7 dB, from TCoords 20.3 / 19.4 /
-    # 20.4 dB (11 charts, readback error 1.1 %).
+    # Measured: carried 31.5 / 31.1 / 31.7 dB, from TCoords 18.0 / 19.3 /
+    # 17.8 dB (11 charts, readback error 1.0 %).
     assert charts >= 2 and readback <= 0.02, (charts, readback)
     carried_all, carried_band, carried_interior = figures["carried"]
     derived_all, derived_band, _ = figures["tcoords"]
