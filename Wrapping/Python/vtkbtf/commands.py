@@ -40,10 +40,20 @@ def input_kind(path):
         return None
     if path.lower().endswith(".btf"):
         return "ubo2014"
-    if vtkbtf.vtkBTFModelReader().CanReadFile(path):
-        return "model"
-    if vtkbtf.vtkBTFSampleReader().CanReadFile(path):
-        return "sample"
+    readers = (("model", vtkbtf.vtkBTFModelReader), ("sample", vtkbtf.vtkBTFSampleReader))
+    for kind, reader in readers:
+        if reader().CanReadFile(path):
+            return kind
+    # CanReadFile also wants the file whole; a damaged one goes to the reader
+    # whose information pass (the header alone) accepts it, to say what is
+    # wrong when it reads.
+    for kind, reader in readers:
+        quiet = reader()
+        for target in (quiet, quiet.GetExecutive()):
+            target.AddObserver("ErrorEvent", lambda *args: None)
+        quiet.SetFileName(path)
+        if quiet.GetExecutive().UpdateInformation():
+            return kind
     return None
 
 
