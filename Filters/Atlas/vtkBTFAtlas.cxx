@@ -350,6 +350,56 @@ struct Charting
   }
 
   // Merges neighbouring charts while the union keeps its normal cone.
+  // Border teeth: a face with two or three of its neighbours (across edges
+  // that are not seams) in one other chart moves there, when its normal is
+  // in that chart's cone and it is not the last face of its own; growth on a
+  // coarse mesh leaves such one-face teeth along chart borders, which cost
+  // texture room in the packing. Until nothing moves, at most `passes`.
+  void Smooth(int passes)
+  {
+    const std::size_t nf = this->Chart.size();
+    std::vector<vtkIdType> sizes(this->Count, 0);
+    for (int c : this->Chart)
+    {
+      ++sizes[c];
+    }
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      const std::vector<Vec3> axes = this->Axes();
+      bool moved = false;
+      for (std::size_t f = 0; f < nf; ++f)
+      {
+        const int own = this->Chart[f];
+        std::array<int, 3> charts{ -1, -1, -1 };
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType g = this->S.Across[f][k];
+          charts[k] = g >= 0 ? this->Chart[g] : -1;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const int other = charts[k];
+          if (other < 0 || other == own || std::count(charts.begin(), charts.end(), other) < 2)
+          {
+            continue;
+          }
+          if (sizes[own] > 1 && Dot(this->S.N[f], axes[other]) >= this->CosCone)
+          {
+            this->Chart[f] = other;
+            --sizes[own];
+            ++sizes[other];
+            moved = true;
+          }
+          break;
+        }
+      }
+      if (!moved)
+      {
+        break;
+      }
+    }
+  }
+
   void Merge()
   {
     const std::size_t nf = this->Chart.size();
@@ -1352,6 +1402,7 @@ int vtkBTFAtlas::RequestData(
       return 0;
     }
   }
+  charting.Smooth(4);
   charting.Merge();
   this->UpdateProgress(0.2);
 
