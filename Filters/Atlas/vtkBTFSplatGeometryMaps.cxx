@@ -1020,13 +1020,18 @@ int vtkBTFSplatGeometryMaps::RequestData(
       return false;
     }
     normalize(coefficients, first);
-    for (int c = 0; c < charts; ++c)
-    {
-      if (box[c][2] >= 0)
+    // Each chart reads and writes only its own texels: the charts in parallel.
+    vtkSMPTools::For(0, charts, 1,
+      [&](int begin, int end)
       {
-        pullPush(c);
-      }
-    }
+        for (int c = begin; c < end; ++c)
+        {
+          if (box[c][2] >= 0)
+          {
+            pullPush(c);
+          }
+        }
+      });
     return true;
   };
 
