@@ -765,21 +765,32 @@ bool SegmentsMeet(const UV& p1, const UV& p2, const UV& q1, const UV& q2)
 
 // Whether the flattened border of a disk patch meets itself, which no
 // flipped triangle reveals: a chart that winds over itself (a spiral ramp
-// flattened by LSCM). Border edges sorted by their smallest u; each is
-// tested against the later ones that reach its u range, except its
-// neighbours, which share a vertex.
+// flattened by LSCM). Border edges sorted by their smallest coordinate along
+// the chart's longer extent; each is tested against the later ones that
+// reach its range there, except its neighbours, which share a vertex.
 bool BorderOverlaps(const Patch& patch, const std::vector<UV>& uvs)
 {
   auto border = BorderEdges(patch);
+  UV lo{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  UV hi{ -lo[0], -lo[1] };
+  for (const UV& p : uvs)
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
+  }
+  const int axis = hi[1] - lo[1] > hi[0] - lo[0] ? 1 : 0;
   auto low = [&](const std::array<vtkIdType, 2>& e)
-  { return std::min(uvs[e[0]][0], uvs[e[1]][0]); };
+  { return std::min(uvs[e[0]][axis], uvs[e[1]][axis]); };
   std::sort(border.begin(), border.end(),
     [&](const std::array<vtkIdType, 2>& a, const std::array<vtkIdType, 2>& b)
     { return low(a) < low(b); });
   for (std::size_t i = 0; i < border.size(); ++i)
   {
     const auto& e = border[i];
-    const double high = std::max(uvs[e[0]][0], uvs[e[1]][0]);
+    const double high = std::max(uvs[e[0]][axis], uvs[e[1]][axis]);
     for (std::size_t j = i + 1; j < border.size() && low(border[j]) <= high; ++j)
     {
       const auto& f = border[j];
@@ -1251,10 +1262,29 @@ double PackScaleInOrder(const std::vector<Chart>& charts, const std::vector<std:
   return lo;
 }
 
-// The packing of the charts into a texture of size texels: the largest
-// scale over three orders of the charts (by the longer side of their
+// Three orders of the charts to pack them in: by the longer side of their
 // rectangles, by the rectangles' areas, by the shorter side, each
-// decreasing), or 0 when none fits.
+// decreasing.
+std::vector<std::vector<std::size_t>> PackingOrders(const std::vector<Chart>& charts)
+{
+  using Key = std::function<double(const Chart&)>;
+  const Key keys[] = { [](const Chart& c) { return std::max(c.Width, c.Height); },
+    [](const Chart& c) { return c.Width * c.Height; },
+    [](const Chart& c) { return std::min(c.Width, c.Height); } };
+  std::vector<std::vector<std::size_t>> orders;
+  for (const Key& key : keys)
+  {
+    std::vector<std::size_t> order(charts.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return key(charts[a]) > key(charts[b]); });
+    orders.push_back(std::move(order));
+  }
+  return orders;
+}
+
+// The packing of the charts into a texture of size texels: the largest
+// scale over the packing orders, or 0 when none fits.
 double PackScale(
   const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
 {
@@ -1262,18 +1292,10 @@ double PackScale(
   {
     return 0.0;
   }
-  using Key = std::function<double(const Chart&)>;
-  const Key keys[] = { [](const Chart& c) { return std::max(c.Width, c.Height); },
-    [](const Chart& c) { return c.Width * c.Height; },
-    [](const Chart& c) { return std::min(c.Width, c.Height); } };
   double best = 0.0;
   std::vector<Place> trial;
-  for (const Key& key : keys)
+  for (const auto& order : PackingOrders(charts))
   {
-    std::vector<std::size_t> order(charts.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-      [&](std::size_t a, std::size_t b) { return key(charts[a]) > key(charts[b]); });
     const double k = PackScaleInOrder(charts, order, area, size, gutter, trial);
     if (k > best)
     {
@@ -1282,6 +1304,18 @@ double PackScale(
     }
   }
   return best;
+}
+
+// Whether the charts fit a texture of size texels at all (each at its
+// smallest, a texel), in one of the packing orders.
+bool PackFits(const std::vector<Chart>& charts, int size, int gutter)
+{
+  std::vector<Place> places;
+  const auto orders = PackingOrders(charts);
+  return size - 2 * gutter > 0 &&
+    std::any_of(orders.begin(), orders.end(),
+      [&](const std::vector<std::size_t>& order)
+      { return Pack(charts, order, 0.0, size, gutter, places); });
 }
 
 std::vector<double> ComponentAreas(const Surface& s, std::vector<vtkIdType>& componentFaces)
@@ -1490,9 +1524,7 @@ int vtkBTFAtlas::RequestData(
   {
     // The smallest size at which the charts fit at all (doubling, then
     // bisection; the charts are then a few texels each).
-    std::vector<Place> scratch;
-    auto fits = [&](long size)
-    { return PackScale(charts, totalArea, static_cast<int>(size), this->Gutter, scratch) > 0.0; };
+    auto fits = [&](long size) { return PackFits(charts, static_cast<int>(size), this->Gutter); };
     long lo = this->TextureSize, hi = 2L * this->TextureSize;
     while (hi <= 32768 && !fits(hi))
     {

@@ -24,13 +24,19 @@ namespace
 {
 #ifdef VTKBTF_HAVE_X11
 // One X connection for every X window the factory makes, opened on first
-// use and kept: an X server resets when its last client disconnects (Xvfb
-// under xvfb-run does), so a connection opened to test the display and
+// success and kept: an X server resets when its last client disconnects
+// (Xvfb under xvfb-run does), so a connection opened to test the display and
 // closed again made the window's own connection fail at random ("bad X
-// server connection") while the server was resetting.
+// server connection") while the server was resetting. A failed open is
+// tried again at the next call. Like VTK's X windows themselves, the
+// windows are for one thread (XInitThreads is not called).
 Display* SharedXDisplay()
 {
-  static Display* display = XOpenDisplay(nullptr);
+  static Display* display = nullptr;
+  if (!display)
+  {
+    display = XOpenDisplay(nullptr);
+  }
   return display;
 }
 #endif
