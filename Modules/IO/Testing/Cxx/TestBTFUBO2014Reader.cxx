@@ -858,10 +858,15 @@ bool CheckCanReadFile()
     !sampleReader->CanReadFile(sampleFile.c_str()) ||
     !modelFileReader->CanReadFile(modelFile.c_str()) ||
     sampleReader->CanReadFile(modelFile.c_str()) ||
-    modelFileReader->CanReadFile(sampleFile.c_str()))
+    modelFileReader->CanReadFile(sampleFile.c_str()) || sampleReader->CanReadFile(Folder.c_str()) ||
+    modelFileReader->CanReadFile(Folder.c_str()) || sampleReader->CanReadFile(fifo.c_str()) ||
+    modelFileReader->CanReadFile(fifo.c_str()) ||
+    sampleReader->CanReadFile(PathOf("no_such_file").c_str()) ||
+    modelFileReader->CanReadFile(PathOf("no_such_file").c_str()) ||
+    sampleReader->CanReadFile(garbage.c_str()) || modelFileReader->CanReadFile(garbage.c_str()))
   {
-    std::cerr << "the sample, model or image folder reader is wrong on the .btf, sample or model "
-                 "file\n";
+    std::cerr << "the sample, model or image folder reader is wrong on the .btf, sample, model, "
+                 "garbage or missing file, a directory or a FIFO\n";
     ok = false;
   }
   std::filesystem::remove_all(folder);
