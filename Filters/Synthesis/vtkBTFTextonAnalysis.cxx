@@ -251,6 +251,11 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
                   << "), not " << k);
     return -1;
   }
+  if (!(this->ConvergenceShare >= 0.0 && this->ConvergenceShare < 1.0))
+  {
+    vtkErrorMacro(<< "ConvergenceShare " << this->ConvergenceShare << " must be in [0, 1)");
+    return -1;
+  }
   if (this->MaximumIterations < 0 || this->Checks < 1 || this->Trees < 1 || this->Branching < 2)
   {
     vtkErrorMacro(<< "invalid K-means parameters: MaximumIterations " << this->MaximumIterations
@@ -355,6 +360,9 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
     labels.swap(assigned);
     return changed;
   };
+  // Converged when an assignment changes at most ConvergenceShare of the
+  // labels.
+  const double stillShare = this->ConvergenceShare * static_cast<double>(n);
   try
   {
     assign(0);
@@ -436,7 +444,7 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
       {
         return -1;
       }
-      if (assign(iterations) == 0)
+      if (assign(iterations) <= stillShare)
       {
         this->Converged = true;
         break;
@@ -720,6 +728,7 @@ void vtkBTFTextonAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSelectedImages: " << this->NumberOfSelectedImages << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "ConvergenceShare: " << this->ConvergenceShare << "\n";
   os << indent << "SearchMethod: "
      << (this->SearchMethod == KMeansTree
             ? "KMeansTree"

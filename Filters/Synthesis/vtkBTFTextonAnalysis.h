@@ -39,8 +39,9 @@
  * first centre is a uniformly drawn texel, each next one a texel drawn with
  * probability proportional to its squared distance to the nearest centre
  * so far), then Lloyd iterations: every texel to its nearest centre, every
- * centre to the mean of its texels, until no label changes or
- * MaximumIterations updates were made. The labels are always those of a
+ * centre to the mean of its texels, until an assignment changes at most
+ * ConvergenceShare of the labels (none, with 0) or MaximumIterations
+ * updates were made. The labels are always those of a
  * final assignment to the final centres. A centre left without texels is
  * re-seeded at the texel farthest from its own (updated) centre (then the
  * next farthest for the next empty one; ties: lowest index); with fewer
@@ -76,7 +77,7 @@
  *   |v(p) - mean v|^2 (0 when every appearance vector is the same);
  * - `KMeansIterations` (int): the centre updates made, and
  *   `KMeansConverged` (int, 1 or 0): whether the last assignment changed
- *   no label;
+ *   at most ConvergenceShare of the labels;
  * - for a sample input, `SelectedImages` (vtkIdType): the images used.
  */
 
@@ -156,6 +157,19 @@ public:
   vtkGetMacro(MaximumIterations, int);
   ///@}
 
+  ///@{
+  /**
+   * The share of the labels, from 0 to below 1, that an assignment may
+   * still change when the Lloyd iterations stop as converged. Default
+   * 0.001; 0 iterates until no label changes. On 128 x 128 texels the
+   * assignment changes fewer than 0.15 % of the labels from about the 24th
+   * iteration on, but some for another 25 (an approximate search and a few
+   * texels between two centres).
+   */
+  vtkSetMacro(ConvergenceShare, double);
+  vtkGetMacro(ConvergenceShare, double);
+  ///@}
+
   enum SearchMethods
   {
     KMeansTree = 0,
@@ -202,7 +216,7 @@ public:
 
   /**
    * Whether the last clustering (ClusterPoints or an update) ended with an
-   * assignment that changed no label.
+   * assignment that changed at most ConvergenceShare of the labels.
    */
   vtkGetMacro(Converged, bool);
 
@@ -223,6 +237,7 @@ protected:
   int NumberOfSelectedImages = 12;
   unsigned int Seed = 1;
   int MaximumIterations = 100;
+  double ConvergenceShare = 0.001;
   int SearchMethod = KMeansTree;
   int Checks = 32;
   int Trees = 4;

@@ -289,8 +289,25 @@ bool TestModel()
   auto factorize = Factorize(source, 6);
   for (int method : { vtkBTFTextonAnalysis::Linear, vtkBTFTextonAnalysis::KMeansTree })
   {
+    // Until no label changes, so that the textons are the means of their
+    // texels; the default ConvergenceShare stops no later.
     auto analysis = Analysis(factorize, 10, method);
+    analysis->SetConvergenceShare(0.0);
     analysis->Update();
+    auto loose = Analysis(factorize, 10, method);
+    loose->Update();
+    const double exactIterations =
+      Field(analysis->GetOutput(), vtkBTFTextonAnalysis::KMEANS_ITERATIONS())->GetTuple1(0);
+    const double looseIterations =
+      Field(loose->GetOutput(), vtkBTFTextonAnalysis::KMEANS_ITERATIONS())->GetTuple1(0);
+    std::cout << "method " << method << ": " << exactIterations << " iterations until no change, "
+              << looseIterations << " with ConvergenceShare " << loose->GetConvergenceShare()
+              << "\n";
+    if (!(looseIterations <= exactIterations) || !loose->GetConverged())
+    {
+      std::cerr << "the default ConvergenceShare iterates longer or does not converge\n";
+      return false;
+    }
     if (!CheckAgainstFilterBank(
           factorize->GetOutput(), analysis->GetOutput(), 6, method == vtkBTFTextonAnalysis::Linear))
     {
@@ -300,6 +317,7 @@ bool TestModel()
   }
   // The terms request: the factorization computes only 3 of its 6.
   auto analysis = Analysis(factorize, 10, vtkBTFTextonAnalysis::Linear);
+  analysis->SetConvergenceShare(0.0);
   analysis->SetNumberOfTerms(3);
   analysis->Update();
   if (factorize->GetOutput()->GetNumberOfTerms() != 3 ||
