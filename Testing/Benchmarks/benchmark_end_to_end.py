@@ -164,7 +164,7 @@ def main():
     textons = synthesis.texton_analysis(model, TERMS, 32, 1, monitor, timer, args.pattern)
     surface = synthesis.surface_synthesis(
         mesh, textons, model, TERMS, 1.0 / mesh_report["mean_edge_length"],
-        synthesis.levels_for(64), 1, monitor, timer, args.pattern)
+        0, 1, monitor, timer, args.pattern)
     result = vtkPolyData()
     result.ShallowCopy(surface)
     camera = synthesis.camera_for(result)

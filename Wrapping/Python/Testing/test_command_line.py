@@ -84,7 +84,8 @@ def test_main_job_on_a_tiny_sample(tmp_path):
     assert entry["mapper_progressive_terms"] == [1, 2, 4, 4]
     assert entry["mapper_frame"]["frames_per_second"] > 0.0
     assert len(entry["mapper_vs_vertex_psnr_db"]) == 3
-    assert min(entry["mapper_vs_vertex_psnr_db"]) > 15.0
+    # 20.4 dB at the least here; a frame turned by 90 degrees gives about 14-16.
+    assert min(entry["mapper_vs_vertex_psnr_db"]) > 18.0
     assert "atlas_model" not in entry and not list(tmp_path.glob("*.exr"))
     assert (tmp_path / entry["textons_picture"]).stat().st_size > 1000
     assert (tmp_path / entry["synthesized_mesh"]).stat().st_size > 1000

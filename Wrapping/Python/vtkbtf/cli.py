@@ -367,8 +367,8 @@ def build_parser(prog):
                             "per mean edge of the retiled mesh)")
     synthesize.add_argument("--levels", type=positive_int, default=None,
                             help="levels of the synthesis's mesh hierarchy, 3 to 12 (default: "
-                            "the fewest whose coarsest neighbourhood spans a quarter of the "
-                            "sample: 5 for 128 texels)")
+                            "vtkBTFSurfaceSynthesis's own, the fewest whose coarsest "
+                            "neighbourhood spans a quarter of the sample: 5 for 128 texels)")
     synthesize.add_argument("--size", type=positive_int, default=128,
                             help="texels per side of the sample")
     synthesize.add_argument("--grid", type=positive_int, default=8,

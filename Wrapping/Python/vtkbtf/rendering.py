@@ -240,6 +240,8 @@ def labelled(image, text, font_size=18):
         height, width, 4)[:dims[1], :dims[0]].astype(float)
     out = image.copy()
     h, w = min(dims[1], out.shape[0] - 4), min(dims[0], out.shape[1] - 4)
+    if h <= 0 or w <= 0:
+        return out  # too small an image for a label
     # Row 0 at the bottom: the top rows are the last ones.
     region = out[out.shape[0] - 4 - h:out.shape[0] - 4, 4:4 + w].astype(float)
     alpha = rgba[-h:, :w, 3:] / 255.0

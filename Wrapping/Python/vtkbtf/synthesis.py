@@ -281,19 +281,6 @@ def texton_analysis(model, terms, textons, seed, monitor, timer, name):
                         f"{name}: textons")
 
 
-def levels_for(size, radius=2.0):
-    """Levels of the mesh hierarchy for a sample of size x size texels: the
-    fewest (at least 3) whose coarsest neighbourhood, of radius
-    radius 2^(levels - 1) texels (radius: vtkBTFSurfaceSynthesis's
-    NeighbourhoodRadius, 2 by default), spans a quarter of the sample. With fewer, the coarse levels see
-    less than a feature of the built-in patterns (a hole of `hole` is about
-    a sixth of the sample across) and the synthesis settles on the texton of
-    their flat part everywhere (seen on bunny00 at 30,000 vertices with the
-    128 x 128 hole sample and 3 levels)."""
-    levels = 1 + math.ceil(math.log2(max(1.0, size / (4.0 * radius))))
-    return min(12, max(3, levels))
-
-
 def surface_synthesis(mesh, textons, model, terms, scale, levels, seed, monitor, timer, name):
     """The surface texton map and G' on the oriented mesh."""
     synthesis = vtkbtf.vtkBTFSurfaceSynthesis()
@@ -444,7 +431,7 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     under the three lights), <pattern>_textons.png (the texton maps),
     <pattern>_synthesized.vtp. options: size, grid, rays, seed, terms,
     textons, scale (None: one texel per mean edge), levels (None:
-    levels_for the sample's width), exposure, image_size,
+    vtkBTFSurfaceSynthesis's own for the sample's size), exposure, image_size,
     view and view_up (the camera: from the mesh toward it, and its up).
     sample_model: an already factorized (sample, model) of the pattern with
     at least options.terms terms. atlas: (the atlas mesh, its report) from
@@ -468,8 +455,7 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
     textons = texton_analysis(model, options.terms, options.textons, options.seed, monitor,
                               timer, pattern)
     scale = options.scale if options.scale is not None else 1.0 / mesh_report["mean_edge_length"]
-    width = model.GetWidth()
-    levels = options.levels if options.levels is not None else levels_for(width)
+    levels = options.levels if options.levels is not None else 0
     surface = surface_synthesis(mesh, textons, model, options.terms, scale, levels,
                                 options.seed, monitor, timer, pattern)
     result = vtkPolyData()
@@ -505,7 +491,7 @@ def synthesize_pattern(pattern, mesh, mesh_report, options, output, monitor, tim
         "sample": {"texels": [options.size, options.size], "angular_grid": [options.grid] * 4,
                    "rays_per_texel": options.rays, "seed": options.seed},
         "terms": options.terms,
-        "levels": levels,
+        "levels": field_value(surface, synthesis.LEVELS()),
         "scale_texels_per_unit": scale,
         "texels_per_edge": scale * mesh_report["mean_edge_length"],
         "textons": {"count": options.textons, **fields(textons, [
@@ -593,6 +579,13 @@ def read_surface(path, monitor):
     return mesh
 
 
+def frame_rate(frames_per_second):
+    """'12.3 frames per second', or 'an unmeasurably short frame' for None."""
+    if frames_per_second is None:
+        return "an unmeasurably short frame"
+    return f"{frames_per_second:.1f} frames per second"
+
+
 def mapper_summary(report, atlas):
     """One line on the atlas (carry_orientation's report), the splatting and the
     GPU mapper of a pattern's report."""
@@ -600,7 +593,7 @@ def mapper_summary(report, atlas):
     return (f"atlas: {int(atlas['AtlasCharts'])} charts, {100.0 * atlas['AtlasUtilization']:.0f} % of "
             f"{atlas['texture_size']}^2 texels; splat readback error "
             f"{100.0 * report['splat']['SplatReadbackError']:.2f} %; GPU mapper "
-            f"{frame['frames_per_second']:.1f} frames per second (median of {len(frame['milliseconds'])}, "
+            f"{frame_rate(frame['frames_per_second'])} (median of {len(frame['milliseconds'])}, "
             f"N = {frame['terms']}, {frame['lights']} lights, {frame['size'][0]} x "
             f"{frame['size'][1]}); PSNR against the per-vertex shading "
             + ", ".join(f"{p:.1f}" for p in report["mapper_vs_vertex_psnr_db"]) + " dB")
