@@ -132,8 +132,9 @@ nice -n 10 "${COMMAND[@]}" > "$LOG" 2>&1 || status=$?
 replay=""
 for kind in "" .cpu; do
   if [ -f "$SLOWEST$kind.input" ]; then
-    ms="$(nice -n 10 "$FUZZ/bin/vtkbtf_fuzz_$TARGET" "$SLOWEST$kind.input" \
-      "$SLOWEST$kind.input" 2>&1 |
+    # (Without VTKBTF_FUZZ_SLOWEST: the run's figures stay as they are.)
+    ms="$(env -u VTKBTF_FUZZ_SLOWEST nice -n 10 "$FUZZ/bin/vtkbtf_fuzz_$TARGET" \
+      "$SLOWEST$kind.input" "$SLOWEST$kind.input" 2>&1 |
       sed -n 's/^Executed .* in \([0-9]*\) ms$/\1/p' | tail -1)"
     replay+="${ms:-} "
   fi
