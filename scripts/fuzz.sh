@@ -184,6 +184,11 @@ result = {
     "slowest_inputs_replayed": figure(max(replayed) if replayed else None,
                                       "s (the two slowest, wall clock, each run again alone)",
                                       "< 1"),
+    # libFuzzer's own figure: whole seconds of its longest input (0: all
+    # under 1 s, wall clock).
+    "libfuzzer_slowest_unit": figure(
+        int(stats["slowest_unit_time_sec"]) if "slowest_unit_time_sec" in stats else None,
+        "whole s (wall clock)", 0),
     "peak_rss": figure(int(stats["peak_rss_mb"]) if "peak_rss_mb" in stats else None, "MB"),
     "corpus_inputs": figure(len(os.listdir(corpus)), "files"),
     "seed_inputs": figure(len(os.listdir(seeds)), "files"),
