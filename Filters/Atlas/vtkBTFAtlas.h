@@ -26,12 +26,17 @@
  *    charts regrow together against their fixed mean normals, cheapest first
  *    (cost 1 - n.N plus Compactness times the squared distance from the
  *    seed over the chart's area / pi, for round charts).
- * 4. Merging: neighbouring charts are merged, smallest first and into the
+ * 4. Border teeth: a face with two or three of its neighbours (across
+ *    edges that are not seams) in one other chart moves there when its
+ *    normal is in that chart's cone and it is not its chart's last face, up
+ *    to 4 passes; growth on a coarse mesh leaves such one-face teeth, which
+ *    cost texture room.
+ * 5. Merging: neighbouring charts are merged, smallest first and into the
  *    neighbour with the longest shared (non-seam) boundary, while all the
  *    triangles of the union stay within MaximumChartAngle of its mean normal
  *    and the union is no less round (perimeter^2 / area) than the less round
  *    of the two.
- * 5. Disks: a chart is kept only if it is a topological disk (edge-connected,
+ * 6. Disks: a chart is kept only if it is a topological disk (edge-connected,
  *    Euler characteristic V - E + F = 1, one boundary loop that passes each
  *    of its vertices once); any other chart is split in two (triangles
  *    assigned to the nearer of its two most distant triangles, by hops across
