@@ -5,11 +5,11 @@ import math
 import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkDoubleArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbtf
+from btftesting import run_catching_errors
 
 
 def image_from_numpy(values):
@@ -33,25 +33,6 @@ def btf_of(source):
     views = numpy_support.vtk_to_numpy(fd.GetArray("ViewDirections"))
     lights = numpy_support.vtk_to_numpy(fd.GetArray("LightDirections"))
     return btf, views, lights
-
-
-def run_catching_errors(algorithm):
-    """Update; returns (succeeded, messages)."""
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def catch(obj, event, data):
-        messages.append(data)
-
-    tags = [algorithm.AddObserver(vtkCommand.ErrorEvent, catch)]
-    executive = algorithm.GetExecutive()
-    executive_tag = executive.AddObserver(vtkCommand.ErrorEvent, catch)
-    algorithm.Modified()
-    ok = executive.Update()
-    for tag in tags:
-        algorithm.RemoveObserver(tag)
-    executive.RemoveObserver(executive_tag)
-    return bool(ok), messages
 
 
 @pytest.mark.parametrize("mode, plane", [("Fast", "Top"), ("Exact", "Top"), ("Exact", "Mean")])
@@ -172,12 +153,12 @@ def test_bad_input_fails_with_an_error():
     source.SetHeightImage(image_from_numpy(heights))
     ok, messages = run_catching_errors(source)
     assert not ok
-    assert any("non-finite" in m for m in messages if m)
+    assert "non-finite" in messages
     assert source.GetOutput().GetNumberOfPoints() == 0
     source.SetHeightImage(image_from_numpy(np.ones((4, 4))))
     source.SetRaysPerTexel(0)
     ok, messages = run_catching_errors(source)
-    assert not ok and any("RaysPerTexel" in m for m in messages if m)
+    assert not ok and "RaysPerTexel" in messages
     source.SetRaysPerTexel(1)
     ok, _ = run_catching_errors(source)
     assert ok and source.GetOutput().GetNumberOfPoints() == 64
