@@ -75,11 +75,26 @@
  * coarser level takes the confidence-weighted mean of its 2 x 2 children of
  * the chart (confidence the clamped sum), and going back down each texel
  * becomes c v + (1 - c) v_up, v_up the bilinear interpolation of the
- * coarser level over its texels of the chart. Every output value is thus a
- * convex combination of the chart's G' values: a constant G' stays exactly
- * constant. A chart that no splat reaches (smaller than the vertex spacing,
+ * coarser level over its texels of the chart. Every value of this
+ * reconstruction T is thus a convex combination of the chart's G' values.
+ * A chart that no splat reaches (smaller than the vertex spacing,
  * far from every vertex) takes the G' of the retiled vertex nearest to its
  * first triangle's centroid (counted in SplatEmptyCharts).
+ *
+ * **Refinements.** The normalized kernel is a local mean of the vertices
+ * (a vertex's own weight is about half of its texel's sum for the default
+ * Gaussian), so T alone blurs G' at the vertex spacing and its readback
+ * error levels off above zero however fine the texture. T is linear in the
+ * values splatted (the weights and confidences do not depend on them), so
+ * the filter splats coefficients c instead of G': c = G', then Refinements
+ * times c <- c + G' - B T c, B the bilinear read at the retiled vertices
+ * (the readback below), and outputs T c: Richardson's iteration towards the
+ * maps that read back as G' at the vertices. A pass that does not lower
+ * sum |G' - B T c|^2 is undone and ends the refinements (the windowed
+ * sinc's negative lobes on irregular vertices can make T amplify the
+ * residual); `SplatRefinements` counts the passes kept. The output is then
+ * no longer a convex combination of G' values (it sharpens), but a
+ * constant G' stays exactly constant (its residual is zero).
  *
  * **Output.** A vtkBTFModel of TextureSize with the geometry maps (terms
  * N_g to N - 1 zero) that shares the input model's PAFs, spectra and field
@@ -100,7 +115,7 @@
  *   interior neighbours one texel apart); 0 when there are no such pairs;
  * - `SplatCoverage`: the share of the texels whose centres lie in atlas
  *   triangles that splats covered (W >= 1/2) before the hole filling;
- * - `SplatEmptyCharts`, `SplatSeconds`.
+ * - `SplatEmptyCharts`, `SplatRefinements`, `SplatSeconds`.
  *
  * **Refused** (an error, a failed RequestData, an empty output): a retiled
  * vertex farther from the atlas surface than MaximumDistance (a fraction of
@@ -197,7 +212,9 @@ public:
   /**
    * The number of refinements, 0 to 100: each splats the residual of the
    * texture read back at the retiled vertices (see the class description).
-   * Default 4.
+   * Default 4 (bunny00 at 248,281 vertices, texture-scale G', Gaussian:
+   * readback error 3.8 % -> 0.96 % at 1024^2, for 2.3 times the time; 0
+   * gives the plain normalized splat).
    */
   vtkSetClampMacro(Refinements, int, 0, 100);
   vtkGetMacro(Refinements, int);
