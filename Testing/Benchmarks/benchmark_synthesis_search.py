@@ -87,7 +87,8 @@ def synthesize(mesh, textons, model, scale, seed, **options):
              "search_identical_share": Synthesis.SEARCH_IDENTICAL_SHARE(),
              "search_equal_distance_share": Synthesis.SEARCH_EQUAL_DISTANCE_SHARE(),
              "filter_seconds": Synthesis.SECONDS(), "measure_seconds": Synthesis.MEASURE_SECONDS(),
-             "sample_seconds": Synthesis.SAMPLE_SECONDS()}
+             "sample_seconds": Synthesis.SAMPLE_SECONDS(), "levels": Synthesis.LEVELS(),
+             "embedding_size": Synthesis.EMBEDDING_SIZE()}
     row = {key: field(output, name) for key, name in names.items()}
     row = {key: value for key, value in row.items() if value is not None}
     row.update({"options": options, "seconds": wall, "cpu_seconds": cpu,
@@ -162,11 +163,16 @@ def main():
     fast["synthesis_seconds_runs"] = [r["synthesis_seconds"] for r in fast_rows]
     fast["cpu_seconds"] = statistics.median(r["cpu_seconds"] for r in fast_rows)
     fast["sample_seconds"] = statistics.median(r["sample_seconds"] for r in fast_rows)
+    print(f"{int(fast['levels'])} levels, {int(fast['searches'])} searches on {int(fast['embedding_size'])} "
+          f"embedding dimensions per offset", flush=True)
     print(f"k-coherence + FLANN: {fast['synthesis_seconds']:.2f} s (median of {repeats}), error "
           f"{fast['error_mean']:.4f} (p95 {fast['error_p95']:.4f}), coherence {fast['coherence']:.3f}; "
           f"sample's own {fast['sample_error_mean']:.4f}, random {fast['random_error_mean']:.4f}",
           flush=True)
     _, full = synthesize(mesh, textons, model, scale, args.seed, CandidateMode=Synthesis.Exhaustive)
+    print(f"k-coherence + FLANN CPU {fast['cpu_seconds']:.2f} s, exhaustive CPU {full['cpu_seconds']:.2f} s; "
+          f"less the sample's precomputation: {fast['synthesis_seconds'] - fast['sample_seconds']:.2f} s "
+          f"against {full['synthesis_seconds'] - full['sample_seconds']:.2f} s", flush=True)
     print(f"exhaustive: {full['synthesis_seconds']:.2f} s, error {full['error_mean']:.4f} "
           f"(p95 {full['error_p95']:.4f}), coherence {full['coherence']:.3f}", flush=True)
     speedup = full["synthesis_seconds"] / fast["synthesis_seconds"]

@@ -173,6 +173,8 @@ def main():
                         help="n_s values of the full-sample side (default 12 64 192; quick 12 64)")
     parser.add_argument("--sweep", type=int, nargs="+", default=[16, 32, 64, 128])
     parser.add_argument("--checks", type=int, nargs="+", default=[8, 16, 32])
+    parser.add_argument("--convergence-share", type=float, default=None,
+                        help="ConvergenceShare of both sides (default the filter's)")
     parser.add_argument("--search-iterations", type=int, default=30,
                         help="MaximumIterations of the search comparison's runs")
     args = parser.parse_args()
@@ -206,7 +208,10 @@ def main():
     model_port = factorize.GetOutputPort()
 
     # Geometry maps against the full sample.
-    maps_labels, maps, _ = timed(model_port, args.textons)
+    share = {} if args.convergence_share is None else {"ConvergenceShare": args.convergence_share}
+    report["convergence_share"] = (args.convergence_share if args.convergence_share is not None
+                                   else Analysis().GetConvergenceShare())
+    maps_labels, maps, _ = timed(model_port, args.textons, **share)
     other_seed, _, _ = run(model_port, args.textons, seed=2)
     report["geometry_maps"] = {"images": 3 * args.terms, "dimension": 3 * args.terms * 48, **maps,
                                "ari_between_seeds_1_and_2": adjusted_rand_index(maps_labels, other_seed)}
@@ -215,7 +220,7 @@ def main():
           f"{report['geometry_maps']['ari_between_seeds_1_and_2']:.3f}")
     report["full_sample"] = []
     for n_s in selected:
-        labels, row, _ = timed(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s)
+        labels, row, _ = timed(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s, **share)
         name = f"texton analysis of {n_s} selected images of the sample (RGB)"
         baseline = f"the same on the geometry maps of N = {args.terms} terms"
         row = {"selected_images": n_s, "images": 3 * n_s, "dimension": 3 * n_s * 48, **row,
