@@ -2,6 +2,7 @@
 
 #include "BTFTriangleTree.h"
 #include "vtkBTFAtlas.h"
+#include "vtkBTFMetrics.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFSurfaceSynthesis.h"
 #include "vtkCellData.h"
@@ -470,10 +471,14 @@ int vtkBTFSplatGeometryMaps::RequestData(
     for (std::size_t t = 0; t < T; ++t)
     {
       const double id = chartIds->GetComponent(triangles.CellIds[t], 0);
-      if (!(id >= 0.0) || id > VTK_INT_MAX)
+      // Charts are numbered below the number of triangles (each has one at
+      // least), which bounds the per-chart arrays.
+      if (!(id >= 0.0) || id >= static_cast<double>(T))
       {
         vtkErrorMacro(<< "the atlas's " << this->ChartIdArrayName << " of cell "
-                      << triangles.CellIds[t] << " is " << id << ", not a chart number >= 0");
+                      << triangles.CellIds[t] << " is " << id
+                      << ", not a chart number from 0 to the number of triangles - 1 (" << T - 1
+                      << ")");
         return 0;
       }
       chartOf[t] = static_cast<int>(id);
@@ -1220,8 +1225,8 @@ int vtkBTFSplatGeometryMaps::RequestData(
     }
   }
 
-  auto addValue = [&](const char* name, double value)
-  { btfatlas::AddFieldValue(output, name, value); };
+  vtkFieldData* fd = output->GetFieldData();
+  auto addValue = [&](const char* name, double value) { vtkBTFMetrics::Add(fd, name, value); };
   addValue(MAXIMUM_DISTANCE(), relativeDistance);
   addValue(READBACK_ERROR(), valueSquares > 0.0 ? std::sqrt(errorSquares / valueSquares) : 0.0);
   addValue(SEAM_JUMP(), seamPairs ? std::sqrt(seamSquares / seamPairs) : 0.0);
@@ -1229,8 +1234,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
   addValue(COVERAGE(), insideTexels ? static_cast<double>(covered) / insideTexels : 0.0);
   addValue(EMPTY_CHARTS(), emptyCharts);
   addValue(REFINEMENTS(), refinements);
-  addValue(
-    SECONDS(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  addValue(SECONDS(), vtkBTFMetrics::SecondsSince(start));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 #include "vtkBTFTransferOrientation.h"
 
 #include "BTFTriangleTree.h"
+#include "vtkBTFMetrics.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -276,10 +277,8 @@ int vtkBTFTransferOrientation::RequestData(
   {
     pd->SetNormals(outNormals);
   }
-  auto addValue = [&](const char* name, double value)
-  { btfatlas::AddFieldValue(output, name, value); };
-  addValue(MAXIMUM_DISTANCE(), relative);
-  addValue(DEGENERATE(), static_cast<double>(degenerate.load()));
+  vtkBTFMetrics::Add(output->GetFieldData(), MAXIMUM_DISTANCE(), relative);
+  vtkBTFMetrics::Add(output->GetFieldData(), DEGENERATE(), static_cast<double>(degenerate.load()));
   return 1;
 }
 
