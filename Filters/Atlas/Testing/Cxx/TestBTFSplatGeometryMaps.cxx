@@ -556,6 +556,14 @@ void TestRefusals()
   splat->SetAtlasData(bare);
   Check(btftest::FailsWith(splat, "no point texture coordinates"), "missing TCoords");
 
+  // A chart number the triangles cannot reach (it would size the per-chart
+  // arrays).
+  vtkNew<vtkPolyData> renumbered;
+  renumbered->DeepCopy(atlas);
+  renumbered->GetCellData()->GetArray("ChartId")->SetComponent(0, 0, 2.0e9);
+  splat->SetAtlasData(renumbered);
+  Check(btftest::FailsWith(splat, "is 2e+09, not a chart number from 0 to"), "a huge ChartId");
+
   splat->SetAtlasData(atlas);
   Check(btftest::Run(splat), "valid inputs after refusals");
 }
