@@ -33,13 +33,11 @@ from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataTangents
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL factories)
 
 import vtkbtf
-from vtkbtf import rendering
+from vtkbtf import evaluation, rendering, sheets
 from btftesting import small_factorization
 from test_splat import read  # beside this test
 
@@ -129,7 +127,7 @@ def chart_image(atlas):
     camera.SetPosition(*EYE)
     camera.SetFocalPoint(*FOCAL)
     renderer.ResetCameraClippingRange()
-    window = vtkbtf.vtkBTFOffscreenWindow.NewRenderWindow()
+    window = evaluation.new_window()
     window.SetSize(SIZE, SIZE)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
@@ -152,24 +150,6 @@ def seam_band(ids, radius=2):
             lo = np.where(window > 0, np.minimum(lo, window), lo)
             hi = np.maximum(hi, window)
     return (ids > 0) & (hi > lo) & (lo < np.iinfo(int).max)
-
-
-def psnr(a, b, mask):
-    mse = ((a - b)[mask] ** 2).mean()
-    return 10 * np.log10(255.0 ** 2 / max(mse, 1e-12))
-
-
-def write_png(image, path):
-    data = vtkImageData()
-    h, w, _ = image.shape
-    data.SetDimensions(w, h, 1)
-    array = numpy_support.numpy_to_vtk(
-        np.clip(image, 0, 255).astype(np.uint8).reshape(-1, 3), deep=True)
-    data.GetPointData().SetScalars(array)
-    writer = vtkPNGWriter()
-    writer.SetInputData(data)
-    writer.SetFileName(path)
-    writer.Write()
 
 
 def test_weave_follows_the_field_across_seams():
@@ -231,18 +211,18 @@ def test_weave_follows_the_field_across_seams():
     band = seam_band(ids) & covered
     interior = covered & ~seam_band(ids, 4)
     figures = {
-        name: (psnr(image, reference, covered), psnr(image, reference, band),
-               psnr(image, reference, interior))
+        name: (evaluation.psnr(reference, image, covered), evaluation.psnr(reference, image, band),
+               evaluation.psnr(reference, image, interior))
         for name, image in (("carried", carried), ("tcoords", from_tcoords))
     }
     output = os.environ.get("VTKBTF_TEST_OUTPUT", ".")
     for name, image in (("reference", reference), ("carried", carried),
                         ("tcoords", from_tcoords)):
-        write_png(image, os.path.join(output, f"weave_seams_{name}.png"))
+        sheets.write_png(image.astype(np.uint8), os.path.join(output, f"weave_seams_{name}.png"))
     seam_picture = np.zeros_like(reference)
     seam_picture[..., 0] = np.where(band, 255, 0)
     seam_picture[..., 1] = (ids * 37) % 200
-    write_png(seam_picture, os.path.join(output, "weave_seams_charts.png"))
+    sheets.write_png(seam_picture.astype(np.uint8), os.path.join(output, "weave_seams_charts.png"))
     print(f"charts {charts}, readback error {100 * readback:.2f} %, covered "
           f"{covered.sum()}, band {band.sum()}, interior {interior.sum()} pixels; PSNR (all, "
           f"seam band, interior) carried {figures['carried']}, from TCoords "
