@@ -24,7 +24,7 @@ from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 import vtkbtf
-from vtkbtf import cli, commands, progress, synthesis
+from vtkbtf import cli, commands, meshes, progress, synthesis
 
 SMALL = ["--vertices", "3000", "--max-hausdorff", "0.01", "--size", "32", "--grid", "4",
          "--rays", "1", "--terms", "4", "--textons", "16", "--image-size", "160", "120",
@@ -361,6 +361,23 @@ def test_the_mapper_against_the_vertex_shading(synthesized, read_png):
     assert least_psnr(maps, tangents.GetOutput())[0] < PSNR_BOUND
     # The pattern's own maps at the atlas's coordinates: G' not splatted.
     assert least_psnr(small_model(), atlas)[0] < PSNR_BOUND
+
+
+def test_render_keeps_the_frames_of_the_atlas_mesh(synthesized, tmp_path, read_png):
+    """`vtkbtf render MODEL --mesh ATLAS` draws the atlas mesh in the frame
+    it carries (the synthesis's field), not in frames vtkBTFSurfaceFrames
+    would derive from its per-chart texture coordinates."""
+    output, _ = synthesized
+    atlas = read_vtp(output / "torus_atlas.vtp")
+    surface = meshes.surface(str(output / "torus_atlas.vtp"), "file", progress.Monitor("off"))
+    for name in ("Normals", "Tangents"):
+        assert np.array_equal(numpy_support.vtk_to_numpy(surface.GetPointData().GetArray(name)),
+                              numpy_support.vtk_to_numpy(atlas.GetPointData().GetArray(name)))
+    picture = tmp_path / "atlas.png"
+    result = command("render", output / "weave_atlas_model.exr", picture, "--mesh",
+                     output / "torus_atlas.vtp", "--size", 64, 48)
+    assert result.returncode == 0, result.stderr
+    assert read_png(picture).shape == (48, 64, 3)
 
 
 def test_every_mesh_format_reads_alike(tmp_path):

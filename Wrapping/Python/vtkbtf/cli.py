@@ -289,7 +289,8 @@ def build_parser(prog):
                        help="a built-in surface")
     where.add_argument("--mesh", type=mesh_file, default=None,
                        help="instead of --surface: a mesh file (" + ", ".join(meshes.EXTENSIONS)
-                       + ") with texture coordinates")
+                       + ") with texture coordinates; its Normals and Tangents when it has "
+                       "them (as the atlas mesh of synthesize), else frames made for it")
     render.add_argument("--tcoords", choices=tuple(meshes.TEXTURE_MAPS), default="file",
                         help="--mesh's texture coordinates: the file's, or a VTK texture map's")
     render.add_argument("--terms", type=positive_int, default=None,

@@ -125,14 +125,21 @@ def read_mesh(path, monitor):
 
 def surface(path, tcoords, monitor):
     """A mesh file made ready for the BTF mapper: texture coordinates (the
-    file's, or a texture map's), normals, tangents and bitangents."""
+    file's, or a texture map's), normals, tangents and bitangents. With the
+    file's texture coordinates, a mesh that has point Normals and Tangents
+    keeps them (the frame the BTF is laid out in, as on the atlas mesh of
+    `vtkbtf synthesize`, whose tangents are the synthesis's field); other
+    meshes get their frames from vtkBTFSurfaceFrames."""
     mesh = read_mesh(path, monitor)
     if mesh.GetNumberOfPolys() + mesh.GetNumberOfStrips() == 0:
         raise StageError(f"{path}: the mesh has no polygons")
     if TEXTURE_MAPS[tcoords] is None:
-        if mesh.GetPointData().GetTCoords() is None:
+        points = mesh.GetPointData()
+        if points.GetTCoords() is None:
             raise StageError(f"{path}: the mesh has no texture coordinates; make some with "
                              "--tcoords plane, sphere or cylinder")
+        if points.GetNormals() is not None and points.GetTangents() is not None:
+            return mesh
         textured = mesh
     else:
         texture_map = TEXTURE_MAPS[tcoords]()
