@@ -303,27 +303,32 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
   const int want = std::min(k + 1, texels);
   flann::SearchParams params(checks);
   params.cores = 1;
-  std::vector<size_t> indices(want);
-  std::vector<float> distances(want);
-  for (int q = 0; q < texels; ++q)
-  {
-    flann::Matrix<float> query(level.Vectors.data() + q * dim, 1, dim);
-    flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
-    flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
-    const int got = level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, params);
-    int filled = 0;
-    for (int j = 0; j < got && filled < k; ++j)
+  // Each texel's search is independent of the others': in parallel.
+  vtkSMPTools::For(0, texels,
+    [&](int first, int last)
     {
-      if (static_cast<int>(indices[j]) != q)
+      std::vector<size_t> indices(want);
+      std::vector<float> distances(want);
+      for (int q = first; q < last; ++q)
       {
-        level.Similar[static_cast<size_t>(q) * k + filled++] = static_cast<int>(indices[j]);
+        flann::Matrix<float> query(level.Vectors.data() + static_cast<size_t>(q) * dim, 1, dim);
+        flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
+        flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
+        const int got = level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, params);
+        int filled = 0;
+        for (int j = 0; j < got && filled < k; ++j)
+        {
+          if (static_cast<int>(indices[j]) != q)
+          {
+            level.Similar[static_cast<size_t>(q) * k + filled++] = static_cast<int>(indices[j]);
+          }
+        }
+        for (; filled < k; ++filled)
+        {
+          level.Similar[static_cast<size_t>(q) * k + filled] = q;
+        }
       }
-    }
-    for (; filled < k; ++filled)
-    {
-      level.Similar[static_cast<size_t>(q) * k + filled] = q;
-    }
-  }
+    });
 }
 
 // The mean texton distance over the neighbours of local vertex i for the
