@@ -1028,13 +1028,49 @@ UV Oriented(const Chart& chart, const UV& p, int o)
 }
 
 // The texels a chart touches at k texels per unit length in orientation o,
-// as a column profile: in column j, rows Bottom[j] to Top[j] (inclusive).
-// Conservative: a triangle's columns and rows are widened by 1e-3 texels.
+// as a column profile: in column j, the row intervals Runs[j] (inclusive,
+// sorted, disjoint), so that a chart's mouths and bays stay free for
+// others. Conservative: a triangle's columns and rows are widened by 1e-3
+// texels.
 struct Profile
 {
-  std::vector<int> Bottom, Top;
+  std::vector<std::vector<std::pair<int, int>>> Runs;
   int MaximumTop = 0;
 };
+
+// The rows, widened by eps, that triangle p covers in the column strip
+// c <= x <= c + 1.
+std::pair<int, int> TriangleRows(const UV p[3], int c, double eps)
+{
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < 3; ++i)
+  {
+    const UV& a = p[i];
+    const UV& b = p[(i + 1) % 3];
+    if (a[0] >= c && a[0] <= c + 1)
+    {
+      lo = std::min(lo, a[1]);
+      hi = std::max(hi, a[1]);
+    }
+    for (const double x : { double(c), c + 1.0 })
+    {
+      if ((a[0] - x) * (b[0] - x) < 0.0)
+      {
+        const double y = a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]);
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
+    }
+  }
+  if (lo > hi)
+  {
+    // Only within eps of the strip: the triangle's whole y range.
+    lo = std::min({ p[0][1], p[1][1], p[2][1] });
+    hi = std::max({ p[0][1], p[1][1], p[2][1] });
+  }
+  return { std::max(0, static_cast<int>(std::floor(lo - eps))),
+    static_cast<int>(std::ceil(hi + eps)) - 1 };
+}
 
 Profile MakeProfile(const Chart& chart, double k, int o)
 {
@@ -1042,8 +1078,7 @@ Profile MakeProfile(const Chart& chart, double k, int o)
   const double extent = (o % 2 ? chart.Height : chart.Width) * k + 2 * Margin;
   const int width = std::max(1, static_cast<int>(std::ceil(extent + eps)));
   Profile profile;
-  profile.Bottom.assign(width, std::numeric_limits<int>::max());
-  profile.Top.assign(width, -1);
+  profile.Runs.assign(width, {});
   for (const auto& t : chart.Patch_.Triangles)
   {
     UV p[3];
@@ -1058,41 +1093,30 @@ Profile MakeProfile(const Chart& chart, double k, int o)
     const int c1 = std::min(width - 1, static_cast<int>(std::ceil(xmax + eps)) - 1);
     for (int c = c0; c <= c1; ++c)
     {
-      // The triangle's y range over the strip c <= x <= c + 1.
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int i = 0; i < 3; ++i)
-      {
-        const UV& a = p[i];
-        const UV& b = p[(i + 1) % 3];
-        if (a[0] >= c && a[0] <= c + 1)
-        {
-          lo = std::min(lo, a[1]);
-          hi = std::max(hi, a[1]);
-        }
-        for (const double x : { double(c), c + 1.0 })
-        {
-          if ((a[0] - x) * (b[0] - x) < 0.0)
-          {
-            const double y = a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]);
-            lo = std::min(lo, y);
-            hi = std::max(hi, y);
-          }
-        }
-      }
-      if (lo > hi)
-      {
-        // Only within eps of the strip: the triangle's whole y range.
-        lo = std::min({ p[0][1], p[1][1], p[2][1] });
-        hi = std::max({ p[0][1], p[1][1], p[2][1] });
-      }
-      profile.Bottom[c] =
-        std::min(profile.Bottom[c], std::max(0, static_cast<int>(std::floor(lo - eps))));
-      profile.Top[c] = std::max(profile.Top[c], static_cast<int>(std::ceil(hi + eps)) - 1);
+      profile.Runs[c].push_back(TriangleRows(p, c, eps));
     }
   }
-  for (int c = 0; c < width; ++c)
+  for (auto& runs : profile.Runs)
   {
-    profile.MaximumTop = std::max(profile.MaximumTop, profile.Top[c]);
+    // Sorted and merged, touching runs included.
+    std::sort(runs.begin(), runs.end());
+    std::size_t kept = 0;
+    for (const auto& run : runs)
+    {
+      if (kept > 0 && run.first <= runs[kept - 1].second + 1)
+      {
+        runs[kept - 1].second = std::max(runs[kept - 1].second, run.second);
+      }
+      else
+      {
+        runs[kept++] = run;
+      }
+    }
+    runs.resize(kept);
+    if (kept > 0)
+    {
+      profile.MaximumTop = std::max(profile.MaximumTop, runs.back().second);
+    }
   }
   return profile;
 }
@@ -1155,16 +1179,16 @@ private:
 // once the chart's top would reach stop.
 int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int stop)
 {
-  const int width = static_cast<int>(profile.Bottom.size());
+  const int width = static_cast<int>(profile.Runs.size());
   int y = 0;
   for (bool moved = true; moved && y + profile.MaximumTop < stop;)
   {
     moved = false;
     for (int j = 0; j < width && y + profile.MaximumTop < stop; ++j)
     {
-      if (profile.Top[j] >= 0)
+      for (const auto& run : profile.Runs[j])
       {
-        const int free = taken.LowestFree(x + j, profile.Bottom[j], profile.Top[j], y);
+        const int free = taken.LowestFree(x + j, run.first, run.second, y);
         moved = moved || free != y;
         y = free;
       }
@@ -1193,7 +1217,7 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
     for (int o = 0; o < 4; ++o)
     {
       Profile profile = MakeProfile(charts[c], k, o);
-      const int width = static_cast<int>(profile.Bottom.size());
+      const int width = static_cast<int>(profile.Runs.size());
       bool better = false;
       for (int x = gutter; x + width <= limit; ++x)
       {
@@ -1217,17 +1241,16 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
       return false;
     }
     places[c] = { bestX, bestY, bestO };
-    const int width = static_cast<int>(best.Bottom.size());
+    const int width = static_cast<int>(best.Runs.size());
     for (int j = 0; j < width; ++j)
     {
-      if (best.Top[j] < 0)
+      for (const auto& run : best.Runs[j])
       {
-        continue;
-      }
-      for (int x = std::max(0, bestX + j - gutter); x <= std::min(size - 1, bestX + j + gutter);
-           ++x)
-      {
-        taken.Take(x, bestY + best.Bottom[j] - gutter, bestY + best.Top[j] + gutter);
+        for (int x = std::max(0, bestX + j - gutter); x <= std::min(size - 1, bestX + j + gutter);
+             ++x)
+        {
+          taken.Take(x, bestY + run.first - gutter, bestY + run.second + gutter);
+        }
       }
     }
   }
