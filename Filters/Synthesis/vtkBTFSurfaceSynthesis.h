@@ -28,7 +28,8 @@
  * from M alone (no appearance vectors). For the approximate search, the
  * textons are embedded by their coordinates on the leading principal
  * components of the sample's texels (see EmbeddingEnergy), whose Euclidean
- * distances approximate these (exactly, with all components).
+ * distances approximate these (exactly, with all components, for the
+ * textons the sample holds).
  *
  * **Flattened neighbourhoods.** The neighbours of a vertex v are the
  * vertices of its level within a 3D distance of R / Scale (R the radius in
@@ -304,9 +305,11 @@ public:
    * that many values per grid offset, so fewer components make the index
    * and every search proportionally cheaper; the candidates found are
    * still judged by their exact cost through M. With 1, distances in the
-   * embedding are the texton distances exactly.
+   * embedding are the texton distances exactly for the textons the sample
+   * holds (a texton of no texel is projected onto their components). A
+   * value outside (0, 1] is refused by RequestData.
    */
-  vtkSetClampMacro(EmbeddingEnergy, double, 1e-6, 1.0);
+  vtkSetMacro(EmbeddingEnergy, double);
   vtkGetMacro(EmbeddingEnergy, double);
   ///@}
 

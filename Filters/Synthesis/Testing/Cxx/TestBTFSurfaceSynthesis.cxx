@@ -727,6 +727,18 @@ bool TestBadInput(Fixture& fixture)
   synthesis->SetNumberOfLevels(3);
   synthesis->SetNumberOfPasses(1);
   ok = btftest::FailsWith(synthesis, "NumberOfPasses 1 must be from 2 to 64") && ok;
+  synthesis->SetNumberOfPasses(2);
+  for (double bad : { -1.0, 2.0, std::nan("") })
+  {
+    synthesis->SetSearchThreshold(bad);
+    ok = btftest::FailsWith(synthesis, "must be from 0 to 1") && ok;
+  }
+  synthesis->SetSearchThreshold(0.1);
+  for (double bad : { 0.0, 1.5, std::nan("") })
+  {
+    synthesis->SetEmbeddingEnergy(bad);
+    ok = btftest::FailsWith(synthesis, "must be in (0, 1]") && ok;
+  }
   return ok;
 }
 }
