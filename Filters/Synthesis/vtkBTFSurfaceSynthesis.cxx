@@ -1,6 +1,7 @@
 #include "vtkBTFSurfaceSynthesis.h"
 
 #include "vtkBTFFlannL2.h"
+#include "vtkBTFMetrics.h"
 #include "vtkBTFModel.h"
 #include "vtkBTFModelAlgorithm.h"
 #include "vtkBTFTextonAnalysis.h"
@@ -498,11 +499,6 @@ struct Scratch
   vtkIdType EqualDistance = 0;
 };
 
-double Since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The approximate search of one query, and with level.Linear the linear
 // scan beside it, counted in scratch; the approximate results are in
 // scratch.Indices, and their number is returned.
@@ -514,7 +510,7 @@ int Search(
   flann::Matrix<float> distanceMatrix(scratch.Distances.data(), 1, want);
   auto start = std::chrono::steady_clock::now();
   const int got = level.Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, want, params);
-  scratch.SearchSeconds += Since(start);
+  scratch.SearchSeconds += vtkBTFMetrics::SecondsSince(start);
   ++scratch.Searches;
   if (level.Linear)
   {
@@ -525,7 +521,7 @@ int Search(
     start = std::chrono::steady_clock::now();
     const int exact =
       level.Linear->knnSearch(queryMatrix, linearIndices, linearDistances, want, params);
-    scratch.LinearSeconds += Since(start);
+    scratch.LinearSeconds += vtkBTFMetrics::SecondsSince(start);
     std::vector<size_t> a(scratch.Indices.begin(), scratch.Indices.begin() + got);
     std::vector<size_t> b(scratch.LinearIndices.begin(), scratch.LinearIndices.begin() + exact);
     std::sort(a.begin(), a.end());
@@ -1130,7 +1126,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius,
       exhaustive ? 0 : this->KCoherence, this->Checks, this->Seed + static_cast<unsigned int>(l),
       !exhaustive, this->CompareSearch);
-    sampleSeconds += Since(sampleStarted);
+    sampleSeconds += vtkBTFMetrics::SecondsSince(sampleStarted);
     if (this->GetAbortExecute())
     {
       output->Initialize();
@@ -1265,7 +1261,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     searchSeconds += local.SearchSeconds;
     linearSeconds += local.LinearSeconds;
   }
-  const double measureSeconds = Since(measureStarted);
+  const double measureSeconds = vtkBTFMetrics::SecondsSince(measureStarted);
 
   // Outputs.
   vtkNew<vtkDoubleArray> sampleCoordinates;
@@ -1324,13 +1320,8 @@ int vtkBTFSurfaceSynthesis::RequestData(
   output->GetPointData()->AddArray(geometry);
   output->GetPointData()->AddArray(errors);
 
-  auto addValue = [output](const char* name, double value)
-  {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    output->GetFieldData()->AddArray(array);
-  };
+  vtkFieldData* fd = output->GetFieldData();
+  auto addValue = [fd](const char* name, double value) { vtkBTFMetrics::Add(fd, name, value); };
   addValue(NEIGHBOURHOOD_ERROR_MEAN(), meanCost);
   addValue(NEIGHBOURHOOD_ERROR_P95(), p95);
   addValue(COHERENCE(), pairs > 0 ? static_cast<double>(coherent) / pairs : 0.0);
@@ -1375,7 +1366,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
   }
   addValue(MEASURE_SECONDS(), measureSeconds);
   addValue(SAMPLE_SECONDS(), sampleSeconds);
-  addValue(SECONDS(), Since(started));
+  addValue(SECONDS(), vtkBTFMetrics::SecondsSince(started));
   this->UpdateProgress(1.0);
   return 1;
 }
