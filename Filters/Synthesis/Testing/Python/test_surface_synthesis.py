@@ -7,14 +7,13 @@ texture coordinates); an error; an abort."""
 import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
 from vtkmodules.vtkFiltersCore import vtkPolyDataTangents, vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource, vtkPlaneSource
 
 import synthesis_samples
 import vtkbtf
+from btftesting import run_catching_errors
 
 Synthesis = vtkbtf.vtkBTFSurfaceSynthesis
 SIZE = synthesis_samples.SIZE
@@ -132,21 +131,14 @@ def test_torus(pipeline):
 
 def test_bad_scale(pipeline):
     synthesis, _, _ = pipeline
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def catch(obj, event, message):
-        messages.append(message)
-
     bad = Synthesis()
     bad.SetInputConnection(synthesis.GetInputConnection(0, 0))
     bad.SetInputConnection(1, synthesis.GetInputConnection(1, 0))
     bad.SetInputConnection(2, synthesis.GetInputConnection(2, 0))
     bad.SetScale(-1.0)
-    bad.AddObserver("ErrorEvent", catch)
-    bad.GetExecutive().AddObserver("ErrorEvent", catch)
-    assert bad.GetExecutive().Update() == 0
-    assert any("Scale -1 must be positive and finite" in m for m in messages)
+    ok, messages = run_catching_errors(bad)
+    assert not ok
+    assert "Scale -1 must be positive and finite" in messages
 
 
 def test_abort(pipeline):

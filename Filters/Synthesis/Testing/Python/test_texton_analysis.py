@@ -8,10 +8,10 @@ an abort."""
 import numpy as np
 import pytest
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkDoubleArray, vtkIntArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray
 
 import vtkbtf
+from btftesting import run_catching_errors
 
 Analysis = vtkbtf.vtkBTFTextonAnalysis
 
@@ -144,16 +144,9 @@ def test_too_many_textons(pipeline):
     analysis = Analysis()
     analysis.SetInputConnection(factorize.GetOutputPort())
     analysis.SetNumberOfTextons(5000)
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def catch(obj, event, message):
-        messages.append(message)
-
-    analysis.AddObserver("ErrorEvent", catch)
-    analysis.GetExecutive().AddObserver("ErrorEvent", catch)
-    assert analysis.GetExecutive().Update() == 0
-    assert any("exceeds the number of texels (1024)" in m for m in messages)
+    ok, messages = run_catching_errors(analysis)
+    assert not ok
+    assert "exceeds the number of texels (1024)" in messages
 
 
 def test_abort(pipeline):
