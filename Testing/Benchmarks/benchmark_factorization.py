@@ -62,13 +62,16 @@ def current_rss_bytes():
     return 0
 
 
-def factorize(sample, method, terms, colour="PerChannel"):
-    """(model, seconds, bytes the run added to the resident set at its peak)."""
+def factorize(sample, method, terms, colour="PerChannel", seed=None):
+    """(model, seconds, bytes the run added to the resident set at its peak);
+    seed: the randomized method's, when given."""
     f = vtkbtf.vtkBTFFactorize()
     f.SetInputData(sample)
     getattr(f, "SetMethodTo" + method)()
     getattr(f, "SetColorModeTo" + colour)()
     f.SetNumberOfTerms(terms)
+    if seed is not None:
+        f.SetSeed(seed)
     reset_peak_rss()
     before = current_rss_bytes()
     start = time.perf_counter()
@@ -132,8 +135,10 @@ def compare_scikit_learn(sample, exact_residual, terms=40, repeats=3):
     """vtkBTFFactorize's randomized SVD against scikit-learn's randomized_svd
     with the same parameters (N + 20 columns, 3 power iterations) on float32
     channel matrices (texels x images, made before the clock starts), same
-    process, runs interleaved: the medians' ratio and both residuals over the
-    exact one. Recorded as not measured when scikit-learn is not installed."""
+    process, runs interleaved, each repeat with its own seed on both sides
+    (the residual of one seed is noise of a few 1e-4 around the median): the
+    medians' time ratio and both median residuals over the exact one.
+    Recorded as not measured when scikit-learn is not installed."""
     try:
         from sklearn.utils.extmath import randomized_svd
     except ImportError:
@@ -144,32 +149,38 @@ def compare_scikit_learn(sample, exact_residual, terms=40, repeats=3):
     channels = [np.ascontiguousarray(values[:, :, c].T) for c in range(3)]
     total = sum(float(np.sum(channel.astype(np.float64) ** 2)) for channel in channels)
     times = {"scikit_learn": [], "vtkbtf": []}
-    residuals = {}
-    for _ in range(repeats):
+    residuals = {"scikit_learn": [], "vtkbtf": []}
+    for repeat in range(repeats):
         start = time.perf_counter()
         kept = 0.0
         for channel in channels:
-            _, sigma, _ = randomized_svd(channel, terms, n_oversamples=20, n_iter=3, random_state=0)
+            _, sigma, _ = randomized_svd(channel, terms, n_oversamples=20, n_iter=3,
+                                         random_state=repeat)
             kept += float(np.sum(sigma.astype(np.float64) ** 2))
         times["scikit_learn"].append(time.perf_counter() - start)
-        residuals["scikit_learn"] = max(0.0, total - kept) / total
-        model, seconds, _ = factorize(sample, "Randomized", terms)
+        residuals["scikit_learn"].append(max(0.0, total - kept) / total)
+        model, seconds, _ = factorize(sample, "Randomized", terms, seed=repeat + 1)
         times["vtkbtf"].append(seconds)
-        residuals["vtkbtf"] = evaluation.residual(model, terms)
+        residuals["vtkbtf"].append(evaluation.residual(model, terms))
     median = {name: float(np.median(t)) for name, t in times.items()}
+    over_exact = {name: float(np.median(r)) / max(exact_residual, 1e-300)
+                  for name, r in residuals.items()}
     result = {
         "measured": True,
         "parameters": {"terms": terms, "oversampling": 20, "power_iterations": 3,
-                       "scikit_learn_input": "float32, one texels x images matrix per channel"},
+                       "scikit_learn_input": "float32, one texels x images matrix per channel",
+                       "seeds": "repeat r: random_state r, vtkBTFFactorize Seed r + 1"},
         "seconds": {name: {"values": t, "median": median[name], "unit": "s"} for name, t in times.items()},
-        "residual_over_exact": {name: r / max(exact_residual, 1e-300) for name, r in residuals.items()},
+        "residual_over_exact": {name: {"values": [r / max(exact_residual, 1e-300) for r in residuals[name]],
+                                       "median": over_exact[name]} for name in residuals},
         "speedup_over_scikit_learn": {
             "value": median["scikit_learn"] / median["vtkbtf"], "unit": "ratio",
             "baseline": "scikit-learn randomized_svd, same run, interleaved, medians", "target": ">= 1.5"},
+        "residual_not_higher": over_exact["vtkbtf"] <= over_exact["scikit_learn"],
     }
-    print(f"  scikit-learn randomized_svd: {median['scikit_learn']:.2f} s (e / exact "
-          f"{result['residual_over_exact']['scikit_learn']:.6f}), vtkBTFFactorize {median['vtkbtf']:.2f} s "
-          f"(e / exact {result['residual_over_exact']['vtkbtf']:.6f}): "
+    print(f"  scikit-learn randomized_svd: {median['scikit_learn']:.2f} s (median e / exact "
+          f"{over_exact['scikit_learn']:.6f}), vtkBTFFactorize {median['vtkbtf']:.2f} s "
+          f"(median e / exact {over_exact['vtkbtf']:.6f}): "
           f"{result['speedup_over_scikit_learn']['value']:.2f} x faster")
     return result
 
@@ -269,15 +280,38 @@ def trade_off(sample, surface, references, name, scratch):
     return rows, spectra
 
 
+def compare_scikit_learn_only(pattern, size, grid, rays, output):
+    """compare_scikit_learn on one pattern's sample, against the residual of
+    the Gram method (the optimum to double precision at N = 40)."""
+    source = vtkbtf.vtkBTFHeightFieldSource()
+    source.SetPatternByName(pattern)
+    source.SetTextureSize(size, size)
+    source.SetAngularResolution(grid, grid, grid, grid)
+    source.SetRaysPerTexel(rays)
+    source.Update()
+    gram, _, _ = factorize(source.GetOutput(), "Gram", 40)
+    result = compare_scikit_learn(source.GetOutput(), evaluation.residual(gram, 40))
+    result.update({"sample": pattern, "texels": [size, size], "angular_grid": [grid] * 4,
+                   "rays_per_texel": rays, "load_average": os.getloadavg()})
+    with open(os.path.join(output, "scikit_learn.json"), "w") as stream:
+        json.dump(result, stream, indent=2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", default="build/benchmarks")
     parser.add_argument("--quick", action="store_true",
                         help="32x32 texels on a 4^4 grid instead of 128x128 on 8^4")
     parser.add_argument("--patterns", nargs="+", default=["hole", "tube", "bean", "weave"])
+    parser.add_argument("--scikit-learn-only", action="store_true",
+                        help="only the randomized SVD against scikit-learn on the first pattern "
+                        "(the exact residual from the Gram method), into scikit_learn.json")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
     size, grid, rays = (32, 4, 1) if args.quick else (128, 8, 4)
+    if args.scikit_learn_only:
+        compare_scikit_learn_only(args.patterns[0], size, grid, rays, args.output)
+        return
     surface = evaluation.quadric_patch(tiling=2.0)
     report = {"benchmark": "factorization", "texels": [size, size], "angular_grid": [grid] * 4,
               "rays_per_texel": rays, "terms": list(TERMS), "settings": [s[0] for s in evaluation.SETTINGS],
