@@ -8,7 +8,10 @@
 #   atlas          the automatic atlas on three CGAL meshes against xatlas (Python)
 #   end-to-end     a pattern synthesized on the bunny through the atlas to the GPU mapper:
 #                  PSNR against the per-vertex shading, frame time against a plain mapper (Python)
-# Each writes its JSON (and plots) into build/benchmarks/.
+# Each writes its JSON (and plots) into build/benchmarks/. The Python ones run
+# VTKBTF_PYTHON (default /usr/bin/python3, the interpreter VTK is built for;
+# e.g. a virtual environment with the system site packages and scikit-learn
+# for factorization --scikit-learn-only).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${VTKBTF_BUILD_DIR:-$ROOT/build}"
@@ -17,11 +20,12 @@ shift
 "$ROOT/scripts/setup.sh"
 mkdir -p "$BUILD/benchmarks"
 export PYTHONPATH="$BUILD/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}"
+PYTHON="${VTKBTF_PYTHON:-/usr/bin/python3}"
 case "$NAME" in
   heightfield)
     "$BUILD/bin/vtkBTFBenchmarkHeightFieldSource" "$BUILD/benchmarks" "$@" ;;
   factorization)
-    xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$PYTHON" \
       "$ROOT/Testing/Benchmarks/benchmark_factorization.py" --output "$BUILD/benchmarks" "$@" ;;
   mapper)
     "$BUILD/bin/vtkBTFBenchmarkMapper" "$BUILD/benchmarks" "$@" ;;
@@ -33,16 +37,16 @@ case "$NAME" in
       textons|retile|search|stages) parts="$1"; shift ;;
     esac
     for part in $parts; do
-      /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_synthesis_$part.py" \
+      "$PYTHON" "$ROOT/Testing/Benchmarks/benchmark_synthesis_$part.py" \
         --output "$BUILD/benchmarks" "$@"
     done ;;
   splat)
-    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_splat.py" --output "$BUILD/benchmarks" "$@" ;;
+    "$PYTHON" "$ROOT/Testing/Benchmarks/benchmark_splat.py" --output "$BUILD/benchmarks" "$@" ;;
   atlas)
-    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_atlas.py" \
+    "$PYTHON" "$ROOT/Testing/Benchmarks/benchmark_atlas.py" \
       --output "$BUILD/benchmarks" "$@" ;;
   end-to-end)
-    /usr/bin/python3 "$ROOT/Testing/Benchmarks/benchmark_end_to_end.py" \
+    "$PYTHON" "$ROOT/Testing/Benchmarks/benchmark_end_to_end.py" \
       --output "$BUILD/benchmarks" "$@" ;;
   *)
     echo "unknown benchmark: $NAME" >&2
