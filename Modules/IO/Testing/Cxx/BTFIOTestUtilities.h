@@ -25,6 +25,7 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <system_error>
 
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -34,6 +35,33 @@
 
 namespace btfiotest
 {
+// The folder for a test's files: a fresh subfolder, named after the test
+// and its process, of the folder ctest gives the test (-T: the build's
+// Testing/Temporary, where the Python tests write too), which the test
+// removes at its end. Empty, with the reason on std::cerr, when it cannot be
+// made.
+inline std::filesystem::path WorkFolder(const std::string& test, int argc, char* argv[])
+{
+  std::filesystem::path base = ".";
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == "-T")
+    {
+      base = argv[i + 1];
+    }
+  }
+  const auto folder = base / (test + "-" + std::to_string(getpid()));
+  std::error_code error;
+  std::filesystem::remove_all(folder, error);
+  std::filesystem::create_directories(folder, error);
+  if (error)
+  {
+    std::cerr << "cannot make " << folder << ": " << error.message() << "\n";
+    return {};
+  }
+  return folder;
+}
+
 // A reader's output and the error it reported, if any.
 template <typename OutputT>
 struct Result

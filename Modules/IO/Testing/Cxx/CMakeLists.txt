@@ -1,5 +1,6 @@
+# The tests write their files into ctest's temporary folder (-T).
 vtk_add_test_cxx(vtkBTFIOCxxTests tests
-  NO_DATA NO_VALID NO_OUTPUT
+  NO_DATA NO_VALID
   TestBTFImageFolderReader.cxx
   TestBTFModelFile.cxx
   TestBTFSampleFile.cxx

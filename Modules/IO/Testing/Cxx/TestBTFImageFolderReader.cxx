@@ -618,12 +618,13 @@ bool TestCanReadFile()
 }
 }
 
-int TestBTFImageFolderReader(int, char*[])
+int TestBTFImageFolderReader(int argc, char* argv[])
 {
-  WorkDir =
-    fs::temp_directory_path() / ("vtkbtf-TestBTFImageFolderReader-" + std::to_string(getpid()));
-  fs::remove_all(WorkDir);
-  fs::create_directories(WorkDir);
+  WorkDir = btfiotest::WorkFolder("TestBTFImageFolderReader", argc, argv);
+  if (WorkDir.empty())
+  {
+    return EXIT_FAILURE;
+  }
   bool ok = TestSRGBFolder();
   ok &= TestRamp();
   ok &= TestEXRFolder();

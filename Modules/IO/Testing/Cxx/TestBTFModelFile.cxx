@@ -1346,11 +1346,13 @@ bool TestWriterFailures()
 }
 }
 
-int TestBTFModelFile(int, char*[])
+int TestBTFModelFile(int argc, char* argv[])
 {
-  WorkDir = fs::temp_directory_path() / ("vtkbtf-TestBTFModelFile-" + std::to_string(getpid()));
-  fs::remove_all(WorkDir);
-  fs::create_directories(WorkDir);
+  WorkDir = btfiotest::WorkFolder("TestBTFModelFile", argc, argv);
+  if (WorkDir.empty())
+  {
+    return EXIT_FAILURE;
+  }
 
   bool ok = TestRoundTrips();
   ok &= TestLayout();

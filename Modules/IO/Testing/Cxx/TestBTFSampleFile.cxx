@@ -713,11 +713,13 @@ bool TestSampleChecks()
 }
 }
 
-int TestBTFSampleFile(int, char*[])
+int TestBTFSampleFile(int argc, char* argv[])
 {
-  WorkDir = fs::temp_directory_path() / ("vtkbtf-TestBTFSampleFile-" + std::to_string(getpid()));
-  fs::remove_all(WorkDir);
-  fs::create_directories(WorkDir);
+  WorkDir = btfiotest::WorkFolder("TestBTFSampleFile", argc, argv);
+  if (WorkDir.empty())
+  {
+    return EXIT_FAILURE;
+  }
 
   bool ok = TestSampleChecks();
   ok &= TestRoundTrips();

@@ -1274,14 +1274,12 @@ bool CheckSampleSizeCap()
 
 int TestBTFUBO2014Reader(int argc, char* argv[])
 {
-  Folder = ".";
-  for (int i = 1; i + 1 < argc; ++i)
+  const auto work = btfiotest::WorkFolder("TestBTFUBO2014Reader", argc, argv);
+  if (work.empty())
   {
-    if (std::string(argv[i]) == "-T")
-    {
-      Folder = argv[i + 1];
-    }
+    return EXIT_FAILURE;
   }
+  Folder = work.string();
   bool ok = true;
 
   // Every signature variant, each scalar size, mixed sizes, both colour
@@ -1377,5 +1375,6 @@ int TestBTFUBO2014Reader(int argc, char* argv[])
   }
   std::remove(PathOf("corrupt").c_str());
 
+  std::filesystem::remove_all(work);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
