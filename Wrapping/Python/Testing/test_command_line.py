@@ -23,7 +23,9 @@ def test_main_job_on_a_tiny_sample(tmp_path):
          "--grid", "4", "--rays", "1", "--patterns", "hole", "tube", "--factorize", "tube",
          "--synthesis-vertices", "3000", "--synthesis-hausdorff", "0.05", "--synthesis-terms", "4",
          "--synthesis-textons", "16"],
-        capture_output=True, text=True, env=os.environ, timeout=300)
+        # No timeout of its own: ctest's bounds it (the bunny's atlas alone
+        # takes minutes in the sanitized build).
+        capture_output=True, text=True, env=os.environ)
     assert result.returncode == 0, result.stderr
     assert "Table 1 (R channel)" in result.stdout
     report = json.loads((tmp_path / "report.json").read_text())
