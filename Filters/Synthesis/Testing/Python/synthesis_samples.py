@@ -2,23 +2,15 @@
 traced with 1 ray per texel, factorized, and its textons."""
 
 import vtkbtf
+from btftesting import small_factorization
 
 SIZE = 32
 
 
 def weave(terms, textons=12, exact=False):
     """(source, factorize, analysis), connected and not yet updated."""
-    source = vtkbtf.vtkBTFHeightFieldSource()
-    source.SetPatternToWeave()
-    source.SetTextureSize(SIZE, SIZE)
-    source.SetAngularResolution(4, 4, 4, 4)
-    source.SetRaysPerTexel(1)
-    factorize = vtkbtf.vtkBTFFactorize()
-    factorize.SetInputConnection(source.GetOutputPort())
-    if exact:
-        factorize.SetMethod(vtkbtf.vtkBTFFactorize.Exact)
-    factorize.SetNumberOfTerms(terms)
+    factorize = small_factorization("Weave", terms, size=SIZE, exact=exact)
     analysis = vtkbtf.vtkBTFTextonAnalysis()
     analysis.SetInputConnection(factorize.GetOutputPort())
     analysis.SetNumberOfTextons(textons)
-    return source, factorize, analysis
+    return factorize.GetInputAlgorithm(), factorize, analysis
