@@ -807,7 +807,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
     }
     return true;
   };
-  auto normalize = [&](const std::vector<double>& coefficients, bool first)
+  auto normalize = [&](bool first)
   {
     std::vector<double> chartWeight(first ? charts : 0, 0.0);
     for (vtkIdType id = 0; id < texels; ++id)
@@ -866,8 +866,9 @@ int vtkBTFSplatGeometryMaps::RequestData(
         const vtkIdType v = fillVertex[label[id]];
         if (v >= 0)
         {
-          std::copy_n(coefficients.begin() + static_cast<std::size_t>(v) * K, K,
-            sums.begin() + static_cast<std::size_t>(id) * K);
+          // G' itself: the refinements' coefficients are corrections for
+          // the splats' blur, which this chart does not have.
+          gprime->GetTuple(v, &sums[static_cast<std::size_t>(id) * K]);
           weight[id] = 1.0;
         }
       }
@@ -1024,7 +1025,7 @@ int vtkBTFSplatGeometryMaps::RequestData(
     {
       return false;
     }
-    normalize(coefficients, first);
+    normalize(first);
     // Each chart reads and writes only its own texels: the charts in parallel.
     vtkSMPTools::For(0, charts, 1,
       [&](int begin, int end)

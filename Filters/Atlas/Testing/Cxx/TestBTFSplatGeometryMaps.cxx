@@ -8,7 +8,8 @@
 // constant in every texel after normalization and pull-push; no texel of
 // one chart taking values of another; the seam jump against the interior
 // neighbours' jump, and both charts' values at the seam against G'; the
-// model's PAFs, spectra and field data shared; refusals (a retiled mesh off
+// model's PAFs, spectra and field data shared; a chart no splat reaches
+// filled with its nearest vertex's G'; refusals (a retiled mesh off
 // the atlas surface, with the distance named; missing or mismatched
 // arrays).
 #include "vtkBTFModel.h"
@@ -394,6 +395,14 @@ vtkSmartPointer<vtkPolyData> TwoSquaresAtlas(int n, const SquareMapping& uv)
   return atlas;
 }
 
+// The squares' charts side by side, 0.3 texture units a side, in
+// [0.1, 0.4] x [0.1, 0.4] and [0.6, 0.9] x [0.1, 0.4].
+void SideBySide(int square, double s, double t, double uv[2])
+{
+  uv[0] = 0.1 + 0.5 * square + 0.3 * s;
+  uv[1] = 0.1 + 0.3 * t;
+}
+
 // Retiled grids over both squares, G' = a on the first and b on the second.
 vtkSmartPointer<vtkPolyData> TwoSquaresRetiled(double a, double b)
 {
@@ -435,12 +444,7 @@ vtkSmartPointer<vtkPolyData> TwoSquaresRetiled(double a, double b)
 void TestChartsDoNotMix()
 {
   auto model = Model();
-  auto atlas = TwoSquaresAtlas(8,
-    [](int square, double s, double t, double uv[2])
-    {
-      uv[0] = 0.1 + 0.5 * square + 0.3 * s;
-      uv[1] = 0.1 + 0.3 * t;
-    });
+  auto atlas = TwoSquaresAtlas(8, SideBySide);
   auto both = TwoSquaresRetiled(1.5, -4.0);
   const int size = 64;
   auto out = Splat(both, atlas, model, size);
@@ -466,6 +470,36 @@ void TestChartsDoNotMix()
   }
   Check(mixed == 0, std::to_string(mixed) + " texels mix the two charts' values");
   Check(wrongSide == 0, std::to_string(wrongSide) + " texels near a chart hold the other's value");
+}
+
+// Two squares, the retiled mesh over the first only: no splat reaches the
+// second chart, which takes the G' (not a refined coefficient) of the
+// vertex nearest its first triangle's centroid, (2 + 1/12, 1/24): the
+// first square's unjittered edge vertex (1, 1/24).
+void TestEmptyChart()
+{
+  auto atlas = TwoSquaresAtlas(8, SideBySide);
+  auto out = Splat(Retiled(24, Smooth), atlas, Model(), 64);
+  Check(out != nullptr, "splatting with an empty chart failed");
+  if (!out)
+  {
+    return;
+  }
+  Check(
+    FieldValue(out, vtkBTFSplatGeometryMaps::EMPTY_CHARTS()) == 1.0, "SplatEmptyCharts is not 1");
+  Check(FieldValue(out, vtkBTFSplatGeometryMaps::REFINEMENTS()) > 0.0,
+    "no refinement pass was kept, so the check below cannot tell G' from a refined coefficient");
+  double worst = 0.0;
+  for (int k = 0; k < K; ++k)
+  {
+    const double expected = static_cast<float>(Smooth(1.0, 1.0 / 24.0, k));
+    for (double s : { 0.1, 0.5, 0.9 })
+    {
+      worst = std::max(worst, std::abs(Read(out, 0.6 + 0.3 * s, 0.1 + 0.3 * s, k) - expected));
+    }
+  }
+  Check(worst < 1e-6,
+    "the empty chart differs from G' of its nearest vertex by " + std::to_string(worst));
 }
 
 // A chart's corner on a texel boundary (as vtkBTFAtlas packs them: 0.01
@@ -574,6 +608,7 @@ int TestBTFSplatGeometryMaps(int, char*[])
   TestAccuracy();
   TestConstantAndSharing();
   TestChartsDoNotMix();
+  TestEmptyChart();
   TestCornerTexels();
   TestRefusals();
   return btftest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
