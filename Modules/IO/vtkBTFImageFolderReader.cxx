@@ -226,7 +226,8 @@ std::string OpenChecked(const std::string& path, int width, int height, const st
 }
 
 // The files of folder dir named like images, in the output's order (sorted
-// by their angles), counting the others in ignored; "" or the problem.
+// by their angles), counting the others in ignored; "" or the problem (two
+// images with the same four angles are one).
 std::string ListImages(const std::string& dir, std::vector<Image>& images, int& ignored)
 {
   images.clear();
@@ -291,6 +292,14 @@ std::string ListImages(const std::string& dir, std::vector<Image>& images, int& 
   }
   std::sort(
     images.begin(), images.end(), [](const Image& a, const Image& b) { return a.Key() < b.Key(); });
+  for (size_t k = 1; k < images.size(); ++k)
+  {
+    if (images[k].Key() == images[k - 1].Key())
+    {
+      return "images '" + images[k - 1].Path + "' and '" + images[k].Path +
+        "' have the same four angles";
+    }
+  }
   return std::string();
 }
 }
@@ -370,14 +379,6 @@ int vtkBTFImageFolderReader::RequestInformation(
   if (!listed.empty())
   {
     return fail(listed);
-  }
-  for (size_t k = 1; k < images.size(); ++k)
-  {
-    if (images[k].Key() == images[k - 1].Key())
-    {
-      return fail("images '" + images[k - 1].Path + "' and '" + images[k].Path +
-        "' have the same four angles");
-    }
   }
   if (this->RequireAllPairs)
   {

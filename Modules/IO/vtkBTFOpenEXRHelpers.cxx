@@ -937,9 +937,11 @@ std::string CheckChunks(
   {
     std::vector<char> table(static_cast<size_t>(8 * chunks));
     stream.seekg(tablesStart);
-    if (!table.empty())
+    // Imf::IStream::read takes an int: a table of 2 GiB or more in pieces.
+    constexpr size_t piece = size_t(1) << 30;
+    for (size_t done = 0; done < table.size(); done += piece)
     {
-      stream.read(table.data(), static_cast<int>(table.size()));
+      stream.read(table.data() + done, static_cast<int>(std::min(piece, table.size() - done)));
     }
     for (uint64_t k = 0; k < chunks; ++k)
     {

@@ -545,9 +545,9 @@ bool TestHostileImages()
 }
 // CanReadFile looks at the folder and at its first image's content: a
 // folder of PNG images is accepted; a file, a missing or empty folder, one
-// with no image names, one whose first image is garbage or truncated in its
-// header, and one holding only a FIFO named like an image (without waiting)
-// are not, nor a vtkbtf sample file.
+// with no image names, one with two images of the same angles, one whose
+// first image is garbage or truncated in its header, and one holding only a FIFO named like an
+// image (without waiting) are not, nor a vtkbtf sample file.
 bool TestCanReadFile()
 {
   bool ok = true;
@@ -564,6 +564,9 @@ bool TestCanReadFile()
   btfiotest::Save(truncated + "/tl0_pl0_tv0_pv0.png", png.substr(0, 30));
   ok &=
     WriteImage(truncated + "/tl0_pl0_tv30_pv0.png", W, H, 1, OIIO::TypeDesc::UINT8, grey.data());
+  const std::string duplicates = Folder("canread-duplicates");
+  btfiotest::Save(duplicates + "/tl0_pl0_tv30_pv0.png", png);
+  btfiotest::Save(duplicates + "/tl00_pl0_tv30_pv0.png", png);
   const std::string unnamed = Folder("canread-unnamed");
   btfiotest::Save(unnamed + "/picture.png", png);
   const std::string fifo = Folder("canread-fifo");
@@ -596,7 +599,8 @@ bool TestCanReadFile()
     { (WorkDir / "canread-missing").string(), 0, "a missing folder" },
     { Folder("canread-empty"), 0, "an empty folder" }, { garbage, 0, "a garbage image" },
     { truncated, 0, "an image truncated in its header" },
-    { unnamed, 0, "a folder without image names" }, { fifo, 0, "a FIFO named like an image" },
+    { unnamed, 0, "a folder without image names" },
+    { duplicates, 0, "two images with the same angles" }, { fifo, 0, "a FIFO named like an image" },
     { sampleFile, 0, "a vtkbtf sample file" }, { "", 0, "an empty name" } };
   for (const Case& c : cases)
   {

@@ -1330,7 +1330,7 @@ bool TestWriterFailures()
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   if (writer->Write() || errors->GetErrorMessage().find("has no input") == std::string::npos ||
-    writer->GetErrorCode() == vtkErrorCode::NoError)
+    writer->GetErrorCode() != vtkErrorCode::UnknownError)
   {
     std::cerr << "no input: '" << errors->GetErrorMessage() << "'\n";
     ok = false;
