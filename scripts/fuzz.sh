@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Fuzz one reader with libFuzzer: scripts/fuzz.sh TARGET SECONDS [JSON]
+#                            or: scripts/fuzz.sh --build
 #   TARGET   ubo2014 (vtkBTFUBO2014Reader), ubo2014_model
 #            (vtkBTFUBO2014ModelReader), sample (vtkBTFSampleReader), model
 #            (vtkBTFModelReader) or image_folder (vtkBTFImageFolderReader);
 #            the targets are Testing/Fuzzing/fuzz_TARGET.cxx
 #   SECONDS  how long to run
 #   JSON     where the counts go (default build/benchmarks/fuzz_TARGET.json)
+#   --build  only installs clang, builds every target and takes the seeds
+#            (ctest's fixture before its short runs)
 #
 # Builds (and, the first time, configures) a clang build in build-fuzz/ with
 # -fsanitize=fuzzer-no-link,address,undefined and VTKBTF_FUZZING on, only
@@ -28,20 +31,27 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 MAIN="${VTKBTF_BUILD_DIR:-$ROOT/build}"
 FUZZ="${VTKBTF_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
-USAGE="usage: scripts/fuzz.sh TARGET SECONDS [JSON]"
+USAGE="usage: scripts/fuzz.sh TARGET SECONDS [JSON] | --build"
 TARGET="${1:?$USAGE}"
-RUN_SECONDS="${2:?$USAGE}"
-JSON="${3:-$MAIN/benchmarks/fuzz_$TARGET.json}"
-
 TARGETS="$(sed -n 's/^set(vtkbtf_fuzz_targets \(.*\))$/\1/p' \
   "$ROOT/Testing/Fuzzing/vtkbtfFuzzTargets.cmake")"
-if [[ " $TARGETS " != *" $TARGET "* ]]; then
-  echo "fuzz: unknown target '$TARGET' (one of: $TARGETS)" >&2
-  exit 2
-fi
-if ! [[ "$RUN_SECONDS" =~ ^[1-9][0-9]*$ ]]; then
-  echo "fuzz: SECONDS must be a positive whole number, not '$RUN_SECONDS'" >&2
-  exit 2
+BUILD_TARGETS=()
+if [ "$TARGET" = --build ]; then
+  for name in $TARGETS; do
+    BUILD_TARGETS+=("vtkbtf_fuzz_$name")
+  done
+else
+  RUN_SECONDS="${2:?$USAGE}"
+  JSON="${3:-$MAIN/benchmarks/fuzz_$TARGET.json}"
+  if [[ " $TARGETS " != *" $TARGET "* ]]; then
+    echo "fuzz: unknown target '$TARGET' (one of: $TARGETS)" >&2
+    exit 2
+  fi
+  if ! [[ "$RUN_SECONDS" =~ ^[1-9][0-9]*$ ]]; then
+    echo "fuzz: SECONDS must be a positive whole number, not '$RUN_SECONDS'" >&2
+    exit 2
+  fi
+  BUILD_TARGETS=("vtkbtf_fuzz_$TARGET")
 fi
 
 # clang and its libFuzzer runtime (Debian ships it apart, libclang-rt-N-dev).
@@ -83,7 +93,7 @@ if [ ! -f "$FUZZ/build.ninja" ]; then
     -DBUILD_TESTING=OFF -DVTKBTF_FUZZING=ON > "$probe/configure.log" 2>&1 ||
     { cat "$probe/configure.log" >&2; exit 1; }
 fi
-nice -n 10 cmake --build "$FUZZ" -j "${VTKBTF_FUZZ_JOBS:-2}" --target "vtkbtf_fuzz_$TARGET" \
+nice -n 10 cmake --build "$FUZZ" -j "${VTKBTF_FUZZ_JOBS:-2}" --target "${BUILD_TARGETS[@]}" \
   > "$probe/build.log" 2>&1 || { tail -50 "$probe/build.log" >&2; exit 1; }
 
 SEEDS="$FUZZ/seeds"
@@ -98,6 +108,9 @@ if [ ! -d "$SEEDS" ] && [ -x "$MAIN/bin/vtkBTFIOCxxTests" ]; then
   mv "$SEEDS.new" "$SEEDS"
 fi
 flock -u 9
+if [ "$TARGET" = --build ]; then
+  exit 0
+fi
 CORPUS="$FUZZ/corpus/$TARGET"
 ARTIFACTS="$FUZZ/artifacts/$TARGET"
 LOGS="$FUZZ/logs"
