@@ -5,13 +5,16 @@
 #   mapper         the GPU mapper's frame rates (C++; rendering without X)
 #   synthesis      textons, retiling, synthesis search and per-stage costs (Python)
 #   splat          per-vertex G' splatted into atlas textures: error, seams, time (Python)
-#   atlas          the automatic atlas on three CGAL meshes against xatlas (Python)
+#   atlas          the automatic atlas on three CGAL meshes against xatlas in the same run
+#                  (Python; without the xatlas package, bunny00 against xatlas's figures
+#                  measured outside the project)
 #   end-to-end     a pattern synthesized on the bunny through the atlas to the GPU mapper:
 #                  PSNR against the per-vertex shading, frame time against a plain mapper (Python)
 # Each writes its JSON (and plots) into build/benchmarks/. The Python ones run
 # VTKBTF_PYTHON (default /usr/bin/python3, the interpreter VTK is built for;
 # e.g. a virtual environment with the system site packages and scikit-learn
-# for factorization --scikit-learn-only).
+# for factorization --scikit-learn-only, or xatlas for atlas: made with
+# /usr/bin/python3 -m venv --system-site-packages DIR && DIR/bin/pip install xatlas).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${VTKBTF_BUILD_DIR:-$ROOT/build}"
