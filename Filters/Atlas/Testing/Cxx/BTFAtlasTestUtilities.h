@@ -26,6 +26,25 @@ using Position = std::function<void(double s, double t, double p[3])>;
 // The texture coordinates of parameters (s, t) in chart 0 (s <= 1/2) or 1.
 using Mapping = std::function<void(double s, double t, int chart, double uv[2])>;
 
+// The triangles of a grid of (columns + 1) x (rows + 1) points numbered
+// row by row from first: two a cell, cut along the diagonal from the cell's
+// first point; returns how many it added.
+inline vtkIdType AddGridTriangles(vtkCellArray* polys, vtkIdType first, int columns, int rows)
+{
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int i = 0; i < columns; ++i)
+    {
+      const vtkIdType p = first + j * (columns + 1) + i;
+      const vtkIdType a[3] = { p, p + 1, p + columns + 2 };
+      const vtkIdType b[3] = { p, p + columns + 2, p + columns + 1 };
+      polys->InsertNextCell(3, a);
+      polys->InsertNextCell(3, b);
+    }
+  }
+  return 2 * static_cast<vtkIdType>(columns) * rows;
+}
+
 // A grid of nu x nv cells over the parameters [0, 1]^2, two triangles a
 // cell, cut at s = 1/2 into two charts: each chart has its own points (the
 // points along the cut duplicated), texture coordinates `TCoords` (the
@@ -58,18 +77,9 @@ inline vtkSmartPointer<vtkPolyData> TwoChartGrid(
         tcoords->InsertNextTuple(uv);
       }
     }
-    for (int j = 0; j < nv; ++j)
+    for (vtkIdType k = AddGridTriangles(polys, first, half, nv); k > 0; --k)
     {
-      for (int i = 0; i < half; ++i)
-      {
-        const vtkIdType p = first + j * (half + 1) + i;
-        const vtkIdType a[3] = { p, p + 1, p + half + 2 };
-        const vtkIdType b[3] = { p, p + half + 2, p + half + 1 };
-        polys->InsertNextCell(3, a);
-        polys->InsertNextCell(3, b);
-        ids->InsertNextValue(chart);
-        ids->InsertNextValue(chart);
-      }
+      ids->InsertNextValue(chart);
     }
   }
   auto atlas = vtkSmartPointer<vtkPolyData>::New();

@@ -111,17 +111,7 @@ vtkSmartPointer<vtkPolyData> Retiled(int m, const Field& f, double x0 = 0.0, dou
     }
   }
   vtkNew<vtkCellArray> polys;
-  for (int j = 0; j < m; ++j)
-  {
-    for (int i = 0; i < m; ++i)
-    {
-      const vtkIdType p = j * (m + 1) + i;
-      const vtkIdType a[3] = { p, p + 1, p + m + 2 };
-      const vtkIdType b[3] = { p, p + m + 2, p + m + 1 };
-      polys->InsertNextCell(3, a);
-      polys->InsertNextCell(3, b);
-    }
-  }
+  btfatlastest::AddGridTriangles(polys, 0, m, m);
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
@@ -376,17 +366,7 @@ vtkSmartPointer<vtkPolyData> TwoSquaresAtlas(int n, const SquareMapping& uv)
         tcoords->InsertNextTuple(texture);
       }
     }
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const vtkIdType p = first + j * (n + 1) + i;
-        const vtkIdType a[3] = { p, p + 1, p + n + 2 };
-        const vtkIdType b[3] = { p, p + n + 2, p + n + 1 };
-        polys->InsertNextCell(3, a);
-        polys->InsertNextCell(3, b);
-      }
-    }
+    btfatlastest::AddGridTriangles(polys, first, n, n);
   }
   auto atlas = vtkSmartPointer<vtkPolyData>::New();
   atlas->SetPoints(points);
