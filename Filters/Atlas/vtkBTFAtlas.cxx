@@ -1176,55 +1176,88 @@ private:
 
 // The lowest row offset at which a chart's profile fits at column x: every
 // column's rows free (each column's answer raises y until all agree); stops
-// once the chart's top would reach stop.
-int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int stop)
+// once the chart's top would reach stop. The columns are visited in turn
+// from the texture column `blocker` (the last to raise y, updated: at the
+// next x it tends to block first again, which ends a hopeless x sooner)
+// until a whole round of them raises y no more.
+int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int stop, int& blocker)
 {
   const int width = static_cast<int>(profile.Runs.size());
   int y = 0;
-  for (bool moved = true; moved && y + profile.MaximumTop < stop;)
+  int j = std::min(std::max(blocker - x, 0), width - 1);
+  for (int unmoved = 0; unmoved < width && y + profile.MaximumTop < stop;)
   {
-    moved = false;
-    for (int j = 0; j < width && y + profile.MaximumTop < stop; ++j)
+    bool moved = false;
+    for (const auto& run : profile.Runs[j])
     {
-      for (const auto& run : profile.Runs[j])
-      {
-        const int free = taken.LowestFree(x + j, run.first, run.second, y);
-        moved = moved || free != y;
-        y = free;
-      }
+      const int free = taken.LowestFree(x + j, run.first, run.second, y);
+      moved = moved || free != y;
+      y = free;
+    }
+    if (moved)
+    {
+      // Column j again: its runs below the one that moved y are unchecked.
+      unmoved = 0;
+      blocker = x + j;
+    }
+    else
+    {
+      ++unmoved;
+      j = j + 1 == width ? 0 : j + 1;
     }
   }
   return y;
 }
 
-// Packs the charts at k texels per unit length into a size x size texture,
-// largest first, each where the top of its texels is lowest (then leftmost),
-// holes under charts already placed included, in the best of its four
-// orientations. Each chart's texels, widened by gutter texels in x and y,
-// are taken, so a chart's texels are at least gutter + 1 texels (in x or y)
-// from any other chart's and at least gutter from the border. False when a
-// chart does not fit.
-bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& order, double k,
-  int size, int gutter, std::vector<Place>& places)
+// How a packing goes: the order of the charts, and where each goes among
+// the positions where its texels are free: the least 2 y + TopWeight h (y
+// its bottom row, h its height: TopWeight 0 puts it lowest, 1 its middle
+// lowest, 2 its top lowest), then the leftmost.
+struct Layout
+{
+  std::vector<std::size_t> Order;
+  int TopWeight = 2;
+};
+
+// Packs the charts at k texels per unit length into a size x size texture
+// by the layout, each chart in the best of its four orientations, holes
+// under charts already placed included. Each chart's texels, widened by
+// gutter texels in x and y, are taken, so a chart's texels are at least
+// gutter + 1 texels (in x or y) from any other chart's and at least gutter
+// from the border. False when a chart does not fit.
+bool Pack(const std::vector<Chart>& charts, const Layout& layout, double k, int size, int gutter,
+  std::vector<Place>& places)
 {
   Occupancy taken(size, gutter);
   places.assign(charts.size(), Place());
   const int limit = size - gutter; // rows and columns from gutter to limit - 1
-  for (std::size_t c : order)
+  const long weight = layout.TopWeight;
+  for (std::size_t c : layout.Order)
   {
-    int bestTop = limit, bestX = -1, bestY = 0, bestO = 0;
+    long bestScore = std::numeric_limits<long>::max();
+    int bestX = -1, bestY = 0, bestO = 0;
     Profile best;
     for (int o = 0; o < 4; ++o)
     {
       Profile profile = MakeProfile(charts[c], k, o);
       const int width = static_cast<int>(profile.Runs.size());
+      const int height = profile.MaximumTop;
       bool better = false;
+      int blocker = 0;
       for (int x = gutter; x + width <= limit; ++x)
       {
-        const int y = LowestPlacement(taken, profile, x, bestTop);
-        if (y + profile.MaximumTop < bestTop)
+        // The search at x stops once the top reaches the texture's limit
+        // or the score can no longer beat the best.
+        long stopTop = limit;
+        if (bestX >= 0)
         {
-          bestTop = y + profile.MaximumTop;
+          stopTop = std::min(stopTop, (bestScore - weight * height + 1) / 2 + height);
+        }
+        const int y = LowestPlacement(taken, profile, x, static_cast<int>(stopTop), blocker);
+        const long score = 2L * y + weight * height;
+        if (y + height < limit && score < bestScore)
+        {
+          bestScore = score;
           bestX = x;
           bestY = y;
           bestO = o;
@@ -1257,22 +1290,17 @@ bool Pack(const std::vector<Chart>& charts, const std::vector<std::size_t>& orde
   return true;
 }
 
-// The largest scale k (texels per unit length) at which the charts, in
-// this order, fit a texture of size texels (bisection), with their places;
-// 0 when none does.
-double PackScaleInOrder(const std::vector<Chart>& charts, const std::vector<std::size_t>& order,
-  double area, int size, int gutter, std::vector<Place>& places)
+// The largest scale k in [lo, hi] (texels per unit length) at which the
+// charts fit a texture of size texels by the layout (bisection to a
+// relative 1e-4; lo is taken to fit), with their places when above lo.
+double BisectScale(const std::vector<Chart>& charts, const Layout& layout, double lo, double hi,
+  int size, int gutter, std::vector<Place>& places)
 {
-  if (!Pack(charts, order, 0.0, size, gutter, places))
-  {
-    return 0.0;
-  }
-  double lo = 0.0, hi = (size - 2 * gutter) / std::sqrt(area);
   std::vector<Place> trial;
   for (int i = 0; i < 24 && hi - lo > 1e-4 * hi; ++i)
   {
     const double mid = 0.5 * (lo + hi);
-    if (Pack(charts, order, mid, size, gutter, trial))
+    if (Pack(charts, layout, mid, size, gutter, trial))
     {
       lo = mid;
       places = trial;
@@ -1285,29 +1313,37 @@ double PackScaleInOrder(const std::vector<Chart>& charts, const std::vector<std:
   return lo;
 }
 
-// Three orders of the charts to pack them in: by the longer side of their
-// rectangles, by the rectangles' areas, by the shorter side, each
-// decreasing.
-std::vector<std::vector<std::size_t>> PackingOrders(const std::vector<Chart>& charts)
+// The layouts to try: three orders of the charts (by the longer side of
+// their rectangles, by the rectangles' areas, by the shorter side, each
+// decreasing), each with the three placement rules, the middle rule first.
+std::vector<Layout> Layouts(const std::vector<Chart>& charts)
 {
   using Key = std::function<double(const Chart&)>;
   const Key keys[] = { [](const Chart& c) { return std::max(c.Width, c.Height); },
     [](const Chart& c) { return c.Width * c.Height; },
     [](const Chart& c) { return std::min(c.Width, c.Height); } };
-  std::vector<std::vector<std::size_t>> orders;
-  for (const Key& key : keys)
+  std::vector<Layout> layouts;
+  for (int weight : { 1, 0, 2 })
   {
-    std::vector<std::size_t> order(charts.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-      [&](std::size_t a, std::size_t b) { return key(charts[a]) > key(charts[b]); });
-    orders.push_back(std::move(order));
+    for (const Key& key : keys)
+    {
+      Layout layout;
+      layout.TopWeight = weight;
+      layout.Order.resize(charts.size());
+      std::iota(layout.Order.begin(), layout.Order.end(), 0);
+      std::stable_sort(layout.Order.begin(), layout.Order.end(),
+        [&](std::size_t a, std::size_t b) { return key(charts[a]) > key(charts[b]); });
+      layouts.push_back(std::move(layout));
+    }
   }
-  return orders;
+  return layouts;
 }
 
 // The packing of the charts into a texture of size texels: the largest
-// scale over the packing orders, or 0 when none fits.
+// scale over the layouts, or 0 when none fits. The first layout that fits
+// at all is bisected from 0, each later one only when it fits just above
+// the best scale so far, and then from there: one packing for most
+// layouts instead of a bisection's 15 or so.
 double PackScale(
   const std::vector<Chart>& charts, double area, int size, int gutter, std::vector<Place>& places)
 {
@@ -1315,30 +1351,32 @@ double PackScale(
   {
     return 0.0;
   }
-  double best = 0.0;
+  const double hi = (size - 2 * gutter) / std::sqrt(area);
+  double k = 0.0;
+  bool fits = false;
   std::vector<Place> trial;
-  for (const auto& order : PackingOrders(charts))
+  for (const Layout& layout : Layouts(charts))
   {
-    const double k = PackScaleInOrder(charts, order, area, size, gutter, trial);
-    if (k > best)
+    const double from = fits ? k * (1.0 + 1e-4) : 0.0;
+    if (from < hi && Pack(charts, layout, from, size, gutter, trial))
     {
-      best = k;
       places = trial;
+      k = BisectScale(charts, layout, from, hi, size, gutter, places);
+      fits = true;
     }
   }
-  return best;
+  return k;
 }
 
 // Whether the charts fit a texture of size texels at all (each at its
-// smallest, a texel), in one of the packing orders.
+// smallest, a texel), by one of the layouts.
 bool PackFits(const std::vector<Chart>& charts, int size, int gutter)
 {
   std::vector<Place> places;
-  const auto orders = PackingOrders(charts);
+  const auto layouts = Layouts(charts);
   return size - 2 * gutter > 0 &&
-    std::any_of(orders.begin(), orders.end(),
-      [&](const std::vector<std::size_t>& order)
-      { return Pack(charts, order, 0.0, size, gutter, places); });
+    std::any_of(layouts.begin(), layouts.end(),
+      [&](const Layout& layout) { return Pack(charts, layout, 0.0, size, gutter, places); });
 }
 
 std::vector<double> ComponentAreas(const Surface& s, std::vector<vtkIdType>& componentFaces)

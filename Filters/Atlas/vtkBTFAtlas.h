@@ -54,17 +54,20 @@
  *
  * Packing: every chart is scaled so that its area in the plane equals its
  * 3D area (a uniform texel density) and rotated to its minimum-area bounding
- * rectangle. The charts are placed largest first (by the longer side of
- * their rectangles, by the rectangles' areas or by the shorter side: the
- * order that gives the largest scale is kept) into a TextureSize x
- * TextureSize texture, each in the best of its four 90-degree orientations
- * where the top of its texels (rasterized conservatively as a column
- * profile: the lowest and highest texel it touches in each column) comes
- * lowest, then leftmost, among the positions where its texels are free: the
- * texture keeps the taken rows of each column as intervals, so a chart
- * nests into the hollows of the ones below and drops into the holes under
- * their overhangs and inside their bends. The common scale is the largest
- * that fits (bisection).
+ * rectangle. The charts are placed one by one, largest first (by the longer
+ * side of their rectangles, by the rectangles' areas or by the shorter
+ * side), into a TextureSize x TextureSize texture, each in the best of its
+ * four 90-degree orientations among the positions where its texels
+ * (rasterized conservatively as a column profile: the runs of texels it
+ * touches in each column, so that its own mouths and bays stay free) are
+ * free: the texture keeps the taken rows of each column as intervals, so a
+ * chart nests into the hollows of the ones below and drops into the holes
+ * under their overhangs and inside their bends. Best is where the chart's
+ * middle row comes lowest, or its bottom row, or its top row (three
+ * placement rules), then leftmost. Of the nine layouts (three orders, three
+ * rules), the one that fits at the largest common scale is kept (bisection
+ * for the first; each later one only when it fits just above the best scale
+ * so far).
  * Between the texels that two charts touch there are then at least Gutter
  * texels that no chart touches, and Gutter texels at the texture's border.
  *
