@@ -3,7 +3,9 @@
 // a texel and keep the gutter between them and at the border; a developable
 // surface has stretch 1; the field data agree with the stretch, utilization
 // and counts measured here from the output; the output points stand for
-// the input points they name; bad requests and inputs fail with their
+// the input points they name; two charts merge only when their union is
+// no less round than the less round of them; the packing puts a chart into
+// the closed hollow of another; bad requests and inputs fail with their
 // message, and a texture too small is refused with the smallest that works.
 #include "vtkBTFAtlas.h"
 #include "vtkCellArray.h"
@@ -22,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <string>
@@ -91,6 +94,91 @@ vtkSmartPointer<vtkPolyData> SpiralRamp(double r0, double r1, double turns, doub
   surface->SetPoints(points);
   surface->SetPolys(polys);
   return surface;
+}
+
+// Adds to surface (which has points and polys) the cells (i, j) of an nu x
+// nv grid that keep keeps, two triangles each, on the points position(i, j)
+// of their corners (only the points the cells use).
+void AddGrid(vtkPolyData* surface, int nu, int nv, const std::function<bool(int, int)>& keep,
+  const std::function<std::array<double, 3>(int, int)>& position)
+{
+  std::map<std::pair<int, int>, vtkIdType> ids;
+  auto id = [&](int i, int j)
+  {
+    auto found = ids.emplace(std::make_pair(i, j), -1);
+    if (found.second)
+    {
+      found.first->second = surface->GetPoints()->InsertNextPoint(position(i, j).data());
+    }
+    return found.first->second;
+  };
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      if (keep(i, j))
+      {
+        const vtkIdType a = id(i, j), b = id(i + 1, j), c = id(i, j + 1), d = id(i + 1, j + 1);
+        const vtkIdType t1[3] = { a, b, d }, t2[3] = { a, d, c };
+        surface->GetPolys()->InsertNextCell(3, t1);
+        surface->GetPolys()->InsertNextCell(3, t2);
+      }
+    }
+  }
+}
+
+vtkSmartPointer<vtkPolyData> EmptySurface()
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(vtkNew<vtkPoints>());
+  surface->SetPolys(vtkNew<vtkCellArray>());
+  return surface;
+}
+
+// Two flat rectangles, depth x width each, joined along a side of length
+// width and folded there by `fold` degrees (the angle between their
+// normals), in cells of 0.25: developable, and one normal cone of 75
+// degrees holds both (each face is fold / 2 from the mean normal) though
+// neither chart's growth crosses into the other.
+vtkSmartPointer<vtkPolyData> FoldedRectangles(double depth, double width, double fold)
+{
+  constexpr double cell = 0.25;
+  const int nu = static_cast<int>(std::lround(2 * depth / cell));
+  const int nv = static_cast<int>(std::lround(width / cell));
+  const double theta = vtkMath::RadiansFromDegrees(fold);
+  auto surface = EmptySurface();
+  AddGrid(
+    surface, nu, nv, [](int, int) { return true; },
+    [&](int i, int j) -> std::array<double, 3>
+    {
+      const double s = i * cell - depth, y = j * cell;
+      return s <= 0.0 ? std::array<double, 3>{ s, y, 0.0 }
+                      : std::array<double, 3>{ s * std::cos(theta), y, s * std::sin(theta) };
+    });
+  return surface;
+}
+
+// The bounding box {umin, vmin, umax, vmax} of each chart in texture space.
+std::vector<std::array<double, 4>> ChartBoxes(vtkPolyData* out)
+{
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  vtkDataArray* chartIds = out->GetCellData()->GetArray(vtkBTFAtlas::CHART_ID());
+  const auto triangles = btftest::Triangles(out);
+  std::vector<std::array<double, 4>> boxes(
+    static_cast<std::size_t>(FieldValue(out, vtkBTFAtlas::CHARTS())), { 1.0, 1.0, 0.0, 0.0 });
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    auto& box = boxes[static_cast<std::size_t>(chartIds->GetComponent(f, 0))];
+    for (vtkIdType v : triangles[f])
+    {
+      for (int d = 0; d < 2; ++d)
+      {
+        box[d] = std::min(box[d], tc->GetComponent(v, d));
+        box[2 + d] = std::max(box[2 + d], tc->GetComponent(v, d));
+      }
+    }
+  }
+  return boxes;
 }
 
 // Pairs of output triangles whose interiors overlap in texture space (no
@@ -509,6 +597,64 @@ int TestBTFAtlas(int, char*[])
             Text(l2[2]));
       }
       Check(l2[0] < 1.1, name + ": L2 " + Text(l2[0]));
+    }
+  }
+
+  // The merge condition alone: two rectangles folded by 100 degrees, in
+  // one normal cone but grown as two charts, merge when the union is no
+  // less round (perimeter^2 / area) than they are: two 1 x 2 along their
+  // long sides (18 each, union 2 x 2: 16) but not two 2 x 1 along their
+  // short sides (union 4 x 1: 25).
+  for (const bool merge : { true, false })
+  {
+    vtkNew<vtkBTFAtlas> atlas;
+    atlas->SetTextureSize(256);
+    atlas->SetSeamAngle(180.0);
+    const std::string name = merge ? "folded 1 x 2 rectangles" : "folded 2 x 1 rectangles";
+    if (Run(atlas, merge ? FoldedRectangles(1.0, 2.0, 100.0) : FoldedRectangles(2.0, 1.0, 100.0),
+          name))
+    {
+      const double charts = FieldValue(atlas->GetOutput(), vtkBTFAtlas::CHARTS());
+      Check(charts == (merge ? 1 : 2), name + ": " + Text(charts) + " charts");
+    }
+  }
+
+  // Hole filling: a flat 4 x 4 square with a 2 x 2 hollow that opens to its
+  // side through a slit of 0.2, and apart a 1.4 x 1.4 square, which passes
+  // neither the slit nor, at the scale the ring alone allows, beside or
+  // above the ring: it goes into the hollow, whatever the ring's
+  // orientation (a skyline would not reach the hollow, nor would a chart
+  // profile of one span per column leave it free).
+  {
+    auto surface = EmptySurface();
+    AddGrid(
+      surface, 20, 20,
+      [](int i, int j) { return !((i >= 5 && i < 15 && j >= 5 && j < 15) || (i >= 15 && j == 9)); },
+      [](int i, int j) {
+        return std::array<double, 3>{ 0.2 * i, 0.2 * j, 0.0 };
+      });
+    AddGrid(
+      surface, 7, 7, [](int, int) { return true; },
+      [](int i, int j) {
+        return std::array<double, 3>{ 0.2 * i, 0.2 * j, 10.0 };
+      });
+    vtkNew<vtkBTFAtlas> atlas;
+    atlas->SetTextureSize(256);
+    if (Run(atlas, surface, "ring and square"))
+    {
+      vtkPolyData* out = atlas->GetOutput();
+      const auto boxes = ChartBoxes(out);
+      Check(boxes.size() == 2, "ring and square: " + Text(boxes.size()) + " charts");
+      if (boxes.size() == 2)
+      {
+        auto area = [](const std::array<double, 4>& b) { return (b[2] - b[0]) * (b[3] - b[1]); };
+        const bool first = area(boxes[0]) > area(boxes[1]);
+        const auto& ring = boxes[first ? 0 : 1];
+        const auto& square = boxes[first ? 1 : 0];
+        Check(
+          square[0] > ring[0] && square[1] > ring[1] && square[2] < ring[2] && square[3] < ring[3],
+          "ring and square: the square is not inside the ring's box");
+      }
     }
   }
 
