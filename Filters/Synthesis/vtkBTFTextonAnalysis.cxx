@@ -22,6 +22,7 @@
 #include <flann/flann.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -42,7 +43,193 @@ double Uniform(std::mt19937_64& rng)
   return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
-// The nearest centre through a FLANN index over the centres.
+// A bound test passes when the distance is below this share of the bound:
+// a margin far above the float rounding of the distances, so that a test
+// never skips a computation whose result could have mattered.
+constexpr double BoundMargin = 0.999;
+
+// Per point, the Lloyd iterations' state (Hamerly 2010): its label, an
+// upper bound on its distance to the labelled centre and a lower bound on
+// its distance to every other centre (distances, not squared).
+struct Assignment
+{
+  explicit Assignment(vtkIdType n)
+    : Labels(n, -1)
+    , Upper(n, VTK_DOUBLE_MAX)
+    , Lower(n, VTK_DOUBLE_MAX)
+  {
+  }
+  std::vector<int> Labels;
+  std::vector<double> Upper;
+  std::vector<double> Lower;
+};
+
+// k-means++ seeding: k seeds drawn from rng (see the class description),
+// and the exact assignment of every point to its nearest seed with the
+// bounds. A point whose nearest seed s lies within half the distance from
+// s to a new seed is nearer to s than to the new seed (the triangle
+// inequality) and is not compared with it. progress(j) is told of seed j
+// now and then and stops the seeding when it returns false.
+template <typename Progress>
+bool SeedCenters(const float* points, vtkIdType n, int dim, int k, std::mt19937_64& rng,
+  Progress&& progress, std::vector<vtkIdType>& seeds, Assignment& state)
+{
+  std::vector<double> nearest(n, VTK_DOUBLE_MAX); // squared distance to the nearest seed
+  std::vector<double> separation;                 // new seed to each earlier one
+  vtkIdType seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
+  for (int j = 0;; ++j)
+  {
+    seeds.push_back(seed);
+    const float* c = points + seed * dim;
+    separation.resize(j);
+    for (int s = 0; s < j; ++s)
+    {
+      separation[s] = std::sqrt(SquaredDistance(points + seeds[s] * dim, c, dim));
+    }
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          const int s = state.Labels[i];
+          if (s >= 0 && state.Upper[i] < BoundMargin * 0.5 * separation[s])
+          {
+            state.Lower[i] = std::min(state.Lower[i], separation[s] - state.Upper[i]);
+            continue;
+          }
+          const double d = SquaredDistance(points + i * dim, c, dim);
+          if (d < nearest[i])
+          {
+            state.Lower[i] = std::min(state.Lower[i], state.Upper[i]);
+            nearest[i] = d;
+            state.Upper[i] = std::sqrt(d);
+            state.Labels[i] = j;
+          }
+          else
+          {
+            state.Lower[i] = std::min(state.Lower[i], std::sqrt(d));
+          }
+        }
+      });
+    if (j + 1 == k)
+    {
+      return true;
+    }
+    if (j % 8 == 0 && !progress(j))
+    {
+      return false;
+    }
+    double total = 0.0;
+    for (double d : nearest)
+    {
+      total += d;
+    }
+    if (total > 0.0)
+    {
+      const double r = Uniform(rng) * total;
+      double sum = 0.0;
+      seed = -1;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (nearest[i] > 0.0)
+        {
+          seed = i;
+          sum += nearest[i];
+          if (r < sum)
+          {
+            break;
+          }
+        }
+      }
+    }
+    else
+    {
+      // Every point sits on a centre: any point will do.
+      seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
+    }
+  }
+}
+
+// Centres to the means of their points, each dimension summed in point
+// order whatever the threads; counts gets the points of each centre.
+void UpdateCenters(const float* points, vtkIdType n, int dim, int k, const std::vector<int>& labels,
+  std::vector<vtkIdType>& counts, std::vector<double>& centers)
+{
+  counts.assign(k, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ++counts[labels[i]];
+  }
+  vtkSMPTools::For(0, dim,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (int j = 0; j < k; ++j)
+      {
+        std::fill(centers.begin() + j * dim + begin, centers.begin() + j * dim + end, 0.0);
+      }
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double* c = centers.data() + static_cast<size_t>(labels[i]) * dim;
+        const float* p = points + i * dim;
+        for (vtkIdType d = begin; d < end; ++d)
+        {
+          c[d] += p[d];
+        }
+      }
+      for (int j = 0; j < k; ++j)
+      {
+        if (counts[j] > 0)
+        {
+          for (vtkIdType d = begin; d < end; ++d)
+          {
+            centers[j * dim + d] /= static_cast<double>(counts[j]);
+          }
+        }
+      }
+    });
+}
+
+// Empty centres re-seeded at the points farthest from their own centres.
+void ReseedEmpty(const float* points, vtkIdType n, int dim, const std::vector<int>& labels,
+  const std::vector<vtkIdType>& counts, std::vector<double>& centers)
+{
+  std::vector<double> distance;
+  std::vector<bool> taken;
+  for (size_t j = 0; j < counts.size(); ++j)
+  {
+    if (counts[j] > 0)
+    {
+      continue;
+    }
+    if (distance.empty())
+    {
+      distance.resize(n);
+      taken.assign(n, false);
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            distance[i] = SquaredDistance(
+              points + i * dim, centers.data() + static_cast<size_t>(labels[i]) * dim, dim);
+          }
+        });
+    }
+    vtkIdType farthest = -1;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (!taken[i] && (farthest < 0 || distance[i] > distance[farthest]))
+      {
+        farthest = i;
+      }
+    }
+    taken[farthest] = true;
+    std::copy(points + farthest * dim, points + (farthest + 1) * dim, centers.begin() + j * dim);
+  }
+}
+
+// The assignment step: the nearest centre through a FLANN index over the
+// centres, searched only for the points whose bounds do not settle it.
 class CenterSearch
 {
 public:
@@ -55,13 +242,51 @@ public:
     this->Params.cores = 1;
   }
 
-  // Index k centres of dim values (float copies of them, kept until the
-  // next Build); FLANN's std::rand is seeded first.
-  void Build(const std::vector<double>& centers, int k, int dim, unsigned int seed)
+  // The centres, k of dim values (float copies, the ones the distances
+  // are measured to); after the first call, how far each moved, and half
+  // the distance of each to its nearest other one.
+  void SetCenters(const std::vector<double>& centers, int k, int dim)
+  {
+    std::vector<float> previous(centers.begin(), centers.end());
+    previous.swap(this->Centers);
+    this->Dimension = dim;
+    this->Drift.assign(k, 0.0);
+    if (previous.size() == this->Centers.size())
+    {
+      for (int c = 0; c < k; ++c)
+      {
+        this->Drift[c] = std::sqrt(
+          SquaredDistance(previous.data() + static_cast<size_t>(c) * dim, this->Center(c), dim));
+      }
+    }
+    this->Farthest = static_cast<int>(
+      std::max_element(this->Drift.begin(), this->Drift.end()) - this->Drift.begin());
+    this->SecondDrift = 0.0;
+    for (int c = 0; c < k; ++c)
+    {
+      if (c != this->Farthest)
+      {
+        this->SecondDrift = std::max(this->SecondDrift, this->Drift[c]);
+      }
+    }
+    this->HalfSeparation.assign(k, VTK_DOUBLE_MAX);
+    for (int a = 0; a < k; ++a)
+    {
+      for (int b = a + 1; b < k; ++b)
+      {
+        const double d = 0.5 * std::sqrt(SquaredDistance(this->Center(a), this->Center(b), dim));
+        this->HalfSeparation[a] = std::min(this->HalfSeparation[a], d);
+        this->HalfSeparation[b] = std::min(this->HalfSeparation[b], d);
+      }
+    }
+  }
+
+  // Index the centres; FLANN's std::rand is seeded first.
+  void BuildIndex(unsigned int seed)
   {
     this->Index.reset();
-    this->Centers.assign(centers.begin(), centers.end());
-    flann::Matrix<float> dataset(this->Centers.data(), k, dim);
+    flann::Matrix<float> dataset(
+      this->Centers.data(), this->Centers.size() / this->Dimension, this->Dimension);
     flann::seed_random(seed);
     if (this->Method == vtkBTFTextonAnalysis::Linear)
     {
@@ -79,28 +304,117 @@ public:
     this->Index->buildIndex();
   }
 
-  // Nearest centres of points [begin, end) (dim values each).
-  void Find(const float* points, vtkIdType begin, vtkIdType end, int dim, int* labels) const
+  // Points [begin, end) after the last SetCenters: the bounds move with
+  // the centres (the upper one by its centre's drift, the lower one by the
+  // largest drift of the others), and a point keeps its centre a when its
+  // distance to a, the upper bound first and then the exact distance, is
+  // below the lower bound or below half the distance from a to a's nearest
+  // other centre (Elkan 2003, lemma 1). own gets, for each point that
+  // needs a search, its squared distance to a, and -1 for the others.
+  // Returns the searches needed.
+  vtkIdType Settle(
+    const float* points, vtkIdType begin, vtkIdType end, Assignment& state, float* own) const
   {
-    const size_t count = static_cast<size_t>(end - begin);
-    flann::Matrix<float> queries(const_cast<float*>(points + begin * dim), count, dim);
-    std::vector<size_t> indices(count);
-    std::vector<float> distances(count);
-    flann::Matrix<size_t> indexMatrix(indices.data(), count, 1);
-    flann::Matrix<float> distanceMatrix(distances.data(), count, 1);
-    this->Index->knnSearch(queries, indexMatrix, distanceMatrix, 1, this->Params);
-    for (size_t i = 0; i < count; ++i)
+    const int dim = this->Dimension;
+    vtkIdType searches = 0;
+    for (vtkIdType i = begin; i < end; ++i)
     {
-      labels[begin + i] = static_cast<int>(indices[i]);
+      const int a = state.Labels[i];
+      own[i] = -1.0f;
+      state.Upper[i] += this->Drift[a];
+      state.Lower[i] -= a == this->Farthest ? this->SecondDrift : this->Drift[this->Farthest];
+      const double bound = BoundMargin * std::max(state.Lower[i], this->HalfSeparation[a]);
+      if (state.Upper[i] < bound)
+      {
+        continue;
+      }
+      const double d = SquaredDistance(points + i * dim, this->Center(a), dim);
+      state.Upper[i] = std::sqrt(d);
+      if (state.Upper[i] >= bound)
+      {
+        own[i] = static_cast<float>(d);
+        ++searches;
+      }
+    }
+    return searches;
+  }
+
+  // The points of [begin, end) that Settle left (own[i] >= 0) searched in
+  // the index: a point moves only to a strictly nearer centre than its
+  // own, so that no assignment raises a point's distance whatever the
+  // search's approximation. After the linear scan (exact), the lower bound
+  // is the distance to the second nearest centre; after an approximate
+  // search, it follows from the triangle inequality.
+  void Search(
+    const float* points, vtkIdType begin, vtkIdType end, Assignment& state, const float* own) const
+  {
+    const int dim = this->Dimension;
+    std::vector<vtkIdType> searched;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (own[i] >= 0.0f)
+      {
+        searched.push_back(i);
+      }
+    }
+    const size_t count = searched.size();
+    if (count == 0)
+    {
+      return;
+    }
+    const bool exact = this->Method == vtkBTFTextonAnalysis::Linear && this->Drift.size() > 1;
+    const size_t knn = exact ? 2 : 1;
+    std::vector<float> queries(count * dim);
+    for (size_t j = 0; j < count; ++j)
+    {
+      std::copy(
+        points + searched[j] * dim, points + (searched[j] + 1) * dim, queries.begin() + j * dim);
+    }
+    std::vector<size_t> found(count * knn);
+    std::vector<float> distances(count * knn);
+    flann::Matrix<float> queryMatrix(queries.data(), count, dim);
+    flann::Matrix<size_t> indexMatrix(found.data(), count, knn);
+    flann::Matrix<float> distanceMatrix(distances.data(), count, knn);
+    this->Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, knn, this->Params);
+    for (size_t j = 0; j < count; ++j)
+    {
+      const vtkIdType i = searched[j];
+      const int nearest = static_cast<int>(found[j * knn]);
+      if (distances[j * knn] < own[i])
+      {
+        state.Labels[i] = nearest;
+        state.Upper[i] = std::sqrt(static_cast<double>(distances[j * knn]));
+      }
+      const int a = state.Labels[i];
+      if (exact)
+      {
+        // The distance to the nearest centre other than a.
+        const size_t other = nearest == a ? j * knn + 1 : j * knn;
+        state.Lower[i] = std::sqrt(static_cast<double>(distances[other]));
+      }
+      else
+      {
+        state.Lower[i] = std::max(0.0, 2.0 * this->HalfSeparation[a] - state.Upper[i]);
+      }
     }
   }
 
 private:
+  const float* Center(int c) const
+  {
+    return this->Centers.data() + static_cast<size_t>(c) * this->Dimension;
+  }
+
   int Method;
   int Trees;
   int Branching;
+  int Dimension = 0;
   flann::SearchParams Params;
   std::vector<float> Centers;
+  std::vector<double> Drift;
+  int Farthest = 0;         // the centre that drifted most
+  double SecondDrift = 0.0; // the largest drift of the others
+  std::vector<double> HalfSeparation;
   std::unique_ptr<FlannIndex> Index;
 };
 
@@ -232,6 +546,7 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
 {
   aborted = false;
   this->Converged = false;
+  this->SearchShare = 0.0;
   if (!pointsArray || !labelsArray || !centersArray)
   {
     vtkErrorMacro(<< "clustering needs a points, a labels and a centres array");
@@ -282,59 +597,14 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
     return !aborted;
   };
 
-  // k-means++ seeding.
+  // k-means++ seeding, which also assigns every point to its nearest seed.
   std::mt19937_64 rng(this->Seed);
   std::vector<vtkIdType> seeds;
-  std::vector<double> nearest(n, VTK_DOUBLE_MAX);
-  vtkIdType seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
-  for (int j = 0;; ++j)
+  Assignment state(n);
+  if (!SeedCenters(
+        points, n, dim, k, rng, [&](int j) { return progress(0.1 * j / k); }, seeds, state))
   {
-    seeds.push_back(seed);
-    const float* c = points + seed * dim;
-    vtkSMPTools::For(0, n,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          nearest[i] = std::min(nearest[i], SquaredDistance(points + i * dim, c, dim));
-        }
-      });
-    if (j + 1 == k)
-    {
-      break;
-    }
-    if (j % 8 == 0 && !progress(0.1 * j / k))
-    {
-      return -1;
-    }
-    double total = 0.0;
-    for (double d : nearest)
-    {
-      total += d;
-    }
-    if (total > 0.0)
-    {
-      const double r = Uniform(rng) * total;
-      double sum = 0.0;
-      seed = -1;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        if (nearest[i] > 0.0)
-        {
-          seed = i;
-          sum += nearest[i];
-          if (r < sum)
-          {
-            break;
-          }
-        }
-      }
-    }
-    else
-    {
-      // Every point sits on a centre: any point will do.
-      seed = std::min<vtkIdType>(n - 1, static_cast<vtkIdType>(Uniform(rng) * n));
-    }
+    return -1;
   }
   std::vector<double> centers(static_cast<size_t>(k) * dim);
   for (int j = 0; j < k; ++j)
@@ -343,117 +613,58 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
       centers.begin() + static_cast<size_t>(j) * dim);
   }
 
-  // Lloyd iterations.
+  // Lloyd iterations. Converged when an assignment changes at most
+  // ConvergenceShare of the labels.
   CenterSearch search(this->SearchMethod, this->Checks, this->Trees, this->Branching);
-  std::vector<int> labels(n, -1), assigned(n);
-  auto assign = [&](int iteration)
-  {
-    search.Build(centers, k, dim, this->Seed + static_cast<unsigned int>(iteration));
-    vtkSMPTools::For(0, n, 256,
-      [&](vtkIdType begin, vtkIdType end)
-      { search.Find(points, begin, end, dim, assigned.data()); });
-    vtkIdType changed = 0;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      changed += assigned[i] != labels[i];
-    }
-    labels.swap(assigned);
-    return changed;
-  };
-  // Converged when an assignment changes at most ConvergenceShare of the
-  // labels.
+  search.SetCenters(centers, k, dim);
   const double stillShare = this->ConvergenceShare * static_cast<double>(n);
+  std::vector<float> own(n);
+  std::vector<int> previous;
+  std::vector<vtkIdType> counts;
+  vtkIdType searches = 0;
   try
   {
-    assign(0);
     int iterations = 0;
-    std::vector<vtkIdType> counts(k);
     while (iterations < this->MaximumIterations)
     {
-      // Centres to the means of their points, each dimension summed in
-      // point order whatever the threads.
-      std::fill(counts.begin(), counts.end(), 0);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        ++counts[labels[i]];
-      }
-      vtkSMPTools::For(0, dim,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (int j = 0; j < k; ++j)
-          {
-            std::fill(centers.begin() + j * dim + begin, centers.begin() + j * dim + end, 0.0);
-          }
-          for (vtkIdType i = 0; i < n; ++i)
-          {
-            double* c = centers.data() + static_cast<size_t>(labels[i]) * dim;
-            const float* p = points + i * dim;
-            for (vtkIdType d = begin; d < end; ++d)
-            {
-              c[d] += p[d];
-            }
-          }
-          for (int j = 0; j < k; ++j)
-          {
-            if (counts[j] > 0)
-            {
-              for (vtkIdType d = begin; d < end; ++d)
-              {
-                centers[j * dim + d] /= static_cast<double>(counts[j]);
-              }
-            }
-          }
-        });
-      // Empty clusters: re-seeded at the farthest points.
-      std::vector<double> distance;
-      std::vector<bool> taken;
-      for (int j = 0; j < k; ++j)
-      {
-        if (counts[j] > 0)
-        {
-          continue;
-        }
-        if (distance.empty())
-        {
-          distance.resize(n);
-          taken.assign(n, false);
-          vtkSMPTools::For(0, n,
-            [&](vtkIdType begin, vtkIdType end)
-            {
-              for (vtkIdType i = begin; i < end; ++i)
-              {
-                distance[i] = SquaredDistance(
-                  points + i * dim, centers.data() + static_cast<size_t>(labels[i]) * dim, dim);
-              }
-            });
-        }
-        vtkIdType farthest = -1;
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          if (!taken[i] && (farthest < 0 || distance[i] > distance[farthest]))
-          {
-            farthest = i;
-          }
-        }
-        taken[farthest] = true;
-        std::copy(points + farthest * dim, points + (farthest + 1) * dim,
-          centers.begin() + static_cast<size_t>(j) * dim);
-      }
+      UpdateCenters(points, n, dim, k, state.Labels, counts, centers);
+      ReseedEmpty(points, n, dim, state.Labels, counts, centers);
       ++iterations;
       if (!progress(0.1 + 0.9 * iterations / this->MaximumIterations))
       {
         return -1;
       }
-      if (assign(iterations) <= stillShare)
+      search.SetCenters(centers, k, dim);
+      previous = state.Labels;
+      std::atomic<vtkIdType> needed(0);
+      vtkSMPTools::For(0, n, 256,
+        [&](vtkIdType begin, vtkIdType end)
+        { needed += search.Settle(points, begin, end, state, own.data()); });
+      if (needed > 0)
+      {
+        search.BuildIndex(this->Seed + static_cast<unsigned int>(iterations));
+        vtkSMPTools::For(0, n, 256,
+          [&](vtkIdType begin, vtkIdType end)
+          { search.Search(points, begin, end, state, own.data()); });
+      }
+      searches += needed;
+      vtkIdType changed = 0;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        changed += previous[i] != state.Labels[i];
+      }
+      if (changed <= stillShare)
       {
         this->Converged = true;
         break;
       }
     }
 
+    this->SearchShare =
+      iterations > 0 ? static_cast<double>(searches) / (static_cast<double>(n) * iterations) : 0.0;
     labelsArray->SetNumberOfComponents(1);
     labelsArray->SetNumberOfTuples(n);
-    std::copy(labels.begin(), labels.end(), labelsArray->GetPointer(0));
+    std::copy(state.Labels.begin(), state.Labels.end(), labelsArray->GetPointer(0));
     centersArray->SetNumberOfComponents(dim);
     centersArray->SetNumberOfTuples(k);
     std::copy(centers.begin(), centers.end(), centersArray->GetPointer(0));
@@ -706,6 +917,7 @@ int vtkBTFTextonAnalysis::RequestData(
   scalar(vtkSmartPointer<vtkDoubleArray>::New(), RELATIVE_QUANTIZATION_ERROR(), relative);
   scalar(vtkSmartPointer<vtkIntArray>::New(), KMEANS_ITERATIONS(), iterations);
   scalar(vtkSmartPointer<vtkIntArray>::New(), KMEANS_CONVERGED(), this->Converged ? 1 : 0);
+  scalar(vtkSmartPointer<vtkDoubleArray>::New(), KMEANS_SEARCH_SHARE(), this->SearchShare);
   if (sample)
   {
     auto selection = NamedArray<vtkIdTypeArray>(SELECTED_IMAGES(), 1, 0);
@@ -738,4 +950,5 @@ void vtkBTFTextonAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Trees: " << this->Trees << "\n";
   os << indent << "Branching: " << this->Branching << "\n";
   os << indent << "Converged: " << this->Converged << "\n";
+  os << indent << "SearchShare: " << this->SearchShare << "\n";
 }

@@ -38,18 +38,30 @@
  * **K-means.** k-means++ seeding from Seed (a 64-bit Mersenne twister; the
  * first centre is a uniformly drawn texel, each next one a texel drawn with
  * probability proportional to its squared distance to the nearest centre
- * so far), then Lloyd iterations: every texel to its nearest centre, every
- * centre to the mean of its texels, until an assignment changes at most
- * ConvergenceShare of the labels (none, with 0) or MaximumIterations
- * updates were made. The labels are always those of a
- * final assignment to the final centres. A centre left without texels is
- * re-seeded at the texel farthest from its own (updated) centre (then the
- * next farthest for the next empty one; ties: lowest index); with fewer
- * distinct appearance vectors than textons some textons stay empty
- * (TextonCounts 0). The
- * assignment step searches the centres with FLANN (SearchMethod), whose
- * indices here use the filter's vectorized squared distance (FLANN's own
- * L2 is a scalar loop):
+ * so far), which also assigns every texel to its nearest seed; then Lloyd
+ * iterations: every centre to the mean of its texels, every texel to its
+ * nearest centre, until an assignment changes at most ConvergenceShare of
+ * the labels (none, with 0) or MaximumIterations updates were made. The
+ * labels are always those of a final assignment to the final centres. A
+ * centre left without texels is re-seeded at the texel farthest from its
+ * own (updated) centre (then the next farthest for the next empty one;
+ * ties: lowest index); with fewer distinct appearance vectors than textons
+ * some textons stay empty (TextonCounts 0).
+ *
+ * The triangle inequality spares most distances without changing a
+ * result (Hamerly 2010, Elkan 2003): the seeding does not compare a texel
+ * with a new seed when its nearest seed lies within half the distance to
+ * the new one; in an assignment, each texel carries an upper bound on its
+ * distance to its centre and a lower bound on the distance to every other
+ * centre, moved by the centres' drifts, and keeps its centre without a
+ * search when the upper bound, or else its exact distance, is below the
+ * lower bound or below half the distance from its centre to the nearest
+ * other centre. The others are searched, and a texel moves only to a
+ * strictly nearer centre than its own (so that no assignment raises a
+ * texel's distance, whatever the search's approximation). The share of
+ * texels searched is in `KMeansSearchShare`. The search goes through FLANN
+ * (SearchMethod), whose indices here use the filter's vectorized squared
+ * distance (FLANN's own L2 is a scalar loop):
  * - KMeansTree (default): FLANN's hierarchical k-means tree (Branching,
  *   k-means++ centres), comparing about Checks centres per texel (FLANN
  *   stops after the leaf in which the count reaches Checks);
@@ -78,6 +90,8 @@
  * - `KMeansIterations` (int): the centre updates made, and
  *   `KMeansConverged` (int, 1 or 0): whether the last assignment changed
  *   at most ConvergenceShare of the labels;
+ * - `KMeansSearchShare` (double): the share of the assignments (texels
+ *   times updates) that needed a search (0 without updates);
  * - for a sample input, `SelectedImages` (vtkIdType): the images used.
  */
 
@@ -111,6 +125,7 @@ public:
   static const char* RELATIVE_QUANTIZATION_ERROR() { return "RelativeQuantizationError"; }
   static const char* KMEANS_ITERATIONS() { return "KMeansIterations"; }
   static const char* KMEANS_CONVERGED() { return "KMeansConverged"; }
+  static const char* KMEANS_SEARCH_SHARE() { return "KMeansSearchShare"; }
   static const char* SELECTED_IMAGES() { return "SelectedImages"; }
   ///@}
 
@@ -220,6 +235,13 @@ public:
    */
   vtkGetMacro(Converged, bool);
 
+  /**
+   * The share of the last clustering's assignments (texels times
+   * assignments) that needed a search, the others settled by the triangle
+   * inequality (see the class description).
+   */
+  vtkGetMacro(SearchShare, double);
+
 protected:
   vtkBTFTextonAnalysis();
   ~vtkBTFTextonAnalysis() override = default;
@@ -243,6 +265,7 @@ protected:
   int Trees = 4;
   int Branching = 16;
   bool Converged = false;
+  double SearchShare = 0.0;
 
 private:
   vtkBTFTextonAnalysis(const vtkBTFTextonAnalysis&) = delete;
