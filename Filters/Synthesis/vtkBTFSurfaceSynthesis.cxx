@@ -32,6 +32,7 @@
 #include <flann/flann.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -117,8 +118,20 @@ struct Level
   std::vector<float> Vectors;
   std::unique_ptr<FlannIndex> Index;
   std::unique_ptr<FlannIndex> Linear;          // the brute-force scan, with CompareSearch
-  std::vector<int> Similar;                    // texel x KCoherence
   std::vector<std::vector<vtkIdType>> Colours; // level-local vertices
+  // The k-coherence sets (texel x KCoherence), each searched for when a
+  // vertex first needs it (see SimilarTexels; mutable: filled in by the
+  // passes), and whether it is ready.
+  mutable std::vector<int> Similar;
+  mutable std::unique_ptr<std::atomic<unsigned char>[]> SimilarState;
+  int K = 0;
+  flann::SearchParams SimilarParams;
+
+  bool HasSimilar(int q) const
+  {
+    return this->SimilarState && this->SimilarState[q].load(std::memory_order_acquire) == Ready;
+  }
+  static constexpr unsigned char Ready = 2;
 };
 
 // The frame (T, B) of every vertex: T orthogonal to N, B = N x T.
@@ -241,8 +254,8 @@ void Neighbourhoods(
 }
 
 // The sample's grid neighbourhood offsets of a level; with search, also
-// their vectors, FLANN index (and linear scan) and the k most similar
-// texels of every texel.
+// their vectors, FLANN index (and linear scan) and room for the k-coherence
+// sets (see SimilarTexels).
 void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int k, int checks,
   unsigned int seed, bool search, bool linear)
 {
@@ -296,40 +309,74 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
     level.Linear.reset(new FlannIndex(dataset, flann::LinearIndexParams()));
     level.Linear->buildIndex();
   }
+  level.K = k;
+  level.SimilarParams = flann::SearchParams(checks);
+  level.SimilarParams.cores = 1;
   level.Similar.assign(static_cast<size_t>(texels) * k, 0);
-  if (k == 0)
+  level.SimilarState.reset(new std::atomic<unsigned char>[texels]);
+  for (int q = 0; q < texels; ++q)
   {
-    return;
+    level.SimilarState[q].store(0, std::memory_order_relaxed);
   }
+}
+
+// The KCoherence texels whose grid neighbourhoods are nearest to texel q's
+// (itself left out; q where fewer are found), into set: a FLANN search of
+// q's own vector.
+void SearchSimilar(
+  const Level& level, int q, int* set, std::vector<size_t>& indices, std::vector<float>& distances)
+{
+  const int k = level.K;
+  const int texels = static_cast<int>(level.Index->size());
   const int want = std::min(k + 1, texels);
-  flann::SearchParams params(checks);
-  params.cores = 1;
-  // Each texel's search is independent of the others': in parallel.
-  vtkSMPTools::For(0, texels,
-    [&](int first, int last)
+  const size_t dim = level.Index->veclen();
+  indices.resize(want);
+  distances.resize(want);
+  // (FLANN's matrices take no const data; the query is only read.)
+  flann::Matrix<float> query(
+    const_cast<float*>(level.Vectors.data()) + static_cast<size_t>(q) * dim, 1, dim);
+  flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
+  flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
+  const int got =
+    level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, level.SimilarParams);
+  int filled = 0;
+  for (int j = 0; j < got && filled < k; ++j)
+  {
+    if (static_cast<int>(indices[j]) != q)
     {
-      std::vector<size_t> indices(want);
-      std::vector<float> distances(want);
-      for (int q = first; q < last; ++q)
-      {
-        flann::Matrix<float> query(level.Vectors.data() + static_cast<size_t>(q) * dim, 1, dim);
-        flann::Matrix<size_t> indexMatrix(indices.data(), 1, want);
-        flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
-        const int got = level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, params);
-        int filled = 0;
-        for (int j = 0; j < got && filled < k; ++j)
-        {
-          if (static_cast<int>(indices[j]) != q)
-          {
-            level.Similar[static_cast<size_t>(q) * k + filled++] = static_cast<int>(indices[j]);
-          }
-        }
-        for (; filled < k; ++filled)
-        {
-          level.Similar[static_cast<size_t>(q) * k + filled] = q;
-        }
-      }
-    });
+      set[filled++] = static_cast<int>(indices[j]);
+    }
+  }
+  for (; filled < k; ++filled)
+  {
+    set[filled] = q;
+  }
+}
+
+// The k-coherence set of texel q, searched for on its first use (the
+// levels' vertices need about 15 % to all of the texels' sets, fewer at the
+// coarse levels). A set depends on the index and q only, so which thread
+// searches first does not change it: a thread that finds q's set being
+// searched for by another searches for it too, into spare.
+const int* SimilarTexels(const Level& level, int q, std::vector<int>& spare,
+  std::vector<size_t>& indices, std::vector<float>& distances)
+{
+  int* set = level.Similar.data() + static_cast<size_t>(q) * level.K;
+  std::atomic<unsigned char>& state = level.SimilarState[q];
+  if (state.load(std::memory_order_acquire) == Level::Ready)
+  {
+    return set;
+  }
+  unsigned char expected = 0;
+  if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel))
+  {
+    SearchSimilar(level, q, set, indices, distances);
+    state.store(Level::Ready, std::memory_order_release);
+    return set;
+  }
+  spare.resize(level.K);
+  SearchSimilar(level, q, spare.data(), indices, distances);
+  return spare.data();
 }
 
 // The mean texton distance over the neighbours of local vertex i for the
@@ -418,8 +465,8 @@ double ChiSquared(const std::vector<double>& h, const std::vector<double>& g)
 // description): the least mean texton distance between its grid
 // neighbourhood at the finest level and that of a texel farther than
 // radius, by a scan of all texels that drops a texel as soon as its partial
-// sum exceeds the best (exact; the k most similar texels first, for an
-// early bound).
+// sum exceeds the best (exact; the k most similar texels first, where the
+// passes searched for them, for an early bound).
 std::vector<double> SampleErrors(const Level& finest, const Sample& sample, double radius, int k)
 {
   const int width = sample.Width;
@@ -464,7 +511,7 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
           }
           best = std::min(best, sum);
         };
-        for (int s = 0; similar && s < k; ++s)
+        for (int s = 0; similar && finest.HasSimilar(q) && s < k; ++s)
         {
           consider(finest.Similar[static_cast<size_t>(q) * k + s]);
         }
@@ -484,6 +531,9 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
 struct Scratch
 {
   std::vector<int> Labels;
+  std::vector<int> Similar;
+  std::vector<size_t> SimilarIndices;
+  std::vector<float> SimilarDistances;
   std::vector<double> Candidates;
   std::vector<float> Query;
   std::vector<size_t> Indices;
@@ -603,9 +653,12 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
     const double qx = std::floor(bx + 0.5);
     const double qy = std::floor(by + 0.5);
     const int q = sample.Texel(qx, qy);
+    const int* set = k > 0
+      ? SimilarTexels(level, q, scratch.Similar, scratch.SimilarIndices, scratch.SimilarDistances)
+      : nullptr;
     for (int s = 0; s < k; ++s)
     {
-      const int similar = level.Similar[static_cast<size_t>(q) * k + s];
+      const int similar = set[s];
       candidates.push_back(similar % width + (bx - qx));
       candidates.push_back(similar / width + (by - qy));
     }

@@ -60,9 +60,11 @@
  * - its current coordinate;
  * - k-coherence: for every neighbour n, the coherent coordinate
  *   b = s_n - o_n and, with q the texel nearest b, q' + (b - q) for the
- *   KCoherence texels q' most similar to q (precomputed per level, by
- *   comparing the sample's own neighbourhoods of the level's grid:
- *   the textons at the integer offsets g 2^k with |g| <= NeighbourhoodRadius);
+ *   KCoherence texels q' most similar to q (per level, by comparing the
+ *   sample's own neighbourhoods of the level's grid: the textons at the
+ *   integer offsets g 2^k with |g| <= NeighbourhoodRadius; a FLANN search
+ *   in the index below, made when a vertex first needs q's set, so only
+ *   for the texels that the level's vertices reach);
  * - FLANN: the texels whose grid neighbourhoods are nearest (a FLANN
  *   k-means tree, Checks leaves visited, FLANNNeighbours results) to the
  *   vertex's neighbourhood resampled on that grid (at each grid offset the
@@ -121,9 +123,11 @@
  * - `SynthesisMeasureSeconds`: the time of the quality figures above (part
  *   of SynthesisSeconds);
  * - `SynthesisSampleSeconds`: the time of what depends on the sample and
- *   the parameters only (the levels' grid neighbourhoods of the sample,
- *   their FLANN indices and k-coherence sets; part of SynthesisSeconds),
- *   which a synthesis of several meshes from one sample could share;
+ *   the parameters only (the levels' grid neighbourhoods of the sample and
+ *   their FLANN indices; part of SynthesisSeconds), which a synthesis of
+ *   several meshes from one sample could share (the k-coherence sets depend
+ *   on the sample only too, but are searched for during the passes, where
+ *   needed, and counted there);
  * - `SynthesisCoherence`: the share of the finest level's neighbour pairs
  *   (v, n) whose sample coordinates differ by the offset o_n within half a
  *   texel (periodic);

@@ -189,7 +189,8 @@ def main():
                               full["cpu_seconds"], "less affected by other load; speed-up = 1 / ratio"),
         "speedup_per_mesh": figure(
             "k-coherence + FLANN synthesis time less the sample's precomputation (grid neighbourhoods, "
-            "FLANN indices, k-coherence sets: SynthesisSampleSeconds)",
+            "FLANN indices: SynthesisSampleSeconds; the k-coherence sets are searched for during the "
+            "passes, where needed)",
             fast["synthesis_seconds"] - fast["sample_seconds"], "s", "exhaustive search's, less its own",
             full["synthesis_seconds"] - full["sample_seconds"],
             "what one more mesh from the same sample costs; speed-up = 1 / ratio"),
