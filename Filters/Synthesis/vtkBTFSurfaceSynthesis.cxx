@@ -297,12 +297,14 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
   // into b, so with b^3 about the texels (b = 16 for 64 x 64) the leaves
   // would hold one texel each and every check would cost a descent (about
   // 3 b distances); b = (2 n)^(1/3) leaves about b / 2 texels in a leaf.
-  // 3 k-means iterations per node (FLANN's default 11 made the index cost
-  // more than the searches, for the same neighbourhood error).
+  // 1 k-means iteration per node after the k-means++ seeding (FLANN's
+  // default 11 made the index cost more than the searches; 3 cost a third
+  // more than 1 for the same neighbourhood error, 1.65 +- 0.1 over seeds
+  // 1-3 on bunny00 at 10k vertices, hole 64^2).
   const int branching = std::max(
     8, std::min(64, static_cast<int>(std::cbrt(2.0 * static_cast<double>(texels)) + 1e-9)));
   level.Index.reset(
-    new FlannIndex(dataset, flann::KMeansIndexParams(branching, 3, flann::FLANN_CENTERS_KMEANSPP)));
+    new FlannIndex(dataset, flann::KMeansIndexParams(branching, 1, flann::FLANN_CENTERS_KMEANSPP)));
   level.Index->buildIndex();
   if (linear)
   {
