@@ -24,6 +24,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -220,37 +221,58 @@ vtkIdType Closest(vtkStaticPointLocator* locator, const double x[3], vtkIdList* 
   return best;
 }
 
-// The neighbours of every vertex of a level within radius (3D).
+// The neighbours of every vertex of a level within radius (3D). Each
+// vertex's query is independent of the others' (the static locator is
+// thread safe once built): in parallel, then gathered in vertex order.
 void Neighbourhoods(
   Level& level, vtkPoints* points, const std::vector<double>& frames, double radius, double scale)
 {
   auto locator = Locator(points, level.Vertices);
   const vtkIdType n = static_cast<vtkIdType>(level.Vertices.size());
-  level.Start.assign(1, 0);
-  level.Neighbours.clear();
-  level.Offsets.clear();
-  vtkNew<vtkIdList> found;
+  std::vector<std::vector<vtkIdType>> found(n);
+  vtkSMPThreadLocalObject<vtkIdList> lists;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      vtkIdList* list = lists.Local();
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        double x[3];
+        points->GetPoint(level.Vertices[i], x);
+        locator->FindPointsWithinRadius(radius, x, list);
+        std::vector<vtkIdType>& ids = found[i];
+        for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+        {
+          if (list->GetId(j) != i)
+          {
+            ids.push_back(list->GetId(j));
+          }
+        }
+        std::sort(ids.begin(), ids.end());
+      }
+    });
+  level.Start.assign(n + 1, 0);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const vtkIdType v = level.Vertices[i];
-    locator->FindPointsWithinRadius(radius, points->GetPoint(v), found);
-    std::vector<vtkIdType> ids(
-      found->GetPointer(0), found->GetPointer(0) + found->GetNumberOfIds());
-    std::sort(ids.begin(), ids.end());
-    for (vtkIdType j : ids)
-    {
-      if (j == i)
-      {
-        continue;
-      }
-      double o[2];
-      Offset(frames.data(), points, v, level.Vertices[j], scale, o);
-      level.Neighbours.push_back(j);
-      level.Offsets.push_back(o[0]);
-      level.Offsets.push_back(o[1]);
-    }
-    level.Start.push_back(static_cast<vtkIdType>(level.Neighbours.size()));
+    level.Start[i + 1] = level.Start[i] + static_cast<vtkIdType>(found[i].size());
   }
+  level.Neighbours.resize(level.Start[n]);
+  level.Offsets.resize(2 * level.Start[n]);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        vtkIdType entry = level.Start[i];
+        for (vtkIdType j : found[i])
+        {
+          level.Neighbours[entry] = j;
+          Offset(frames.data(), points, level.Vertices[i], level.Vertices[j], scale,
+            &level.Offsets[2 * entry]);
+          ++entry;
+        }
+      }
+    });
 }
 
 // The sample's grid neighbourhood offsets of a level; with search, also
