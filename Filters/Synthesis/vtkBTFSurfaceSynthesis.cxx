@@ -36,6 +36,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -1159,6 +1160,29 @@ int vtkBTFSurfaceSynthesis::RequestData(
     : LevelsForSample(width, height, this->NeighbourhoodRadius);
   std::mt19937_64 rng(this->Seed);
   std::vector<Level> levels(nl);
+  for (int l = 0; l < nl; ++l)
+  {
+    levels[l].Spread = std::ldexp(1.0, nl - 1 - l);
+  }
+  // The sample's part of every level (grid vectors and FLANN index; serial,
+  // FLANN's seeding draws from the C library's one generator) on a thread of
+  // its own, beside the mesh's part below (the hierarchy, neighbourhoods and
+  // colours, which use the other fields of the levels and no FLANN): the
+  // same results, and a serial step less. The future waits for it when
+  // destroyed, on any return.
+  const bool exhaustive = this->CandidateMode == Exhaustive;
+  std::future<double> sampleSeconds = std::async(std::launch::async,
+    [&]()
+    {
+      const auto sampleStarted = std::chrono::steady_clock::now();
+      for (int l = 0; l < nl; ++l)
+      {
+        SampleNeighbourhoods(levels[l], sample, this->NeighbourhoodRadius,
+          exhaustive ? 0 : this->KCoherence, this->Checks,
+          this->Seed + static_cast<unsigned int>(l), !exhaustive, this->CompareSearch);
+      }
+      return vtkBTFMetrics::SecondsSince(sampleStarted);
+    });
   levels[nl - 1].Vertices.resize(nv);
   std::iota(levels[nl - 1].Vertices.begin(), levels[nl - 1].Vertices.end(), vtkIdType(0));
   {
@@ -1190,26 +1214,19 @@ int vtkBTFSurfaceSynthesis::RequestData(
       std::sort(levels[l].Vertices.begin(), levels[l].Vertices.end());
     }
   }
-  double sampleSeconds = 0.0;
   for (int l = 0; l < nl; ++l)
   {
     Level& level = levels[l];
-    level.Spread = std::ldexp(1.0, nl - 1 - l);
     Neighbourhoods(
       level, points, frames, this->NeighbourhoodRadius * level.Spread / this->Scale, this->Scale);
     Colour(level, rng);
-    const bool exhaustive = this->CandidateMode == Exhaustive;
-    const auto sampleStarted = std::chrono::steady_clock::now();
-    SampleNeighbourhoods(level, sample, this->NeighbourhoodRadius,
-      exhaustive ? 0 : this->KCoherence, this->Checks, this->Seed + static_cast<unsigned int>(l),
-      !exhaustive, this->CompareSearch);
-    sampleSeconds += vtkBTFMetrics::SecondsSince(sampleStarted);
     if (this->GetAbortExecute())
     {
       output->Initialize();
       return 1;
     }
   }
+  const double samplePartSeconds = sampleSeconds.get();
 
   // Synthesis.
   std::vector<double> coordinates; // 2 per level vertex
@@ -1442,7 +1459,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     output->GetFieldData()->AddArray(array);
   }
   addValue(MEASURE_SECONDS(), measureSeconds);
-  addValue(SAMPLE_SECONDS(), sampleSeconds);
+  addValue(SAMPLE_SECONDS(), samplePartSeconds);
   addValue(SECONDS(), vtkBTFMetrics::SecondsSince(started));
   this->UpdateProgress(1.0);
   return 1;

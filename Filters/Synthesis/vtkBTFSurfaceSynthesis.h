@@ -127,7 +127,8 @@
  *   their FLANN indices; part of SynthesisSeconds), which a synthesis of
  *   several meshes from one sample could share (the k-coherence sets depend
  *   on the sample only too, but are searched for during the passes, where
- *   needed, and counted there);
+ *   needed, and counted there); it runs on a thread of its own beside the
+ *   mesh's hierarchy, so SynthesisSeconds less it undercounts the rest;
  * - `SynthesisCoherence`: the share of the finest level's neighbour pairs
  *   (v, n) whose sample coordinates differ by the offset o_n within half a
  *   texel (periodic);

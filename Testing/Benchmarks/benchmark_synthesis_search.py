@@ -17,7 +17,8 @@ all in the same run:
   the quality measurements, SynthesisMeasureSeconds; median of --repeats
   runs for k-coherence, one exhaustive run) and its speed-up (goal at least
   20x; also in CPU time, and less SynthesisSampleSeconds, the part that
-  depends on the sample only), the mean and 95th-percentile neighbourhood
+  depends on the sample only, which runs beside the mesh's hierarchy, so
+  that this speed-up is an upper bound), the mean and 95th-percentile neighbourhood
   errors and their ratio
   (goal at most 1.05), beside the sample's own error and a random
   assignment's;
@@ -193,7 +194,9 @@ def main():
             "passes, where needed)",
             fast["synthesis_seconds"] - fast["sample_seconds"], "s", "exhaustive search's, less its own",
             full["synthesis_seconds"] - full["sample_seconds"],
-            "what one more mesh from the same sample costs; speed-up = 1 / ratio"),
+            "what one more mesh from the same sample costs, at least (the sample's part runs beside the "
+            "mesh's hierarchy, so the difference also leaves out time of the mesh's); speed-up = 1 / "
+            "ratio, an upper bound"),
         "error_mean": figure("k-coherence + FLANN mean neighbourhood error", fast["error_mean"], "",
                              "exhaustive search's", full["error_mean"], "goal at most 1.05"),
         "error_p95": figure("k-coherence + FLANN 95th-percentile neighbourhood error", fast["error_p95"],
