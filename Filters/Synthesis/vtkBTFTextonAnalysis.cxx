@@ -48,17 +48,24 @@ double Uniform(std::mt19937_64& rng)
 // never skips a computation whose result could have mattered.
 constexpr double BoundMargin = 0.999;
 
-// Per point, the Lloyd iterations' state (Hamerly 2010): its label, an
-// upper bound on its distance to the labelled centre and a lower bound on
-// its distance to every other centre (distances, not squared).
+// Per point, the Lloyd iterations' state (Elkan 2003): its label, an upper
+// bound on its distance to the labelled centre and, for each centre c, a
+// lower bound on its distance to c (distances, not squared; point i's
+// bound for c at Lower[i k + c]).
 struct Assignment
 {
-  explicit Assignment(vtkIdType n)
-    : Labels(n, -1)
+  Assignment(vtkIdType n, int k)
+    : Centers(k)
+    , Labels(n, -1)
     , Upper(n, VTK_DOUBLE_MAX)
-    , Lower(n, VTK_DOUBLE_MAX)
+    , Lower(static_cast<size_t>(n) * k, 0.0)
   {
   }
+  double* LowerOf(vtkIdType i)
+  {
+    return this->Lower.data() + static_cast<size_t>(i) * this->Centers;
+  }
+  int Centers;
   std::vector<int> Labels;
   std::vector<double> Upper;
   std::vector<double> Lower;
@@ -92,22 +99,19 @@ bool SeedCenters(const float* points, vtkIdType n, int dim, int k, std::mt19937_
         for (vtkIdType i = begin; i < end; ++i)
         {
           const int s = state.Labels[i];
+          double* lower = state.LowerOf(i);
           if (s >= 0 && state.Upper[i] < BoundMargin * 0.5 * separation[s])
           {
-            state.Lower[i] = std::min(state.Lower[i], separation[s] - state.Upper[i]);
+            lower[j] = separation[s] - state.Upper[i];
             continue;
           }
           const double d = SquaredDistance(points + i * dim, c, dim);
+          lower[j] = std::sqrt(d);
           if (d < nearest[i])
           {
-            state.Lower[i] = std::min(state.Lower[i], state.Upper[i]);
             nearest[i] = d;
-            state.Upper[i] = std::sqrt(d);
+            state.Upper[i] = lower[j];
             state.Labels[i] = j;
-          }
-          else
-          {
-            state.Lower[i] = std::min(state.Lower[i], std::sqrt(d));
           }
         }
       });
@@ -150,43 +154,68 @@ bool SeedCenters(const float* points, vtkIdType n, int dim, int k, std::mt19937_
   }
 }
 
-// Centres to the means of their points, each dimension summed in point
-// order whatever the threads; counts gets the points of each centre.
-void UpdateCenters(const float* points, vtkIdType n, int dim, int k, const std::vector<int>& labels,
-  std::vector<vtkIdType>& counts, std::vector<double>& centers)
+// The sums of the points of each centre and their counts, for the means:
+// from scratch without previous labels, otherwise moving only the points
+// whose label changed from previous (the sums of the others stand). Each
+// dimension is summed in point order whatever the threads.
+void SumCenters(const float* points, vtkIdType n, int dim, int k, const std::vector<int>& labels,
+  const std::vector<int>* previous, std::vector<vtkIdType>& counts, std::vector<double>& sums)
 {
-  counts.assign(k, 0);
+  std::vector<vtkIdType> moved;
+  if (!previous)
+  {
+    counts.assign(k, 0);
+    sums.assign(static_cast<size_t>(k) * dim, 0.0);
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    ++counts[labels[i]];
+    if (!previous || (*previous)[i] != labels[i])
+    {
+      moved.push_back(i);
+      ++counts[labels[i]];
+      if (previous)
+      {
+        --counts[(*previous)[i]];
+      }
+    }
   }
   vtkSMPTools::For(0, dim,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (int j = 0; j < k; ++j)
+      for (vtkIdType i : moved)
       {
-        std::fill(centers.begin() + j * dim + begin, centers.begin() + j * dim + end, 0.0);
-      }
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        double* c = centers.data() + static_cast<size_t>(labels[i]) * dim;
         const float* p = points + i * dim;
+        double* to = sums.data() + static_cast<size_t>(labels[i]) * dim;
         for (vtkIdType d = begin; d < end; ++d)
         {
-          c[d] += p[d];
+          to[d] += p[d];
         }
-      }
-      for (int j = 0; j < k; ++j)
-      {
-        if (counts[j] > 0)
+        if (previous)
         {
+          double* from = sums.data() + static_cast<size_t>((*previous)[i]) * dim;
           for (vtkIdType d = begin; d < end; ++d)
           {
-            centers[j * dim + d] /= static_cast<double>(counts[j]);
+            from[d] -= p[d];
           }
         }
       }
     });
+}
+
+// Centres with points to the means of their points.
+void UpdateCenters(const std::vector<vtkIdType>& counts, const std::vector<double>& sums, int dim,
+  std::vector<double>& centers)
+{
+  for (size_t j = 0; j < counts.size(); ++j)
+  {
+    if (counts[j] > 0)
+    {
+      for (size_t d = j * dim; d < (j + 1) * dim; ++d)
+      {
+        centers[d] = sums[d] / static_cast<double>(counts[j]);
+      }
+    }
+  }
 }
 
 // Empty centres re-seeded at the points farthest from their own centres.
@@ -243,8 +272,8 @@ public:
   }
 
   // The centres, k of dim values (float copies, the ones the distances
-  // are measured to); after the first call, how far each moved, and half
-  // the distance of each to its nearest other one.
+  // are measured to); after the first call, how far each moved; half the
+  // distances between any two, and of each to its nearest other one.
   void SetCenters(const std::vector<double>& centers, int k, int dim)
   {
     std::vector<float> previous(centers.begin(), centers.end());
@@ -259,22 +288,14 @@ public:
           SquaredDistance(previous.data() + static_cast<size_t>(c) * dim, this->Center(c), dim));
       }
     }
-    this->Farthest = static_cast<int>(
-      std::max_element(this->Drift.begin(), this->Drift.end()) - this->Drift.begin());
-    this->SecondDrift = 0.0;
-    for (int c = 0; c < k; ++c)
-    {
-      if (c != this->Farthest)
-      {
-        this->SecondDrift = std::max(this->SecondDrift, this->Drift[c]);
-      }
-    }
     this->HalfSeparation.assign(k, VTK_DOUBLE_MAX);
+    this->HalfDistances.assign(static_cast<size_t>(k) * k, 0.0);
     for (int a = 0; a < k; ++a)
     {
       for (int b = a + 1; b < k; ++b)
       {
         const double d = 0.5 * std::sqrt(SquaredDistance(this->Center(a), this->Center(b), dim));
+        this->HalfDistances[a * k + b] = this->HalfDistances[b * k + a] = d;
         this->HalfSeparation[a] = std::min(this->HalfSeparation[a], d);
         this->HalfSeparation[b] = std::min(this->HalfSeparation[b], d);
       }
@@ -305,36 +326,54 @@ public:
   }
 
   // Points [begin, end) after the last SetCenters: the bounds move with
-  // the centres (the upper one by its centre's drift, the lower one by the
-  // largest drift of the others), and a point keeps its centre a when its
-  // distance to a, the upper bound first and then the exact distance, is
-  // below the lower bound or below half the distance from a to a's nearest
-  // other centre (Elkan 2003, lemma 1). own gets, for each point that
-  // needs a search, its squared distance to a, and -1 for the others.
-  // Returns the searches needed.
+  // the centres' drifts, and a point keeps its centre a when, for every
+  // other centre c, its distance to a (the upper bound first, then the
+  // exact distance) is below the lower bound for c or below half the
+  // distance from a to c (Elkan 2003, lemma 1: c is not nearer). own
+  // gets, for each point that needs a search, its squared distance to a,
+  // and -1 for the others. Returns the searches needed.
   vtkIdType Settle(
     const float* points, vtkIdType begin, vtkIdType end, Assignment& state, float* own) const
   {
     const int dim = this->Dimension;
+    const int k = static_cast<int>(this->Drift.size());
     vtkIdType searches = 0;
     for (vtkIdType i = begin; i < end; ++i)
     {
       const int a = state.Labels[i];
+      double* lower = state.LowerOf(i);
+      for (int c = 0; c < k; ++c)
+      {
+        lower[c] -= this->Drift[c];
+      }
+      double upper = state.Upper[i] + this->Drift[a];
+      double d = -1.0;
       own[i] = -1.0f;
-      state.Upper[i] += this->Drift[a];
-      state.Lower[i] -= a == this->Farthest ? this->SecondDrift : this->Drift[this->Farthest];
-      const double bound = BoundMargin * std::max(state.Lower[i], this->HalfSeparation[a]);
-      if (state.Upper[i] < bound)
+      if (upper >= BoundMargin * this->HalfSeparation[a])
       {
-        continue;
+        const double* half = this->HalfDistances.data() + static_cast<size_t>(a) * k;
+        for (int c = 0; c < k; ++c)
+        {
+          const double bound = BoundMargin * std::max(lower[c], half[c]);
+          if (c == a || upper < bound)
+          {
+            continue;
+          }
+          if (d < 0.0)
+          {
+            d = SquaredDistance(points + i * dim, this->Center(a), dim);
+            upper = std::sqrt(d);
+            if (upper < bound)
+            {
+              continue;
+            }
+          }
+          own[i] = static_cast<float>(d);
+          ++searches;
+          break;
+        }
       }
-      const double d = SquaredDistance(points + i * dim, this->Center(a), dim);
-      state.Upper[i] = std::sqrt(d);
-      if (state.Upper[i] >= bound)
-      {
-        own[i] = static_cast<float>(d);
-        ++searches;
-      }
+      state.Upper[i] = upper;
     }
     return searches;
   }
@@ -342,13 +381,14 @@ public:
   // The points of [begin, end) that Settle left (own[i] >= 0) searched in
   // the index: a point moves only to a strictly nearer centre than its
   // own, so that no assignment raises a point's distance whatever the
-  // search's approximation. After the linear scan (exact), the lower bound
-  // is the distance to the second nearest centre; after an approximate
-  // search, it follows from the triangle inequality.
+  // search's approximation. The linear scan (exact) gives the distances to
+  // all centres, the lower bounds; after an approximate search they follow
+  // from the triangle inequality where that is tighter.
   void Search(
     const float* points, vtkIdType begin, vtkIdType end, Assignment& state, const float* own) const
   {
     const int dim = this->Dimension;
+    const int k = static_cast<int>(this->Drift.size());
     std::vector<vtkIdType> searched;
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -362,8 +402,8 @@ public:
     {
       return;
     }
-    const bool exact = this->Method == vtkBTFTextonAnalysis::Linear && this->Drift.size() > 1;
-    const size_t knn = exact ? 2 : 1;
+    const bool exact = this->Method == vtkBTFTextonAnalysis::Linear;
+    const size_t knn = exact ? k : 1;
     std::vector<float> queries(count * dim);
     for (size_t j = 0; j < count; ++j)
     {
@@ -379,22 +419,28 @@ public:
     for (size_t j = 0; j < count; ++j)
     {
       const vtkIdType i = searched[j];
-      const int nearest = static_cast<int>(found[j * knn]);
-      if (distances[j * knn] < own[i])
+      const int previous = state.Labels[i];
+      double* lower = state.LowerOf(i);
+      const size_t* f = found.data() + j * knn;
+      const float* fd = distances.data() + j * knn;
+      if (fd[0] < own[i])
       {
-        state.Labels[i] = nearest;
-        state.Upper[i] = std::sqrt(static_cast<double>(distances[j * knn]));
+        state.Labels[i] = static_cast<int>(f[0]);
+        state.Upper[i] = std::sqrt(static_cast<double>(fd[0]));
       }
-      const int a = state.Labels[i];
-      if (exact)
+      for (size_t r = 0; r < knn; ++r)
       {
-        // The distance to the nearest centre other than a.
-        const size_t other = nearest == a ? j * knn + 1 : j * knn;
-        state.Lower[i] = std::sqrt(static_cast<double>(distances[other]));
+        lower[f[r]] = std::sqrt(static_cast<double>(fd[r]));
       }
-      else
+      if (!exact)
       {
-        state.Lower[i] = std::max(0.0, 2.0 * this->HalfSeparation[a] - state.Upper[i]);
+        const int a = state.Labels[i];
+        const double* half = this->HalfDistances.data() + static_cast<size_t>(a) * k;
+        for (int c = 0; c < k; ++c)
+        {
+          lower[c] = std::max(lower[c], 2.0 * half[c] - state.Upper[i]);
+        }
+        lower[previous] = std::sqrt(static_cast<double>(own[i]));
       }
     }
   }
@@ -412,9 +458,8 @@ private:
   flann::SearchParams Params;
   std::vector<float> Centers;
   std::vector<double> Drift;
-  int Farthest = 0;         // the centre that drifted most
-  double SecondDrift = 0.0; // the largest drift of the others
   std::vector<double> HalfSeparation;
+  std::vector<double> HalfDistances;
   std::unique_ptr<FlannIndex> Index;
 };
 
@@ -600,7 +645,7 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
   // k-means++ seeding, which also assigns every point to its nearest seed.
   std::mt19937_64 rng(this->Seed);
   std::vector<vtkIdType> seeds;
-  Assignment state(n);
+  Assignment state(n, k);
   if (!SeedCenters(
         points, n, dim, k, rng, [&](int j) { return progress(0.1 * j / k); }, seeds, state))
   {
@@ -621,13 +666,16 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
   std::vector<float> own(n);
   std::vector<int> previous;
   std::vector<vtkIdType> counts;
+  std::vector<double> sums;
   vtkIdType searches = 0;
   try
   {
     int iterations = 0;
     while (iterations < this->MaximumIterations)
     {
-      UpdateCenters(points, n, dim, k, state.Labels, counts, centers);
+      SumCenters(
+        points, n, dim, k, state.Labels, iterations > 0 ? &previous : nullptr, counts, sums);
+      UpdateCenters(counts, sums, dim, centers);
       ReseedEmpty(points, n, dim, state.Labels, counts, centers);
       ++iterations;
       if (!progress(0.1 + 0.9 * iterations / this->MaximumIterations))

@@ -49,29 +49,34 @@
  * some textons stay empty (TextonCounts 0).
  *
  * The triangle inequality spares most distances without changing a
- * result (Hamerly 2010, Elkan 2003): the seeding does not compare a texel
- * with a new seed when its nearest seed lies within half the distance to
- * the new one; in an assignment, each texel carries an upper bound on its
- * distance to its centre and a lower bound on the distance to every other
- * centre, moved by the centres' drifts, and keeps its centre without a
- * search when the upper bound, or else its exact distance, is below the
- * lower bound or below half the distance from its centre to the nearest
- * other centre. The others are searched, and a texel moves only to a
- * strictly nearer centre than its own (so that no assignment raises a
- * texel's distance, whatever the search's approximation). The share of
- * texels searched is in `KMeansSearchShare`. The search goes through FLANN
- * (SearchMethod), whose indices here use the filter's vectorized squared
- * distance (FLANN's own L2 is a scalar loop):
- * - KMeansTree (default): FLANN's hierarchical k-means tree (Branching,
- *   k-means++ centres), comparing about Checks centres per texel (FLANN
- *   stops after the leaf in which the count reaches Checks);
+ * result (Elkan 2003): the seeding does not compare a texel with a new
+ * seed when its nearest seed lies within half the distance to the new
+ * one; in an assignment, each texel carries an upper bound on its distance
+ * to its centre and, for every other centre, a lower bound on the distance
+ * to it, all moved by the centres' drifts, and keeps its centre without a
+ * search when, for every other centre c, the upper bound (or else its
+ * exact distance) is below the lower bound for c or below half the
+ * distance between the two centres. The others are searched, and a texel
+ * moves only to a strictly nearer centre than its own (so that no
+ * assignment raises a texel's distance, whatever the search's
+ * approximation). The share of texels searched is in `KMeansSearchShare`.
+ * The search goes through FLANN (SearchMethod), whose indices here use the
+ * filter's vectorized squared distance (FLANN's own L2 is a scalar loop):
+ * - Linear (default): FLANN's linear scan, the exact nearest centre; its
+ *   distances to all centres make the lower bounds exact, so that few
+ *   texels need a search again. On the hole geometry maps (128 x 128
+ *   texels, N = 12, 64 textons) 7 % of the texels were searched per
+ *   assignment, and the whole analysis took a third of the CPU time of
+ *   KMeansTree with the same labels;
+ * - KMeansTree: FLANN's hierarchical k-means tree (Branching, k-means++
+ *   centres), comparing about Checks centres per texel (FLANN stops after
+ *   the leaf in which the count reaches Checks); the lower bounds follow
+ *   from the triangle inequality only (40 % searched on the same maps);
  * - KDTreeForest: FLANN's randomized kd-trees (Trees of them; one centre
  *   per leaf), comparing Checks centres per texel. Debian's FLANN 1.9.2
  *   shuffles the points with std::random_device before building each
- *   tree, so this method's
- *   results may differ from run to run (slightly, as an approximate search
- *   does); the other two are deterministic;
- * - Linear: FLANN's linear scan, the exact nearest centre.
+ *   tree, so this method's results may differ from run to run (slightly,
+ *   as an approximate search does); the other two are deterministic.
  * FLANN's own random numbers (std::rand) are seeded from Seed and the
  * iteration before each index is built. Everything else is computed so
  * that the same input and parameters give the same bytes on any number of
@@ -178,8 +183,8 @@ public:
    * still change when the Lloyd iterations stop as converged. Default
    * 0.001; 0 iterates until no label changes. On 128 x 128 texels the
    * assignment changes fewer than 0.15 % of the labels from about the 24th
-   * iteration on, but some for another 25 (an approximate search and a few
-   * texels between two centres).
+   * iteration on, but some for another 25 (a few texels between two
+   * centres).
    */
   vtkSetMacro(ConvergenceShare, double);
   vtkGetMacro(ConvergenceShare, double);
@@ -195,7 +200,7 @@ public:
   ///@{
   /**
    * How the assignment step finds the nearest centre (see the class
-   * description). Default KMeansTree.
+   * description). Default Linear.
    */
   vtkSetClampMacro(SearchMethod, int, KMeansTree, Linear);
   vtkGetMacro(SearchMethod, int);
@@ -260,7 +265,7 @@ protected:
   unsigned int Seed = 1;
   int MaximumIterations = 100;
   double ConvergenceShare = 0.001;
-  int SearchMethod = KMeansTree;
+  int SearchMethod = Linear;
   int Checks = 32;
   int Trees = 4;
   int Branching = 16;
