@@ -121,17 +121,21 @@ struct Level
   std::unique_ptr<FlannIndex> Index;
   std::unique_ptr<FlannIndex> Linear;          // the brute-force scan, with CompareSearch
   std::vector<std::vector<vtkIdType>> Colours; // level-local vertices
-  // The k-coherence sets (texel x KCoherence), each searched for when a
-  // vertex first needs it (see SimilarTexels; mutable: filled in by the
-  // passes), and whether it is ready.
-  mutable std::vector<int> Similar;
-  mutable std::unique_ptr<std::atomic<unsigned char>[]> SimilarState;
+  // The k-coherence sets (see SimilarTexels): every texel's representative
+  // (the first texel of the same grid labels, so of the same vector), the
+  // representatives' searches (KCoherence + 1 texels each, -1 where fewer
+  // were found), made when a vertex first needs one (mutable: filled in by
+  // the passes), and whether each is ready.
+  std::vector<int> Representative;
+  mutable std::vector<int> Found;
+  mutable std::unique_ptr<std::atomic<unsigned char>[]> FoundState;
   int K = 0;
   flann::SearchParams SimilarParams;
 
   bool HasSimilar(int q) const
   {
-    return this->SimilarState && this->SimilarState[q].load(std::memory_order_acquire) == Ready;
+    return this->FoundState &&
+      this->FoundState[this->Representative[q]].load(std::memory_order_acquire) == Ready;
   }
   static constexpr unsigned char Ready = 2;
 };
@@ -276,6 +280,29 @@ void Neighbourhoods(
     });
 }
 
+// For every texel, the first texel whose row of labels (size each) is the
+// same as its own.
+std::vector<int> Representatives(const std::vector<int>& labels, size_t size, int texels)
+{
+  std::vector<int> order(texels);
+  std::iota(order.begin(), order.end(), 0);
+  const auto row = [&](int q) { return labels.begin() + q * size; };
+  // Rows in order, and the same rows by texel.
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b)
+    {
+      const auto m = std::mismatch(row(a), row(a) + size, row(b));
+      return m.first == row(a) + size ? a < b : *m.first < *m.second;
+    });
+  std::vector<int> representative(texels);
+  for (int i = 0; i < texels; ++i)
+  {
+    const bool same = i > 0 && std::equal(row(order[i]), row(order[i]) + size, row(order[i - 1]));
+    representative[order[i]] = same ? representative[order[i - 1]] : order[i];
+  }
+  return representative;
+}
+
 // The sample's grid neighbourhood offsets of a level; with search, also
 // their vectors, FLANN index (and linear scan) and room for the k-coherence
 // sets (see SimilarTexels).
@@ -301,15 +328,18 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
   const int texels = sample.Width * sample.Height;
   const int e = sample.EmbeddingSize;
   const size_t dim = level.Grid.size() * e;
+  const size_t gridSize = level.Grid.size();
   level.Vectors.assign(static_cast<size_t>(texels) * dim, 0.0f);
+  std::vector<int> labels(static_cast<size_t>(texels) * gridSize);
   for (int q = 0; q < texels; ++q)
   {
     const int x = q % sample.Width;
     const int y = q / sample.Width;
-    for (size_t g = 0; g < level.Grid.size(); ++g)
+    for (size_t g = 0; g < gridSize; ++g)
     {
       const int label = sample.Label(
         x + level.Spread * level.Grid[g].first, y + level.Spread * level.Grid[g].second);
+      labels[q * gridSize + g] = label;
       std::copy(sample.Embedding.begin() + label * e, sample.Embedding.begin() + (label + 1) * e,
         level.Vectors.begin() + q * dim + g * e);
     }
@@ -337,23 +367,22 @@ void SampleNeighbourhoods(Level& level, const Sample& sample, double radius, int
   level.K = k;
   level.SimilarParams = flann::SearchParams(checks);
   level.SimilarParams.cores = 1;
-  level.Similar.assign(static_cast<size_t>(texels) * k, 0);
-  level.SimilarState.reset(new std::atomic<unsigned char>[texels]);
+  level.Representative = Representatives(labels, gridSize, texels);
+  level.Found.assign(static_cast<size_t>(texels) * (k + 1), -1);
+  level.FoundState.reset(new std::atomic<unsigned char>[texels]);
   for (int q = 0; q < texels; ++q)
   {
-    level.SimilarState[q].store(0, std::memory_order_relaxed);
+    level.FoundState[q].store(0, std::memory_order_relaxed);
   }
 }
 
-// The KCoherence texels whose grid neighbourhoods are nearest to texel q's
-// (itself left out; q where fewer are found), into set: a FLANN search of
-// q's own vector.
-void SearchSimilar(
-  const Level& level, int q, int* set, std::vector<size_t>& indices, std::vector<float>& distances)
+// The KCoherence + 1 texels whose grid neighbourhoods are nearest to texel
+// q's, into found (-1 where fewer are found): a FLANN search of q's own
+// vector.
+void SearchFound(const Level& level, int q, int* found, std::vector<size_t>& indices,
+  std::vector<float>& distances)
 {
-  const int k = level.K;
-  const int texels = static_cast<int>(level.Index->size());
-  const int want = std::min(k + 1, texels);
+  const int want = std::min(level.K + 1, static_cast<int>(level.Index->size()));
   const size_t dim = level.Index->veclen();
   indices.resize(want);
   distances.resize(want);
@@ -364,44 +393,62 @@ void SearchSimilar(
   flann::Matrix<float> distanceMatrix(distances.data(), 1, want);
   const int got =
     level.Index->knnSearch(query, indexMatrix, distanceMatrix, want, level.SimilarParams);
-  int filled = 0;
-  for (int j = 0; j < got && filled < k; ++j)
+  std::fill(found, found + level.K + 1, -1);
+  for (int j = 0; j < got; ++j)
   {
-    if (static_cast<int>(indices[j]) != q)
+    found[j] = static_cast<int>(indices[j]);
+  }
+}
+
+// Texel q's k-coherence set, from the search of a texel of the same vector
+// (so the same search): its KCoherence first texels other than q, then q
+// where fewer.
+void SetFromFound(const Level& level, int q, const int* found, int* set)
+{
+  int filled = 0;
+  for (int j = 0; j <= level.K && found[j] >= 0 && filled < level.K; ++j)
+  {
+    if (found[j] != q)
     {
-      set[filled++] = static_cast<int>(indices[j]);
+      set[filled++] = found[j];
     }
   }
-  for (; filled < k; ++filled)
+  for (; filled < level.K; ++filled)
   {
     set[filled] = q;
   }
 }
 
-// The k-coherence set of texel q, searched for on its first use (the
-// levels' vertices need about 15 % to all of the texels' sets, fewer at the
-// coarse levels). A set depends on the index and q only, so which thread
-// searches first does not change it: a thread that finds q's set being
-// searched for by another searches for it too, into spare.
-const int* SimilarTexels(const Level& level, int q, std::vector<int>& spare,
+// The k-coherence set of texel q (the KCoherence texels whose grid
+// neighbourhoods are nearest to its own, itself left out), into set. The
+// search is made once per vector (the texels of the same grid labels share
+// it: 505 to 518 vectors for the 4096 texels of hole 64^2 at the four
+// levels) and when a vertex first needs it (the vertices reach 15 % to all
+// of the texels, fewer at the coarse levels). A search depends on the index
+// and the vector only, so which thread makes it first does not change it: a
+// thread that finds it being made by another makes it too, into spare.
+void SimilarTexels(const Level& level, int q, int* set, std::vector<int>& spare,
   std::vector<size_t>& indices, std::vector<float>& distances)
 {
-  int* set = level.Similar.data() + static_cast<size_t>(q) * level.K;
-  std::atomic<unsigned char>& state = level.SimilarState[q];
-  if (state.load(std::memory_order_acquire) == Level::Ready)
-  {
-    return set;
-  }
+  const int r = level.Representative[q];
+  int* found = level.Found.data() + static_cast<size_t>(r) * (level.K + 1);
+  std::atomic<unsigned char>& state = level.FoundState[r];
   unsigned char expected = 0;
-  if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel))
+  if (state.load(std::memory_order_acquire) != Level::Ready)
   {
-    SearchSimilar(level, q, set, indices, distances);
-    state.store(Level::Ready, std::memory_order_release);
-    return set;
+    if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel))
+    {
+      SearchFound(level, r, found, indices, distances);
+      state.store(Level::Ready, std::memory_order_release);
+    }
+    else
+    {
+      spare.resize(level.K + 1);
+      SearchFound(level, r, spare.data(), indices, distances);
+      found = spare.data();
+    }
   }
-  spare.resize(level.K);
-  SearchSimilar(level, q, spare.data(), indices, distances);
-  return spare.data();
+  SetFromFound(level, q, found, set);
 }
 
 // The mean texton distance over the neighbours of local vertex i for the
@@ -507,7 +554,7 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
         sample.Label(q % width + finest.Grid[o].first, q / width + finest.Grid[o].second);
     }
   }
-  const bool similar = finest.Similar.size() == static_cast<size_t>(texels) * k && k > 0;
+  const bool similar = finest.FoundState && k > 0;
   std::vector<double> errors(texels, std::numeric_limits<double>::quiet_NaN());
   vtkSMPTools::For(0, texels,
     [&](int first, int last)
@@ -536,9 +583,16 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
           }
           best = std::min(best, sum);
         };
-        for (int s = 0; similar && finest.HasSimilar(q) && s < k; ++s)
+        if (similar && finest.HasSimilar(q))
         {
-          consider(finest.Similar[static_cast<size_t>(q) * k + s]);
+          std::vector<int> set(k);
+          SetFromFound(finest, q,
+            finest.Found.data() + static_cast<size_t>(finest.Representative[q]) * (k + 1),
+            set.data());
+          for (int p : set)
+          {
+            consider(p);
+          }
         }
         for (int p = 0; p < texels; ++p)
         {
@@ -557,6 +611,7 @@ struct Scratch
 {
   std::vector<int> Labels;
   std::vector<int> Similar;
+  std::vector<int> SimilarSpare;
   std::vector<size_t> SimilarIndices;
   std::vector<float> SimilarDistances;
   std::vector<double> Candidates;
@@ -678,12 +733,15 @@ void Visit(const Level& level, const Sample& sample, vtkIdType i, int k, int fla
     const double qx = std::floor(bx + 0.5);
     const double qy = std::floor(by + 0.5);
     const int q = sample.Texel(qx, qy);
-    const int* set = k > 0
-      ? SimilarTexels(level, q, scratch.Similar, scratch.SimilarIndices, scratch.SimilarDistances)
-      : nullptr;
+    scratch.Similar.resize(k);
+    if (k > 0)
+    {
+      SimilarTexels(level, q, scratch.Similar.data(), scratch.SimilarSpare, scratch.SimilarIndices,
+        scratch.SimilarDistances);
+    }
     for (int s = 0; s < k; ++s)
     {
-      const int similar = set[s];
+      const int similar = scratch.Similar[s];
       candidates.push_back(similar % width + (bx - qx));
       candidates.push_back(similar / width + (by - qy));
     }
