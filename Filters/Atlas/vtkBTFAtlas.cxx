@@ -1028,14 +1028,23 @@ UV Oriented(const Chart& chart, const UV& p, int o)
 }
 
 // The texels a chart touches at k texels per unit length in orientation o,
-// as a column profile: in column j, the row intervals Runs[j] (inclusive,
-// sorted, disjoint), so that a chart's mouths and bays stay free for
-// others. Conservative: a triangle's columns and rows are widened by 1e-3
-// texels.
+// as a column profile: in column j, the row intervals Runs[First[j]] to
+// Runs[First[j + 1] - 1] (inclusive, sorted, disjoint), so that a chart's
+// mouths and bays stay free for others. Conservative: a triangle's columns
+// and rows are widened by 1e-3 texels. One array for all columns: the
+// packing builds four profiles per chart and packing, and reads them
+// column after column.
 struct Profile
 {
-  std::vector<std::vector<std::pair<int, int>>> Runs;
+  std::vector<int> First;
+  std::vector<std::pair<int, int>> Runs;
   int MaximumTop = 0;
+  // In each quarter of the width, the column with the longest run: the
+  // columns that most often block a spot, tested first.
+  std::array<int, 4> Keys{ 0, 0, 0, 0 };
+  int Width() const { return static_cast<int>(this->First.size()) - 1; }
+  const std::pair<int, int>* Begin(int j) const { return this->Runs.data() + this->First[j]; }
+  const std::pair<int, int>* End(int j) const { return this->Runs.data() + this->First[j + 1]; }
 };
 
 // The rows, widened by eps, that triangle p covers in the column strip
@@ -1077,45 +1086,81 @@ Profile MakeProfile(const Chart& chart, double k, int o)
   constexpr double eps = 1e-3;
   const double extent = (o % 2 ? chart.Height : chart.Width) * k + 2 * Margin;
   const int width = std::max(1, static_cast<int>(std::ceil(extent + eps)));
-  Profile profile;
-  profile.Runs.assign(width, {});
-  for (const auto& t : chart.Patch_.Triangles)
+  // The triangles in texels with their columns, counted per column, then
+  // their rows put in place.
+  struct Span
   {
-    UV p[3];
-    for (int i = 0; i < 3; ++i)
+    UV P[3];
+    int C0, C1;
+  };
+  std::vector<Span> spans(chart.Patch_.Triangles.size());
+  Profile profile;
+  profile.First.assign(width + 1, 0);
+  for (std::size_t i = 0; i < spans.size(); ++i)
+  {
+    const auto& t = chart.Patch_.Triangles[i];
+    Span& span = spans[i];
+    for (int v = 0; v < 3; ++v)
     {
-      const UV q = Oriented(chart, chart.UVs[t[i]], o);
-      p[i] = { Margin + k * q[0], Margin + k * q[1] };
+      const UV q = Oriented(chart, chart.UVs[t[v]], o);
+      span.P[v] = { Margin + k * q[0], Margin + k * q[1] };
     }
-    const double xmin = std::min({ p[0][0], p[1][0], p[2][0] });
-    const double xmax = std::max({ p[0][0], p[1][0], p[2][0] });
-    const int c0 = std::max(0, static_cast<int>(std::floor(xmin - eps)));
-    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(xmax + eps)) - 1);
-    for (int c = c0; c <= c1; ++c)
+    const double xmin = std::min({ span.P[0][0], span.P[1][0], span.P[2][0] });
+    const double xmax = std::max({ span.P[0][0], span.P[1][0], span.P[2][0] });
+    span.C0 = std::max(0, static_cast<int>(std::floor(xmin - eps)));
+    span.C1 = std::min(width - 1, static_cast<int>(std::ceil(xmax + eps)) - 1);
+    for (int c = span.C0; c <= span.C1; ++c)
     {
-      profile.Runs[c].push_back(TriangleRows(p, c, eps));
+      ++profile.First[c + 1];
     }
   }
-  for (auto& runs : profile.Runs)
+  std::partial_sum(profile.First.begin(), profile.First.end(), profile.First.begin());
+  profile.Runs.resize(profile.First[width]);
+  std::vector<int> fill(profile.First.begin(), profile.First.end() - 1);
+  for (const Span& span : spans)
   {
-    // Sorted and merged, touching runs included.
-    std::sort(runs.begin(), runs.end());
-    std::size_t kept = 0;
-    for (const auto& run : runs)
+    for (int c = span.C0; c <= span.C1; ++c)
     {
-      if (kept > 0 && run.first <= runs[kept - 1].second + 1)
+      profile.Runs[fill[c]++] = TriangleRows(span.P, c, eps);
+    }
+  }
+  // Each column sorted and merged (touching runs included), compacted.
+  int kept = 0;
+  for (int c = 0; c < width; ++c)
+  {
+    const auto first = profile.Runs.begin() + profile.First[c];
+    const auto last = profile.Runs.begin() + profile.First[c + 1];
+    std::sort(first, last);
+    profile.First[c] = kept;
+    for (auto run = first; run != last; ++run)
+    {
+      if (kept > profile.First[c] && run->first <= profile.Runs[kept - 1].second + 1)
       {
-        runs[kept - 1].second = std::max(runs[kept - 1].second, run.second);
+        profile.Runs[kept - 1].second = std::max(profile.Runs[kept - 1].second, run->second);
       }
       else
       {
-        runs[kept++] = run;
+        profile.Runs[kept++] = *run;
       }
     }
-    runs.resize(kept);
-    if (kept > 0)
+    if (kept > profile.First[c])
     {
-      profile.MaximumTop = std::max(profile.MaximumTop, runs.back().second);
+      profile.MaximumTop = std::max(profile.MaximumTop, profile.Runs[kept - 1].second);
+    }
+  }
+  profile.First[width] = kept;
+  profile.Runs.resize(kept);
+  std::array<int, 4> longest{ -1, -1, -1, -1 };
+  for (int c = 0; c < width; ++c)
+  {
+    const int quarter = static_cast<int>(4L * c / width);
+    for (auto run = profile.Begin(c); run != profile.End(c); ++run)
+    {
+      if (run->second - run->first > longest[quarter])
+      {
+        longest[quarter] = run->second - run->first;
+        profile.Keys[quarter] = c;
+      }
     }
   }
   return profile;
@@ -1143,6 +1188,12 @@ public:
   int LowestFree(int x, int bottom, int top, int y) const
   {
     const auto& taken = this->Columns[x];
+    if (taken.back().second < y + bottom)
+    {
+      // Above the column's top: most tests of a search that climbs to the
+      // best spot so far.
+      return y;
+    }
     auto it = std::lower_bound(taken.begin(), taken.end(), y + bottom,
       [](const std::pair<int, int>& interval, int row) { return interval.second < row; });
     while (it != taken.end() && it->first <= y + top)
@@ -1182,15 +1233,22 @@ private:
 // until a whole round of them raises y no more.
 int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int stop, int& blocker)
 {
-  const int width = static_cast<int>(profile.Runs.size());
+  const int width = profile.Width();
   int y = 0;
+  for (int key : profile.Keys)
+  {
+    for (auto run = profile.Begin(key); run != profile.End(key); ++run)
+    {
+      y = taken.LowestFree(x + key, run->first, run->second, y);
+    }
+  }
   int j = std::min(std::max(blocker - x, 0), width - 1);
   for (int unmoved = 0; unmoved < width && y + profile.MaximumTop < stop;)
   {
     bool moved = false;
-    for (const auto& run : profile.Runs[j])
+    for (auto run = profile.Begin(j); run != profile.End(j); ++run)
     {
-      const int free = taken.LowestFree(x + j, run.first, run.second, y);
+      const int free = taken.LowestFree(x + j, run->first, run->second, y);
       moved = moved || free != y;
       y = free;
     }
@@ -1240,7 +1298,7 @@ bool Pack(const std::vector<Chart>& charts, const Layout& layout, double k, int 
     for (int o = 0; o < 4; ++o)
     {
       Profile profile = MakeProfile(charts[c], k, o);
-      const int width = static_cast<int>(profile.Runs.size());
+      const int width = profile.Width();
       const int height = profile.MaximumTop;
       bool better = false;
       int blocker = 0;
@@ -1274,15 +1332,14 @@ bool Pack(const std::vector<Chart>& charts, const Layout& layout, double k, int 
       return false;
     }
     places[c] = { bestX, bestY, bestO };
-    const int width = static_cast<int>(best.Runs.size());
-    for (int j = 0; j < width; ++j)
+    for (int j = 0; j < best.Width(); ++j)
     {
-      for (const auto& run : best.Runs[j])
+      for (auto run = best.Begin(j); run != best.End(j); ++run)
       {
         for (int x = std::max(0, bestX + j - gutter); x <= std::min(size - 1, bestX + j + gutter);
              ++x)
         {
-          taken.Take(x, bestY + run.first - gutter, bestY + run.second + gutter);
+          taken.Take(x, bestY + run->first - gutter, bestY + run->second + gutter);
         }
       }
     }
