@@ -48,10 +48,12 @@ double Uniform(std::mt19937_64& rng)
 // never skips a computation whose result could have mattered.
 constexpr double BoundMargin = 0.999;
 
-// Per point, the Lloyd iterations' state (Elkan 2003): its label, an upper
-// bound on its distance to the labelled centre and, for each centre c, a
-// lower bound on its distance to c (distances, not squared; point i's
-// bound for c at Lower[i k + c]).
+// Per point, the Lloyd iterations' state (Elkan 2003, Hamerly 2010): its
+// label, an upper bound on its distance to the labelled centre, for each
+// centre c a lower bound on its distance to c, and a lower bound on its
+// distance to every centre but its own (distances, not squared). The
+// bounds are stored against the centres' drifts so far, so that they move
+// with the centres without being touched (see CenterSearch).
 struct Assignment
 {
   Assignment(vtkIdType n, int k)
@@ -59,6 +61,7 @@ struct Assignment
     , Labels(n, -1)
     , Upper(n, VTK_DOUBLE_MAX)
     , Lower(static_cast<size_t>(n) * k, 0.0)
+    , Others(n, -VTK_DOUBLE_MAX)
   {
   }
   double* LowerOf(vtkIdType i)
@@ -67,8 +70,9 @@ struct Assignment
   }
   int Centers;
   std::vector<int> Labels;
-  std::vector<double> Upper;
-  std::vector<double> Lower;
+  std::vector<double> Upper;  // the bound plus the drift of the centre so far
+  std::vector<double> Lower;  // point i's bound for c at i k + c, plus c's drift so far
+  std::vector<double> Others; // the bound plus the sum of the largest drifts so far
 };
 
 // k-means++ seeding: k seeds drawn from rng (see the class description),
@@ -272,21 +276,29 @@ public:
   }
 
   // The centres, k of dim values (float copies, the ones the distances
-  // are measured to); after the first call, how far each moved; half the
-  // distances between any two, and of each to its nearest other one.
+  // are measured to); how far each has moved since the first call, and the
+  // sum of the largest moves; half the distances between any two, and of
+  // each to its nearest other one. A bound b on a distance to centre c
+  // stored as b + Drift[c] (an upper one) or b + Drift[c] (a lower one,
+  // b - Drift[c] when read) stays a bound as c moves; a lower bound on the
+  // distance to any centre, with LargestDrifts.
   void SetCenters(const std::vector<double>& centers, int k, int dim)
   {
     std::vector<float> previous(centers.begin(), centers.end());
     previous.swap(this->Centers);
     this->Dimension = dim;
-    this->Drift.assign(k, 0.0);
+    this->Drift.resize(k, 0.0);
     if (previous.size() == this->Centers.size())
     {
+      double largest = 0.0;
       for (int c = 0; c < k; ++c)
       {
-        this->Drift[c] = std::sqrt(
+        const double drift = std::sqrt(
           SquaredDistance(previous.data() + static_cast<size_t>(c) * dim, this->Center(c), dim));
+        this->Drift[c] += drift;
+        largest = std::max(largest, drift);
       }
+      this->LargestDrifts += largest;
     }
     this->HalfSeparation.assign(k, VTK_DOUBLE_MAX);
     this->HalfDistances.assign(static_cast<size_t>(k) * k, 0.0);
@@ -325,65 +337,99 @@ public:
     this->Index->buildIndex();
   }
 
-  // Points [begin, end) after the last SetCenters: the bounds move with
-  // the centres' drifts, and a point keeps its centre a when, for every
-  // other centre c, its distance to a (the upper bound first, then the
-  // exact distance) is below the lower bound for c or below half the
-  // distance from a to c (Elkan 2003, lemma 1: c is not nearer). own
-  // gets, for each point that needs a search, its squared distance to a,
-  // and -1 for the others. Returns the searches needed.
+  // Points [begin, end) after the last SetCenters: a point keeps its
+  // centre a when its distance to a (the upper bound first, then the exact
+  // distance) is below its lower bound for all other centres or half the
+  // distance from a to the nearest other centre, or else, for every other
+  // centre c, below its lower bound for c or half the distance from a to c
+  // (Elkan 2003, lemma 1: c is not nearer). With the exact search
+  // (Linear), the distances to the other centres c are computed (Elkan's
+  // algorithm), the point moving to each strictly nearer one in turn: the
+  // exact nearest centre. Otherwise own gets, for each point that needs a
+  // search in the index, its squared distance to a (-1 for the others).
+  // Returns the points compared with another centre or left for the
+  // search.
   vtkIdType Settle(
     const float* points, vtkIdType begin, vtkIdType end, Assignment& state, float* own) const
   {
     const int dim = this->Dimension;
     const int k = static_cast<int>(this->Drift.size());
+    const bool exact = this->Method == vtkBTFTextonAnalysis::Linear;
     vtkIdType searches = 0;
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const int a = state.Labels[i];
-      double* lower = state.LowerOf(i);
-      for (int c = 0; c < k; ++c)
-      {
-        lower[c] -= this->Drift[c];
-      }
-      double upper = state.Upper[i] + this->Drift[a];
-      double d = -1.0;
       own[i] = -1.0f;
-      if (upper >= BoundMargin * this->HalfSeparation[a])
+      int a = state.Labels[i];
+      double upper = state.Upper[i] + this->Drift[a];
+      if (upper <
+        BoundMargin * std::max(state.Others[i] - this->LargestDrifts, this->HalfSeparation[a]))
       {
-        const double* half = this->HalfDistances.data() + static_cast<size_t>(a) * k;
-        for (int c = 0; c < k; ++c)
+        continue;
+      }
+      const float* p = points + i * dim;
+      double* lower = state.LowerOf(i);
+      bool tight = false, searched = false;
+      for (int c = 0; c < k && upper >= BoundMargin * this->HalfSeparation[a]; ++c)
+      {
+        const double bound = BoundMargin *
+          std::max(lower[c] - this->Drift[c], this->HalfDistances[static_cast<size_t>(a) * k + c]);
+        if (c == a || upper < bound)
         {
-          const double bound = BoundMargin * std::max(lower[c], half[c]);
-          if (c == a || upper < bound)
+          continue;
+        }
+        if (!tight)
+        {
+          const double d = SquaredDistance(p, this->Center(a), dim);
+          upper = std::sqrt(d);
+          tight = true;
+          if (upper < bound)
           {
             continue;
           }
-          if (d < 0.0)
+          if (!exact)
           {
-            d = SquaredDistance(points + i * dim, this->Center(a), dim);
-            upper = std::sqrt(d);
-            if (upper < bound)
-            {
-              continue;
-            }
+            own[i] = static_cast<float>(d);
+            searched = true;
+            break;
           }
-          own[i] = static_cast<float>(d);
-          ++searches;
-          break;
+        }
+        searched = true;
+        const double distance = std::sqrt(SquaredDistance(p, this->Center(c), dim));
+        lower[c] = distance + this->Drift[c];
+        if (distance < upper)
+        {
+          lower[a] = upper + this->Drift[a];
+          a = c;
+          upper = distance;
         }
       }
-      state.Upper[i] = upper;
+      state.Labels[i] = a;
+      state.Upper[i] = upper - this->Drift[a];
+      state.Others[i] = -VTK_DOUBLE_MAX;
+      if (own[i] < 0.0f)
+      {
+        double others = VTK_DOUBLE_MAX;
+        for (int c = 0; c < k; ++c)
+        {
+          if (c != a)
+          {
+            others = std::min(others, lower[c] - this->Drift[c]);
+          }
+        }
+        state.Others[i] = others + this->LargestDrifts;
+      }
+      searches += searched;
     }
     return searches;
   }
 
   // The points of [begin, end) that Settle left (own[i] >= 0) searched in
-  // the index: a point moves only to a strictly nearer centre than its
-  // own, so that no assignment raises a point's distance whatever the
-  // search's approximation. The linear scan (exact) gives the distances to
-  // all centres, the lower bounds; after an approximate search they follow
-  // from the triangle inequality where that is tighter.
+  // the index (an approximate method): a point moves only to a strictly
+  // nearer centre than its own, so that no assignment raises a point's
+  // distance whatever the search's approximation. The lower bounds get
+  // the distances to the centre found and to the point's former centre,
+  // and otherwise follow from the triangle inequality where that is
+  // tighter.
   void Search(
     const float* points, vtkIdType begin, vtkIdType end, Assignment& state, const float* own) const
   {
@@ -402,46 +448,38 @@ public:
     {
       return;
     }
-    const bool exact = this->Method == vtkBTFTextonAnalysis::Linear;
-    const size_t knn = exact ? k : 1;
     std::vector<float> queries(count * dim);
     for (size_t j = 0; j < count; ++j)
     {
       std::copy(
         points + searched[j] * dim, points + (searched[j] + 1) * dim, queries.begin() + j * dim);
     }
-    std::vector<size_t> found(count * knn);
-    std::vector<float> distances(count * knn);
+    std::vector<size_t> found(count);
+    std::vector<float> distances(count);
     flann::Matrix<float> queryMatrix(queries.data(), count, dim);
-    flann::Matrix<size_t> indexMatrix(found.data(), count, knn);
-    flann::Matrix<float> distanceMatrix(distances.data(), count, knn);
-    this->Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, knn, this->Params);
+    flann::Matrix<size_t> indexMatrix(found.data(), count, 1);
+    flann::Matrix<float> distanceMatrix(distances.data(), count, 1);
+    this->Index->knnSearch(queryMatrix, indexMatrix, distanceMatrix, 1, this->Params);
     for (size_t j = 0; j < count; ++j)
     {
       const vtkIdType i = searched[j];
       const int previous = state.Labels[i];
       double* lower = state.LowerOf(i);
-      const size_t* f = found.data() + j * knn;
-      const float* fd = distances.data() + j * knn;
-      if (fd[0] < own[i])
+      double upper = std::sqrt(static_cast<double>(own[i]));
+      if (distances[j] < own[i])
       {
-        state.Labels[i] = static_cast<int>(f[0]);
-        state.Upper[i] = std::sqrt(static_cast<double>(fd[0]));
+        state.Labels[i] = static_cast<int>(found[j]);
+        upper = std::sqrt(static_cast<double>(distances[j]));
       }
-      for (size_t r = 0; r < knn; ++r)
+      const int a = state.Labels[i];
+      state.Upper[i] = upper - this->Drift[a];
+      const double* half = this->HalfDistances.data() + static_cast<size_t>(a) * k;
+      for (int c = 0; c < k; ++c)
       {
-        lower[f[r]] = std::sqrt(static_cast<double>(fd[r]));
+        lower[c] = std::max(lower[c], 2.0 * half[c] - upper + this->Drift[c]);
       }
-      if (!exact)
-      {
-        const int a = state.Labels[i];
-        const double* half = this->HalfDistances.data() + static_cast<size_t>(a) * k;
-        for (int c = 0; c < k; ++c)
-        {
-          lower[c] = std::max(lower[c], 2.0 * half[c] - state.Upper[i]);
-        }
-        lower[previous] = std::sqrt(static_cast<double>(own[i]));
-      }
+      lower[found[j]] = std::sqrt(static_cast<double>(distances[j])) + this->Drift[found[j]];
+      lower[previous] = std::sqrt(static_cast<double>(own[i])) + this->Drift[previous];
     }
   }
 
@@ -457,7 +495,8 @@ private:
   int Dimension = 0;
   flann::SearchParams Params;
   std::vector<float> Centers;
-  std::vector<double> Drift;
+  std::vector<double> Drift; // per centre, since the first SetCenters
+  double LargestDrifts = 0.0;
   std::vector<double> HalfSeparation;
   std::vector<double> HalfDistances;
   std::unique_ptr<FlannIndex> Index;
@@ -688,7 +727,7 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
       vtkSMPTools::For(0, n, 256,
         [&](vtkIdType begin, vtkIdType end)
         { needed += search.Settle(points, begin, end, state, own.data()); });
-      if (needed > 0)
+      if (needed > 0 && this->SearchMethod != Linear)
       {
         search.BuildIndex(this->Seed + static_cast<unsigned int>(iterations));
         vtkSMPTools::For(0, n, 256,

@@ -60,23 +60,26 @@
  * moves only to a strictly nearer centre than its own (so that no
  * assignment raises a texel's distance, whatever the search's
  * approximation). The share of texels searched is in `KMeansSearchShare`.
- * The search goes through FLANN (SearchMethod), whose indices here use the
- * filter's vectorized squared distance (FLANN's own L2 is a scalar loop):
- * - Linear (default): FLANN's linear scan, the exact nearest centre; its
- *   distances to all centres make the lower bounds exact, so that few
- *   texels need a search again. On the hole geometry maps (128 x 128
- *   texels, N = 12, 64 textons) 7 % of the texels were searched per
- *   assignment, and the whole analysis took a third of the CPU time of
+ * SearchMethod picks the search:
+ * - Linear (default): exact, Elkan's algorithm: the texel is compared
+ *   with just the centres that its bounds do not rule out, moving to each
+ *   strictly nearer one in turn (the result of a linear scan over all
+ *   centres, without FLANN). On the hole geometry maps (128 x 128 texels,
+ *   N = 12, 64 textons) 10 % of the texels needed a comparison per
+ *   assignment, and the whole analysis took a fifth of the CPU time of
  *   KMeansTree with the same labels;
  * - KMeansTree: FLANN's hierarchical k-means tree (Branching, k-means++
  *   centres), comparing about Checks centres per texel (FLANN stops after
- *   the leaf in which the count reaches Checks); the lower bounds follow
- *   from the triangle inequality only (40 % searched on the same maps);
+ *   the leaf in which the count reaches Checks); the lower bounds then
+ *   follow from the triangle inequality only (35 % searched on the same
+ *   maps);
  * - KDTreeForest: FLANN's randomized kd-trees (Trees of them; one centre
  *   per leaf), comparing Checks centres per texel. Debian's FLANN 1.9.2
  *   shuffles the points with std::random_device before building each
  *   tree, so this method's results may differ from run to run (slightly,
  *   as an approximate search does); the other two are deterministic.
+ * FLANN's indices here use the filter's vectorized squared distance
+ * (FLANN's own L2 is a scalar loop).
  * FLANN's own random numbers (std::rand) are seeded from Seed and the
  * iteration before each index is built. Everything else is computed so
  * that the same input and parameters give the same bytes on any number of

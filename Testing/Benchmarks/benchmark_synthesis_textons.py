@@ -13,16 +13,20 @@ On one ray-traced sample (128^2 texels on an 8^4 grid, 4 rays per texel;
   (how much K-means itself varies); the ratio is also given with the
   factorization counted on the geometry-map side;
 - FLANN's searches (hierarchical k-means tree, randomized kd-trees) against
-  the brute-force linear scan on the geometry maps: the time of one Lloyd
-  iteration and its speed-up, the share of labels identical to the linear
-  scan for the assignment to the same centres (the k-means++ seeds), and the
-  ARI and relative quantization error of the texton maps (at most
-  --search-iterations updates); for several Checks;
+  the exact search (Linear, the default: Elkan's bounds, then comparisons
+  with the centres they leave) on the geometry maps: the time of one Lloyd
+  iteration and its speed-up, the share of labels identical to the exact
+  search's after one update (the same centres: both start from the same
+  seeding, which assigns every texel to its nearest seed), the share of
+  texels searched, and the ARI and relative quantization error of the
+  texton maps (at most --search-iterations updates); for several Checks;
 
-Times per Lloyd iteration (assignment, centre update, index build) come from
-a run without updates (filtering, seeding, one assignment) and the full run:
-their difference over the updates made. Wall-clock times suffer from other
-load on the machine; CPU times (of the whole process, all threads) less.
+Both sides of the first comparison run the filter's default search and
+ConvergenceShare. Times per Lloyd iteration (centre update, bounds, search)
+come from a run without updates (filtering and the seeding) and the full
+run: their difference over the updates made. Wall-clock times suffer from
+other load on the machine; CPU times (of the whole process, all threads)
+less.
 - the quantization error against the number of textons.
 
 Writes synthesis_textons.json and synthesis_textons.png into the output
@@ -74,12 +78,14 @@ def adjusted_rand_index(a, b):
     return float((index - expected) / (maximum - expected)) if maximum != expected else 1.0
 
 
-def run(input_port, textons, search="KMeansTree", seed=1, iterations=100, checks=32, **options):
-    """One analysis: (labels, field arrays, (wall seconds, CPU seconds of the process))."""
+def run(input_port, textons, search=None, seed=1, iterations=100, checks=32, **options):
+    """One analysis (search None: the filter's default): (labels, field
+    arrays, (wall seconds, CPU seconds of the process))."""
     analysis = Analysis()
     analysis.SetInputConnection(input_port)
     analysis.SetNumberOfTextons(textons)
-    getattr(analysis, "SetSearchMethodTo" + search)()
+    if search:
+        getattr(analysis, "SetSearchMethodTo" + search)()
     analysis.SetSeed(seed)
     analysis.SetMaximumIterations(iterations)
     analysis.SetChecks(checks)
@@ -92,7 +98,8 @@ def run(input_port, textons, search="KMeansTree", seed=1, iterations=100, checks
     labels = numpy_support.vtk_to_numpy(output.GetPointData().GetArray(Analysis.TEXTON_LABELS())).copy()
     fields = {}
     for name in (Analysis.QUANTIZATION_ERROR(), Analysis.RELATIVE_QUANTIZATION_ERROR(),
-                 Analysis.KMEANS_ITERATIONS(), Analysis.KMEANS_CONVERGED()):
+                 Analysis.KMEANS_ITERATIONS(), Analysis.KMEANS_CONVERGED(),
+                 Analysis.KMEANS_SEARCH_SHARE()):
         fields[name] = numpy_support.vtk_to_numpy(output.GetFieldData().GetArray(name))[0].item()
     return labels, fields, seconds
 
@@ -100,42 +107,42 @@ def run(input_port, textons, search="KMeansTree", seed=1, iterations=100, checks
 def summary(fields, seconds):
     return {"seconds": seconds[0], "cpu_seconds": seconds[1], "iterations": fields[Analysis.KMEANS_ITERATIONS()],
             "converged": bool(fields[Analysis.KMEANS_CONVERGED()]),
+            "search_share": fields[Analysis.KMEANS_SEARCH_SHARE()],
             "quantization_error": fields[Analysis.QUANTIZATION_ERROR()],
             "relative_quantization_error": fields[Analysis.RELATIVE_QUANTIZATION_ERROR()]}
 
 
-def timed(input_port, textons, search="KMeansTree", iterations=100, **options):
-    """A run with no Lloyd update (filtering, seeding, one assignment) and a
-    full one: the full run's labels, its summary with the time per Lloyd
-    iteration (the difference over the updates made), and the labels of
-    the assignment to the k-means++ seeds."""
-    seeds_labels, _, start = run(input_port, textons, search, iterations=0, **options)
+def timed(input_port, textons, search=None, iterations=100, **options):
+    """A run with no Lloyd update (filtering and the seeding) and a full
+    one: the full run's labels and its summary with the time per Lloyd
+    iteration (the difference over the updates made)."""
+    _, _, start = run(input_port, textons, search, iterations=0, **options)
     labels, fields, seconds = run(input_port, textons, search, iterations=iterations, **options)
     done = max(1, fields[Analysis.KMEANS_ITERATIONS()])
     row = summary(fields, seconds)
     row.update({"seconds_before_first_update": start[0], "cpu_seconds_before_first_update": start[1],
                 "seconds_per_iteration": max(0.0, seconds[0] - start[0]) / done,
                 "cpu_seconds_per_iteration": max(0.0, seconds[1] - start[1]) / done})
-    return labels, row, seeds_labels
+    return labels, row
 
 
 def search_comparison(model_port, textons, checks_list, iterations):
-    """FLANN's searches against the linear scan on the geometry maps."""
+    """FLANN's searches against the exact search on the geometry maps."""
     rows = []
     reference = {}
     for key, method in [("linear", "Linear")] + [(k, m) for k, m in SEARCHES.items() if k != "linear"]:
         for checks in ([0] if key == "linear" else checks_list):
-            labels, row, seeds_labels = timed(model_port, textons, method, iterations=iterations,
-                                              checks=max(checks, 1))
+            labels, row = timed(model_port, textons, method, iterations=iterations, checks=max(checks, 1))
+            one_update, _, _ = run(model_port, textons, method, iterations=1, checks=max(checks, 1))
             row = {"search": key, "checks": checks if key != "linear" else None, **row}
             if key == "linear":
-                reference = {"seeds": seeds_labels, "labels": labels, "row": row}
+                reference = {"one_update": one_update, "labels": labels, "row": row}
             else:
                 base = reference["row"]
-                row["assignment_identical_share"] = float(np.mean(seeds_labels == reference["seeds"]))
+                row["assignment_identical_share"] = float(np.mean(one_update == reference["one_update"]))
                 row["iteration_time"] = figure(
                     f"{key} (checks {checks}): one Lloyd iteration, CPU", row["cpu_seconds_per_iteration"],
-                    "s", "linear scan (brute force), same run", base["cpu_seconds_per_iteration"],
+                    "s", "exact search (Linear), same run", base["cpu_seconds_per_iteration"],
                     "ratio below 1 is a speed-up; speed-up = 1 / ratio")
                 row["iteration_speedup_cpu"] = (base["cpu_seconds_per_iteration"] /
                                                 row["cpu_seconds_per_iteration"]
@@ -147,7 +154,7 @@ def search_comparison(model_port, textons, checks_list, iterations):
             rows.append(row)
             print(f"  {key:14s} checks {checks:3d}: {row['cpu_seconds_per_iteration']:.3f} CPU s/iteration, "
                   f"{row['iterations']} iterations, {row['seconds']:.1f} s ({row['cpu_seconds']:.1f} CPU s), "
-                  f"relative QE {row['relative_quantization_error']:.4f}"
+                  f"relative QE {row['relative_quantization_error']:.4f}, searched {row['search_share']:.3f}"
                   + (f", same assignment {row['assignment_identical_share']:.4f}, ARI to linear "
                      f"{row['ari_to_linear']:.3f}" if key != "linear" else ""))
     return rows
@@ -211,16 +218,19 @@ def main():
     share = {} if args.convergence_share is None else {"ConvergenceShare": args.convergence_share}
     report["convergence_share"] = (args.convergence_share if args.convergence_share is not None
                                    else Analysis().GetConvergenceShare())
-    maps_labels, maps, _ = timed(model_port, args.textons, **share)
+    report["search_method"] = ["KMeansTree", "KDTreeForest", "Linear"][Analysis().GetSearchMethod()]
+    maps_labels, maps = timed(model_port, args.textons, **share)
     other_seed, _, _ = run(model_port, args.textons, seed=2)
     report["geometry_maps"] = {"images": 3 * args.terms, "dimension": 3 * args.terms * 48, **maps,
                                "ari_between_seeds_1_and_2": adjusted_rand_index(maps_labels, other_seed)}
-    print(f"geometry maps: {maps['seconds']:.1f} s, {maps['iterations']} iterations "
-          f"({maps['cpu_seconds_per_iteration']:.2f} CPU s each), ARI between two seeds "
+    print(f"geometry maps ({report['search_method']}): {maps['seconds']:.1f} s "
+          f"({maps['cpu_seconds']:.1f} CPU s), {maps['iterations']} iterations "
+          f"({maps['cpu_seconds_per_iteration']:.2f} CPU s each, {maps['search_share']:.3f} searched), "
+          f"ARI between two seeds "
           f"{report['geometry_maps']['ari_between_seeds_1_and_2']:.3f}")
     report["full_sample"] = []
     for n_s in selected:
-        labels, row, _ = timed(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s, **share)
+        labels, row = timed(source.GetOutputPort(), args.textons, NumberOfSelectedImages=n_s, **share)
         name = f"texton analysis of {n_s} selected images of the sample (RGB)"
         baseline = f"the same on the geometry maps of N = {args.terms} terms"
         row = {"selected_images": n_s, "images": 3 * n_s, "dimension": 3 * n_s * 48, **row,
@@ -238,8 +248,9 @@ def main():
                    report["factorization_seconds"] + maps["seconds"], "ratio (wall clock)"),
                "ari_to_geometry_maps": adjusted_rand_index(labels, maps_labels)}
         report["full_sample"].append(row)
-        print(f"full sample, n_s = {n_s}: {row['seconds']:.1f} s, {row['iterations']} iterations "
-              f"({row['cpu_seconds_per_iteration']:.2f} CPU s each): {row['time_ratio']['ratio']:.1f}x the "
+        print(f"full sample, n_s = {n_s}: {row['seconds']:.1f} s ({row['cpu_seconds']:.1f} CPU s), "
+              f"{row['iterations']} iterations ({row['cpu_seconds_per_iteration']:.2f} CPU s each, "
+              f"{row['search_share']:.3f} searched): {row['time_ratio']['ratio']:.1f}x the "
               f"geometry maps (CPU {row['cpu_time_ratio']['ratio']:.1f}x, per iteration "
               f"{row['iteration_cpu_time_ratio']['ratio']:.1f}x), ARI to the geometry maps' texton map "
               f"{row['ari_to_geometry_maps']:.3f}")
