@@ -1039,8 +1039,8 @@ struct Profile
   std::vector<int> First;
   std::vector<std::pair<int, int>> Runs;
   int MaximumTop = 0;
-  // In each quarter of the width, the column with the longest run: the
-  // columns that most often block a spot, tested first.
+  // In each quarter of the width, the column with the longest run, the
+  // longest first: the columns that most often block a spot, tested first.
   std::array<int, 4> Keys{ 0, 0, 0, 0 };
   int Width() const { return static_cast<int>(this->First.size()) - 1; }
   const std::pair<int, int>* Begin(int j) const { return this->Runs.data() + this->First[j]; }
@@ -1163,6 +1163,15 @@ Profile MakeProfile(const Chart& chart, double k, int o)
       }
     }
   }
+  // The longest first.
+  std::array<int, 4> order{ 0, 1, 2, 3 };
+  std::stable_sort(
+    order.begin(), order.end(), [&](int a, int b) { return longest[a] > longest[b]; });
+  const std::array<int, 4> keys = profile.Keys;
+  for (int i = 0; i < 4; ++i)
+  {
+    profile.Keys[i] = keys[order[i]];
+  }
   return profile;
 }
 
@@ -1237,6 +1246,10 @@ int LowestPlacement(const Occupancy& taken, const Profile& profile, int x, int s
   int y = 0;
   for (int key : profile.Keys)
   {
+    if (y + profile.MaximumTop >= stop)
+    {
+      return y;
+    }
     for (auto run = profile.Begin(key); run != profile.End(key); ++run)
     {
       y = taken.LowestFree(x + key, run->first, run->second, y);
