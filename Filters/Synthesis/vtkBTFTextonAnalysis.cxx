@@ -183,27 +183,36 @@ void SumCenters(const float* points, vtkIdType n, int dim, int k, const std::vec
       }
     }
   }
-  vtkSMPTools::For(0, dim,
-    [&](vtkIdType begin, vtkIdType end)
+  auto move = [&](vtkIdType begin, vtkIdType end)
+  {
+    for (vtkIdType i : moved)
     {
-      for (vtkIdType i : moved)
+      const float* p = points + i * dim;
+      double* to = sums.data() + static_cast<size_t>(labels[i]) * dim;
+      for (vtkIdType d = begin; d < end; ++d)
       {
-        const float* p = points + i * dim;
-        double* to = sums.data() + static_cast<size_t>(labels[i]) * dim;
+        to[d] += p[d];
+      }
+      if (previous)
+      {
+        double* from = sums.data() + static_cast<size_t>((*previous)[i]) * dim;
         for (vtkIdType d = begin; d < end; ++d)
         {
-          to[d] += p[d];
-        }
-        if (previous)
-        {
-          double* from = sums.data() + static_cast<size_t>((*previous)[i]) * dim;
-          for (vtkIdType d = begin; d < end; ++d)
-          {
-            from[d] -= p[d];
-          }
+          from[d] -= p[d];
         }
       }
-    });
+    }
+  };
+  // The few points that move in the later iterations are not worth the
+  // threads' start and idle spinning.
+  if (static_cast<double>(moved.size()) * dim < 4.0e6)
+  {
+    move(0, dim);
+  }
+  else
+  {
+    vtkSMPTools::For(0, dim, move);
+  }
 }
 
 // Centres with points to the means of their points.
