@@ -114,6 +114,8 @@ def test_model_against_numpy(pipeline):
                                own.sum() / spread, rtol=1e-4)
     np.testing.assert_allclose(dots, centers @ centers.T, rtol=1e-12, atol=1e-12 * np.abs(dots).max())
     assert np.array_equal(dots, dots.T)
+    # The bounds settle most assignments (the labels above are still exact).
+    assert 0.0 < field(output, Analysis.KMEANS_SEARCH_SHARE())[0] < 0.5
 
 
 def test_sample_selection_and_determinism(pipeline):
