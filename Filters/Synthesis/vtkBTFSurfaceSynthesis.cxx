@@ -36,6 +36,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <future>
 #include <limits>
 #include <memory>
@@ -1358,6 +1359,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
 
   // Metrics on the finest level (all vertices, local = mesh ids).
   const auto measureStarted = std::chrono::steady_clock::now();
+  const std::clock_t measureCPUStarted = std::clock(); // the process's, all threads
   const Level& finest = levels[nl - 1];
   vtkIdType pairs = 0, coherent = 0;
   for (vtkIdType i = 0; i < nv; ++i)
@@ -1414,6 +1416,8 @@ int vtkBTFSurfaceSynthesis::RequestData(
     linearSeconds += local.LinearSeconds;
   }
   const double measureSeconds = vtkBTFMetrics::SecondsSince(measureStarted);
+  const double measureCPUSeconds =
+    static_cast<double>(std::clock() - measureCPUStarted) / CLOCKS_PER_SEC;
 
   // Outputs.
   vtkNew<vtkDoubleArray> sampleCoordinates;
@@ -1517,6 +1521,7 @@ int vtkBTFSurfaceSynthesis::RequestData(
     output->GetFieldData()->AddArray(array);
   }
   addValue(MEASURE_SECONDS(), measureSeconds);
+  addValue(MEASURE_CPU_SECONDS(), measureCPUSeconds);
   addValue(SAMPLE_SECONDS(), samplePartSeconds);
   addValue(SECONDS(), vtkBTFMetrics::SecondsSince(started));
   this->UpdateProgress(1.0);

@@ -121,7 +121,8 @@
  *   near texels, so this is the share of exact answers) (NaN without
  *   searches);
  * - `SynthesisMeasureSeconds`: the time of the quality figures above (part
- *   of SynthesisSeconds);
+ *   of SynthesisSeconds), and `SynthesisMeasureCPUSeconds` the process's CPU
+ *   time (all threads) over the same part;
  * - `SynthesisSampleSeconds`: the time of what depends on the sample and
  *   the parameters only (the levels' grid neighbourhoods of the sample and
  *   their FLANN indices; part of SynthesisSeconds), which a synthesis of
@@ -183,6 +184,7 @@ public:
   static const char* SEARCH_IDENTICAL_SHARE() { return "SynthesisSearchIdenticalShare"; }
   static const char* SEARCH_EQUAL_DISTANCE_SHARE() { return "SynthesisSearchEqualDistanceShare"; }
   static const char* MEASURE_SECONDS() { return "SynthesisMeasureSeconds"; }
+  static const char* MEASURE_CPU_SECONDS() { return "SynthesisMeasureCPUSeconds"; }
   static const char* SAMPLE_SECONDS() { return "SynthesisSampleSeconds"; }
   static const char* EMBEDDING_SIZE() { return "SynthesisEmbeddingSize"; }
   ///@}
