@@ -32,7 +32,14 @@ namespace detail
 template <typename T>
 constexpr bool IsFloatOrDouble = std::is_same<T, float>::value || std::is_same<T, double>::value;
 
-#if defined(__GNUC__) || defined(__clang__)
+// The vector extension where the compiler has __builtin_convertvector (GCC
+// 9 has it without __has_builtin, and takes the plain loop below).
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_convertvector)
+#define vtkBTFFlannL2_Vectors
+#endif
+#endif
+#ifdef vtkBTFFlannL2_Vectors
 typedef float Float8 __attribute__((vector_size(32)));
 typedef double Double8 __attribute__((vector_size(64)));
 
@@ -106,6 +113,7 @@ void AddBlocks(const A* a, const B* b, std::size_t& d, std::size_t end, float la
   }
 }
 #endif
+#undef vtkBTFFlannL2_Vectors
 }
 
 template <typename A, typename B>

@@ -1228,9 +1228,10 @@ int vtkBTFSurfaceSynthesis::RequestData(
   // its own, beside the mesh's part below (the hierarchy, neighbourhoods and
   // colours, which use the other fields of the levels and no FLANN): the
   // same results, and a serial step less. The future waits for it when
-  // destroyed, on any return.
+  // destroyed, on any return; where no thread can be started, it runs at
+  // get() instead (deferred).
   const bool exhaustive = this->CandidateMode == Exhaustive;
-  std::future<double> sampleSeconds = std::async(std::launch::async,
+  std::future<double> sampleSeconds = std::async(std::launch::async | std::launch::deferred,
     [&]()
     {
       const auto sampleStarted = std::chrono::steady_clock::now();
@@ -1285,7 +1286,24 @@ int vtkBTFSurfaceSynthesis::RequestData(
       return 1;
     }
   }
-  const double samplePartSeconds = sampleSeconds.get();
+  double samplePartSeconds = 0.0;
+  try
+  {
+    samplePartSeconds = sampleSeconds.get();
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "not enough memory for the sample's neighbourhoods and their FLANN indices ("
+                  << sample.Width << " x " << sample.Height << " texels, " << nl << " levels)");
+    output->Initialize();
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "the sample's neighbourhoods failed: " << e.what());
+    output->Initialize();
+    return 0;
+  }
 
   // Synthesis.
   std::vector<double> coordinates; // 2 per level vertex

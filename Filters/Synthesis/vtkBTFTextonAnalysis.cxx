@@ -70,7 +70,7 @@ struct Assignment
   }
   int Centers;
   std::vector<int> Labels;
-  std::vector<double> Upper;  // the bound plus the drift of the centre so far
+  std::vector<double> Upper;  // the bound less the drift of its centre so far
   std::vector<double> Lower;  // point i's bound for c at i k + c, plus c's drift so far
   std::vector<double> Others; // the bound plus the sum of the largest drifts so far
 };
@@ -160,8 +160,10 @@ bool SeedCenters(const float* points, vtkIdType n, int dim, int k, std::mt19937_
 
 // The sums of the points of each centre and their counts, for the means:
 // from scratch without previous labels, otherwise moving only the points
-// whose label changed from previous (the sums of the others stand). Each
-// dimension is summed in point order whatever the threads.
+// whose label changed from previous (the sums of the others stand). The
+// additions are in point order whatever the threads, so the sums are
+// deterministic, though moved sums are not rounded as sums from scratch
+// would be.
 void SumCenters(const float* points, vtkIdType n, int dim, int k, const std::vector<int>& labels,
   const std::vector<int>* previous, std::vector<vtkIdType>& counts, std::vector<double>& sums)
 {
@@ -212,6 +214,14 @@ void SumCenters(const float* points, vtkIdType n, int dim, int k, const std::vec
   else
   {
     vtkSMPTools::For(0, dim, move);
+  }
+  // An emptied centre's sums are 0, not the rounding left by the moves.
+  for (int j = 0; j < k; ++j)
+  {
+    if (counts[j] == 0)
+    {
+      std::fill_n(sums.begin() + static_cast<size_t>(j) * dim, dim, 0.0);
+    }
   }
 }
 
@@ -288,9 +298,9 @@ public:
   // are measured to); how far each has moved since the first call, and the
   // sum of the largest moves; half the distances between any two, and of
   // each to its nearest other one. A bound b on a distance to centre c
-  // stored as b + Drift[c] (an upper one) or b + Drift[c] (a lower one,
-  // b - Drift[c] when read) stays a bound as c moves; a lower bound on the
-  // distance to any centre, with LargestDrifts.
+  // stored as b - Drift[c] (an upper one, read plus Drift[c]) or as
+  // b + Drift[c] (a lower one, read minus Drift[c]) stays a bound as c
+  // moves; a lower bound on the distance to any centre, with LargestDrifts.
   void SetCenters(const std::vector<double>& centers, int k, int dim)
   {
     std::vector<float> previous(centers.begin(), centers.end());
@@ -330,11 +340,7 @@ public:
     flann::Matrix<float> dataset(
       this->Centers.data(), this->Centers.size() / this->Dimension, this->Dimension);
     flann::seed_random(seed);
-    if (this->Method == vtkBTFTextonAnalysis::Linear)
-    {
-      this->Index.reset(new FlannIndex(dataset, flann::LinearIndexParams()));
-    }
-    else if (this->Method == vtkBTFTextonAnalysis::KDTreeForest)
+    if (this->Method == vtkBTFTextonAnalysis::KDTreeForest)
     {
       this->Index.reset(new FlannIndex(dataset, flann::KDTreeIndexParams(this->Trees)));
     }
@@ -690,34 +696,34 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
     return !aborted;
   };
 
-  // k-means++ seeding, which also assigns every point to its nearest seed.
-  std::mt19937_64 rng(this->Seed);
-  std::vector<vtkIdType> seeds;
-  Assignment state(n, k);
-  if (!SeedCenters(
-        points, n, dim, k, rng, [&](int j) { return progress(0.1 * j / k); }, seeds, state))
-  {
-    return -1;
-  }
-  std::vector<double> centers(static_cast<size_t>(k) * dim);
-  for (int j = 0; j < k; ++j)
-  {
-    std::copy(points + seeds[j] * dim, points + (seeds[j] + 1) * dim,
-      centers.begin() + static_cast<size_t>(j) * dim);
-  }
-
-  // Lloyd iterations. Converged when an assignment changes at most
-  // ConvergenceShare of the labels.
-  CenterSearch search(this->SearchMethod, this->Checks, this->Trees, this->Branching);
-  search.SetCenters(centers, k, dim);
-  const double stillShare = this->ConvergenceShare * static_cast<double>(n);
-  std::vector<float> own(n);
-  std::vector<int> previous;
-  std::vector<vtkIdType> counts;
-  std::vector<double> sums;
-  vtkIdType searches = 0;
   try
   {
+    // k-means++ seeding, which also assigns every point to its nearest seed.
+    std::mt19937_64 rng(this->Seed);
+    std::vector<vtkIdType> seeds;
+    Assignment state(n, k);
+    if (!SeedCenters(
+          points, n, dim, k, rng, [&](int j) { return progress(0.1 * j / k); }, seeds, state))
+    {
+      return -1;
+    }
+    std::vector<double> centers(static_cast<size_t>(k) * dim);
+    for (int j = 0; j < k; ++j)
+    {
+      std::copy(points + seeds[j] * dim, points + (seeds[j] + 1) * dim,
+        centers.begin() + static_cast<size_t>(j) * dim);
+    }
+
+    // Lloyd iterations. Converged when an assignment changes at most
+    // ConvergenceShare of the labels.
+    CenterSearch search(this->SearchMethod, this->Checks, this->Trees, this->Branching);
+    search.SetCenters(centers, k, dim);
+    const double stillShare = this->ConvergenceShare * static_cast<double>(n);
+    std::vector<float> own(n);
+    std::vector<int> previous;
+    std::vector<vtkIdType> counts;
+    std::vector<double> sums;
+    vtkIdType searches = 0;
     int iterations = 0;
     while (iterations < this->MaximumIterations)
     {
@@ -766,9 +772,17 @@ int vtkBTFTextonAnalysis::Cluster(vtkFloatArray* pointsArray, vtkIntArray* label
     std::copy(centers.begin(), centers.end(), centersArray->GetPointer(0));
     return iterations;
   }
+  catch (const std::bad_alloc&)
+  {
+    // The bounds alone take n k doubles.
+    vtkErrorMacro(<< "out of memory clustering " << n << " vectors of " << dim << " values into "
+                  << k << " textons (" << static_cast<double>(n) * k * sizeof(double)
+                  << " bytes of distance bounds, beside the search's)");
+    return -1;
+  }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< "FLANN failed: " << e.what());
+    vtkErrorMacro(<< "the k-means failed: " << e.what());
     return -1;
   }
 }
