@@ -24,9 +24,9 @@
 # build-fuzz/bin/vtkbtf_fuzz_TARGET ARTIFACT) and the slowest input (seconds,
 # kept as build-fuzz/logs/TARGET.slowest.input), by wall clock and by CPU
 # time (TARGET.slowest.cpu.input), and the two run again alone. The exit
-# status is 1 when the run found anything, 0 when it found nothing. Needs
-# clang and its libFuzzer runtime (installed when missing) and
-# scripts/setup.sh's packages.
+# status is 1 when the run found anything, 0 when it found nothing, 77 when
+# clang cannot be installed. Needs clang and its libFuzzer runtime (installed
+# when missing) and scripts/setup.sh's packages.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 MAIN="${VTKBTF_BUILD_DIR:-$ROOT/build}"
@@ -61,22 +61,28 @@ echo 'extern "C" int LLVMFuzzerTestOneInput(const char*, unsigned long) { return
   > "$probe/probe.cxx"
 if ! clang++ -fsanitize=fuzzer,address,undefined "$probe/probe.cxx" -o "$probe/probe" \
   2>/dev/null; then
-  major="$(clang++ --version 2>/dev/null | sed -n 's/.*clang version \([0-9]*\).*/\1/p' | head -1)"
+  major="$( (clang++ --version 2>/dev/null || true) |
+    sed -n 's/.*clang version \([0-9]*\).*/\1/p' | head -1)"
   packages=(clang)
   if [ -n "$major" ]; then
     packages+=("libclang-rt-$major-dev")
   fi
-  echo "fuzz: installing ${packages[*]}"
-  SUDO=()
-  if [ "$(id -u)" -ne 0 ]; then
-    SUDO=(sudo)
-  fi
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive \
-    apt-get install -y --no-install-recommends "${packages[@]}"
+  # Never a password prompt (ctest runs this): without root or
+  # password-less sudo, exit status 77, which ctest counts as skipped.
+  install() {
+    echo "fuzz: installing $*"
+    SUDO=()
+    if [ "$(id -u)" -ne 0 ]; then
+      SUDO=(sudo -n)
+    fi
+    "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive \
+      apt-get install -y --no-install-recommends "$@" ||
+      { echo "fuzz: cannot install $* (root or sudo without a password): skipped" >&2; exit 77; }
+  }
+  install "${packages[@]}"
   if [ -z "$major" ]; then # clang was missing: its runtime now
     major="$(clang++ --version | sed -n 's/.*clang version \([0-9]*\).*/\1/p' | head -1)"
-    "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive \
-      apt-get install -y --no-install-recommends "libclang-rt-$major-dev"
+    install "libclang-rt-$major-dev"
   fi
 fi
 

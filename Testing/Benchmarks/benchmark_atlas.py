@@ -253,8 +253,12 @@ def compare_xatlas(points, triangles, size, gutter):
         fixed = run_xatlas(xatlas, points, triangles, size, gutter, density)
         tries.append({"texels_per_unit_length": density, "atlas_count": fixed["atlas_count"],
                       "seconds": fixed["seconds"]})
-        if fixed["atlas_count"] == 1 or len(tries) == 10:
+        if fixed["atlas_count"] == 1:
             break
+        if len(tries) == 10:
+            raise RuntimeError(f"xatlas needs {fixed['atlas_count']} atlases of {size}^2 even at "
+                               f"{density:.4g} texels per unit length (10 tries): no fixed-size "
+                               "baseline to compare")
         density *= 0.98
     fixed["density_tries"] = tries
     return {"measured": True, "version": getattr(xatlas, "__version__", "unknown"),
