@@ -18,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include "BTFAtlasTestUtilities.h"
 #include "BTFSourcesTestUtilities.h"
 #include "BTFSurfaceTestUtilities.h"
 
@@ -52,16 +53,7 @@ vtkSmartPointer<vtkPolyData> CylinderPiece(double r, double angle, double height
     }
   }
   vtkNew<vtkCellArray> polys;
-  for (int j = 0; j < nv; ++j)
-  {
-    for (int i = 0; i < nu; ++i)
-    {
-      const vtkIdType a = j * (nu + 1) + i, b = a + 1, c = a + nu + 1, d = c + 1;
-      const vtkIdType t1[3] = { a, b, d }, t2[3] = { a, d, c };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
-    }
-  }
+  btfatlastest::AddGridTriangles(polys, 0, nu, nv);
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->SetPoints(points);
   surface->SetPolys(polys);
