@@ -212,9 +212,12 @@ public:
   /**
    * The number of refinements, 0 to 100: each splats the residual of the
    * texture read back at the retiled vertices (see the class description).
-   * Default 4 (bunny00 at 248,281 vertices, texture-scale G', Gaussian:
-   * readback error 3.8 % -> 0.96 % at 1024^2, for 2.3 times the time; 0
-   * gives the plain normalized splat).
+   * Default 8: on bunny00 at 248,281 vertices at 1024^2 with the
+   * Gaussian, the synthesized bean's G' (the least coherent of the main
+   * job's three) reads back within 3.24 % after 4 passes, 1.77 % after 8
+   * and 0.66 % after 16, for 10, 16 and 28 s; the benchmark's
+   * texture-scale G' 3.8 % -> 0.96 % after 4. 0 gives the plain normalized
+   * splat.
    */
   vtkSetClampMacro(Refinements, int, 0, 100);
   vtkGetMacro(Refinements, int);
@@ -265,7 +268,7 @@ protected:
   int TextureSize[2] = { 1024, 1024 };
   int Kernel = Gaussian;
   double FootprintScale = 0.5;
-  int Refinements = 4;
+  int Refinements = 8;
   double MaximumDistance = 0.001;
   char* GeometryMapsArrayName = nullptr;
   char* ChartIdArrayName = nullptr;
