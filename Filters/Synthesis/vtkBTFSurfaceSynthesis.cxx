@@ -560,6 +560,7 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
   vtkSMPTools::For(0, texels,
     [&](int first, int last)
     {
+      std::vector<int> set(k);
       for (int q = first; q < last; ++q)
       {
         const int* mine = table.data() + q * g;
@@ -586,7 +587,6 @@ std::vector<double> SampleErrors(const Level& finest, const Sample& sample, doub
         };
         if (similar && finest.HasSimilar(q))
         {
-          std::vector<int> set(k);
           SetFromFound(finest, q,
             finest.Found.data() + static_cast<size_t>(finest.Representative[q]) * (k + 1),
             set.data());
